@@ -1,0 +1,18 @@
+# The smoothing core: plain C++17 and Eigen, no VTK, so GoogleTest can test it alone and a
+# later distributed or GPU driver can reuse it.
+add_library(ElasticQuadCore STATIC
+  IdealDiagonal.cxx
+  OddyDistortion.cxx
+  Orientation.cxx
+  PlanarFrame.cxx
+  PolynomialRoots.cxx
+  QualityMeasures.cxx
+  QuadMesh.cxx
+  Springs.cxx
+  Sweeps.cxx
+  VertexSolver.cxx
+)
+target_include_directories(ElasticQuadCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ElasticQuadCore PUBLIC Eigen3::Eigen)
+set_target_properties(ElasticQuadCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(ElasticQuadCore PUBLIC cxx_std_17)

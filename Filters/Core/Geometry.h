@@ -1,0 +1,39 @@
+// Plain 2D vector algebra shared by every part of the core.
+#ifndef ElasticQuad_Geometry_h
+#define ElasticQuad_Geometry_h
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+
+namespace ElasticQuad
+{
+using Vector2 = Eigen::Vector2d;
+using Matrix2 = Eigen::Matrix2d;
+
+/// Vertex and cell indices: 64-bit so meshes of any size that fit in memory work.
+using Index = std::int64_t;
+
+/// A quad as four vertex indices, counter-clockwise.
+using Quad = std::array<Index, 4>;
+
+/// z component of the 3D cross product: twice the signed area of the triangle (0, a, b).
+inline double Cross(const Vector2& a, const Vector2& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+/// Twice the signed area of a quad (shoelace formula); positive when counter-clockwise.
+inline double SignedDoubleArea(const std::array<Vector2, 4>& corners)
+{
+  double sum = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    sum += Cross(corners[i], corners[(i + 1) % 4]);
+  }
+  return sum;
+}
+} // namespace ElasticQuad
+
+#endif

@@ -1,0 +1,223 @@
+#include "Sweeps.h"
+
+#include "OddyDistortion.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace ElasticQuad
+{
+namespace
+{
+// How many times a Jacobi sweep halves the moves around a quad that the simultaneous moves
+// would invert, before it puts those vertices back where they were.
+constexpr int MaximumPullBacks = 8;
+
+std::array<Vector2, 4> Corners(const std::vector<Vector2>& positions, const Quad& quad)
+{
+  return { positions[quad[0]], positions[quad[1]], positions[quad[2]], positions[quad[3]] };
+}
+
+// The mesh-wide form of KeepsQuadsAcceptable: true when the quad, going from `before` to
+// `after`, loses a valid corner or rises above both its old distortion and the bound.
+bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<Vector2>& after,
+  const Quad& quad, double distortionBound)
+{
+  const std::array<Vector2, 4> old = Corners(before, quad);
+  const std::array<Vector2, 4> now = Corners(after, quad);
+  for (int i = 0; i < 4; ++i)
+  {
+    const int next = (i + 1) % 4;
+    const int previous = (i + 3) % 4;
+    if (IsValidCorner(old[next] - old[i], old[previous] - old[i]) &&
+      !IsValidCorner(now[next] - now[i], now[previous] - now[i]))
+    {
+      return true;
+    }
+  }
+  const double distortionAfter = QuadDistortion(now);
+  return distortionAfter > distortionBound && distortionAfter > QuadDistortion(old);
+}
+
+// Vertices are compared by their Newton displacement relative to their own size, so the
+// threshold means the same in metres and in millimetres.
+double RelativeMove(const VertexSolution& solution, double size)
+{
+  return solution.Displacement.norm() / size;
+}
+
+struct SweepState
+{
+  const QuadMesh& Mesh;
+  const std::vector<double>& Size;
+  const SmoothingSettings& Settings;
+  const std::vector<Index>& MovableList;
+};
+
+double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions)
+{
+  VertexSprings springs;
+  double largest = 0.0;
+  for (const Index v : state.MovableList)
+  {
+    GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
+    const VertexSolution solution =
+      SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
+    // The solve kept every quad around v acceptable with the neighbours where they are now,
+    // and they do not move while v does: no further check is needed. (A relaxed move lies on
+    // the segment the line search accepted only at its end, so it is not relaxed here.)
+    positions[v] += solution.Displacement;
+    largest = std::max(largest, RelativeMove(solution, state.Size[v]));
+  }
+  return largest;
+}
+
+double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
+  std::vector<Vector2>& positions, std::vector<Vector2>& next, Index& pulledBack)
+{
+  const Index count = static_cast<Index>(state.MovableList.size());
+  std::vector<double> relativeMoves(count, 0.0);
+  // Double buffering: every vertex reads `positions` and writes only its own slot of `next`,
+  // which is what keeps the parallel sweep free of races and independent of thread count.
+  parallelFor(count, [&](Index begin, Index end) {
+    VertexSprings springs;
+    for (Index n = begin; n < end; ++n)
+    {
+      const Index v = state.MovableList[n];
+      GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
+      const VertexSolution solution =
+        SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
+      next[v] = positions[v] + state.Settings.RelaxationFactor * solution.Displacement;
+      relativeMoves[n] = RelativeMove(solution, state.Size[v]);
+    }
+  });
+
+  // Each move alone keeps its quads acceptable (valid, and within the distortion guard), but
+  // two neighbours moving at once can still spoil a quad they share. Halve the moves of the vertices of such quads a few times, then put
+  // them back where they were; repeat until no quad loses a valid corner. This ends: every
+  // round puts at least one more vertex back, and the old positions lose no corner.
+  const Index numberOfQuads = static_cast<Index>(state.Mesh.Quads.size());
+  std::vector<std::uint8_t> badQuad(numberOfQuads, 0);
+  for (int pass = 0;; ++pass)
+  {
+    std::atomic<bool> anyBad{ false };
+    parallelFor(numberOfQuads, [&](Index begin, Index end) {
+      bool found = false;
+      for (Index q = begin; q < end; ++q)
+      {
+        badQuad[q] = BecomesUnacceptable(positions, next, state.Mesh.Quads[q],
+                       state.Settings.Newton.DistortionBound)
+          ? 1
+          : 0;
+        found = found || badQuad[q];
+      }
+      if (found)
+      {
+        anyBad = true;
+      }
+    });
+    if (!anyBad)
+    {
+      break;
+    }
+    const bool putBack = pass >= MaximumPullBacks;
+    std::atomic<Index> cutBack{ 0 };
+    parallelFor(count, [&](Index begin, Index end) {
+      Index local = 0;
+      for (Index n = begin; n < end; ++n)
+      {
+        const Index v = state.MovableList[n];
+        bool touchesBad = false;
+        for (Index i = state.Mesh.VertexQuadOffsets[v]; i < state.Mesh.VertexQuadOffsets[v + 1];
+             ++i)
+        {
+          touchesBad = touchesBad || badQuad[state.Mesh.VertexQuads[i]];
+        }
+        if (touchesBad && next[v] != positions[v])
+        {
+          next[v] = putBack ? positions[v] : 0.5 * (positions[v] + next[v]);
+          ++local;
+        }
+      }
+      cutBack += local;
+    });
+    pulledBack += cutBack;
+  }
+
+  parallelFor(count, [&](Index begin, Index end) {
+    for (Index n = begin; n < end; ++n)
+    {
+      const Index v = state.MovableList[n];
+      positions[v] = next[v];
+    }
+  });
+  return relativeMoves.empty() ? 0.0
+                               : *std::max_element(relativeMoves.begin(), relativeMoves.end());
+}
+} // namespace
+
+void SerialFor(Index n, const std::function<void(Index begin, Index end)>& body)
+{
+  if (n > 0)
+  {
+    body(0, n);
+  }
+}
+
+std::vector<std::uint8_t> MovableVertices(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& pinned)
+{
+  std::vector<std::uint8_t> movable(mesh.NumberOfPoints, 0);
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    const bool isPinned = !pinned.empty() && pinned[v];
+    movable[v] = (mesh.IsUsed(v) && !mesh.OnBoundary[v] && !isPinned) ? 1 : 0;
+  }
+  return movable;
+}
+
+SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
+  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
+{
+  SmoothingResult result;
+  std::vector<Index> movableList;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (movable[v])
+    {
+      movableList.push_back(v);
+    }
+  }
+  const SweepState state{ mesh, size, settings, movableList };
+  std::vector<Vector2> next;
+  if (settings.Mode == SweepMode::Jacobi)
+  {
+    next = positions;
+  }
+  if (movableList.empty())
+  {
+    result.Converged = true;
+    return result;
+  }
+  for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
+  {
+    result.LargestRelativeMove = settings.Mode == SweepMode::Jacobi
+      ? JacobiSweep(state, parallelFor, positions, next, result.PulledBackMoves)
+      : GaussSeidelSweep(state, positions);
+    result.Sweeps = sweep;
+    result.Converged = result.LargestRelativeMove < settings.Tolerance;
+    if (observer && !observer(sweep, result.LargestRelativeMove))
+    {
+      result.Aborted = true;
+      break;
+    }
+    if (result.Converged)
+    {
+      break;
+    }
+  }
+  return result;
+}
+} // namespace ElasticQuad

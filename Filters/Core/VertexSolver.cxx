@@ -1,0 +1,206 @@
+#include "VertexSolver.h"
+
+#include "IdealDiagonal.h"
+#include "OddyDistortion.h"
+
+#include <Eigen/LU>
+
+#include <cmath>
+
+namespace ElasticQuad
+{
+namespace
+{
+// Halvings of a Newton step before the vertex gives up and stays where it is.
+constexpr int MaximumStepHalvings = 30;
+// A Newton step is never longer than this many local sizes: a vertex moves within its
+// neighbourhood, and the cap keeps a nearly singular Jacobian from throwing it far away.
+constexpr double MaximumStepInSizes = 0.5;
+
+// The corners at P, J and K of quad {P, J, Pi, K} are the ones that move with P.
+bool CornersValid(const DiagonalSpringInput& quad, const Vector2& p, bool (&valid)[3])
+{
+  valid[0] = IsValidCorner(quad.J - p, quad.K - p);
+  valid[1] = IsValidCorner(quad.Pi - quad.J, p - quad.J);
+  valid[2] = IsValidCorner(p - quad.K, quad.Pi - quad.K);
+  return valid[0] && valid[1] && valid[2];
+}
+} // namespace
+
+void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs)
+{
+  springs.Position = positions[v];
+  springs.Size = size[v];
+  springs.SideEnds.clear();
+  springs.SideRestLengths.clear();
+  springs.Diagonals.clear();
+  for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
+  {
+    const Index other = mesh.Neighbours[n];
+    springs.SideEnds.push_back(positions[other]);
+    springs.SideRestLengths.push_back(0.5 * (size[other] + size[v])); // section 3.1
+  }
+  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+    const int corner = mesh.VertexQuadCorners[n];
+    const Index j = quad[(corner + 1) % 4];
+    const Index pi = quad[(corner + 2) % 4];
+    const Index k = quad[(corner + 3) % 4];
+    DiagonalSpringInput diagonal;
+    diagonal.P = positions[v];
+    diagonal.J = positions[j];
+    diagonal.Pi = positions[pi];
+    diagonal.K = positions[k];
+    diagonal.DiagonalWeight = parameters.DiagonalWeight;
+    diagonal.Jacobian = parameters.Jacobian;
+    const IdealDiagonal ideal =
+      ComputeIdealDiagonal(diagonal.P, diagonal.J, diagonal.Pi, diagonal.K);
+    double desiredSides = 0.0;
+    double actualSides = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index a = quad[i];
+      const Index b = quad[(i + 1) % 4];
+      desiredSides += 0.5 * (size[a] + size[b]);
+      actualSides += (positions[a] - positions[b]).norm();
+    }
+    if (ideal.Feasible)
+    {
+      diagonal.RestLength = ideal.Length;
+      diagonal.OptimalPosition = diagonal.P + ideal.M * (diagonal.Pi - diagonal.P);
+      diagonal.OptimalDistortion = ideal.Distortion;
+      if (parameters.DiagonalRescaling && actualSides > 0.0) // Listing 1, line 21
+      {
+        diagonal.RestLength *= desiredSides / actualSides;
+      }
+    }
+    else
+    {
+      // No slide along the diagonal gives a valid quad (its corner at Pi is inverted): aim
+      // for the diagonal of a square of the desired size, which needs no rescaling.
+      diagonal.RestLength = std::sqrt(2.0) * desiredSides / 4.0;
+      diagonal.OptimalPosition = diagonal.Pi + (diagonal.P - diagonal.Pi).normalized() *
+          diagonal.RestLength;
+      diagonal.OptimalDistortion = 0.0;
+    }
+    springs.Diagonals.push_back(diagonal);
+  }
+}
+
+SpringForce VertexForce(const VertexSprings& springs, const SpringParameters& parameters,
+  const Vector2& t)
+{
+  SpringForce total;
+  const Vector2 moved = springs.Position + t;
+  for (std::size_t i = 0; i < springs.SideEnds.size(); ++i)
+  {
+    const SpringForce side = SideSpring(moved - springs.SideEnds[i], springs.SideRestLengths[i],
+      parameters.SideStiffnessC, parameters.SideStiffnessD);
+    total.Force += side.Force;
+    total.Jacobian += side.Jacobian;
+  }
+  for (const DiagonalSpringInput& diagonal : springs.Diagonals)
+  {
+    const SpringForce spring = DiagonalSpring(diagonal, t);
+    total.Force += spring.Force;
+    total.Jacobian += spring.Jacobian;
+  }
+  return total;
+}
+
+double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2& p)
+{
+  return QuadDistortion({ p, quad.J, quad.Pi, quad.K });
+}
+
+bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
+  double distortionBound)
+{
+  for (const DiagonalSpringInput& quad : springs.Diagonals)
+  {
+    bool before[3];
+    bool after[3];
+    CornersValid(quad, from, before);
+    CornersValid(quad, to, after);
+    for (int i = 0; i < 3; ++i)
+    {
+      if (before[i] && !after[i])
+      {
+        return false;
+      }
+    }
+    const double distortionAfter = QuadDistortionWithVertexAt(quad, to);
+    if (distortionAfter > distortionBound &&
+      distortionAfter > QuadDistortionWithVertexAt(quad, from))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters& parameters,
+  const NewtonSettings& settings)
+{
+  VertexSolution solution;
+  Vector2 t = Vector2::Zero();
+  SpringForce current = VertexForce(springs, parameters, t);
+  double residual = current.Force.norm();
+  const double maximumStep = MaximumStepInSizes * springs.Size;
+  for (int iteration = 0; iteration < settings.MaximumIterations; ++iteration)
+  {
+    if (!(residual > settings.ResidualTolerance))
+    {
+      break;
+    }
+    Vector2 step;
+    const double determinant = current.Jacobian.determinant();
+    if (std::isfinite(determinant) && determinant != 0.0)
+    {
+      step = -current.Jacobian.inverse() * current.Force;
+    }
+    if (!(determinant != 0.0) || !step.allFinite())
+    {
+      // No usable Jacobian: move against the net force, which shortens stretched springs
+      // and lengthens compressed ones.
+      step = -current.Force * (0.1 * springs.Size / residual);
+    }
+    if (step.norm() > maximumStep)
+    {
+      step *= maximumStep / step.norm();
+    }
+    bool accepted = false;
+    double fraction = 1.0;
+    for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
+    {
+      const Vector2 trial = t + fraction * step;
+      if (!KeepsQuadsAcceptable(springs, springs.Position + t, springs.Position + trial,
+            settings.DistortionBound))
+      {
+        continue;
+      }
+      const SpringForce next = VertexForce(springs, parameters, trial);
+      const double nextResidual = next.Force.norm();
+      if (nextResidual < (1.0 - 1e-4 * fraction) * residual)
+      {
+        t = trial;
+        current = next;
+        residual = nextResidual;
+        accepted = true;
+        break;
+      }
+    }
+    ++solution.Iterations;
+    if (!accepted || fraction * step.norm() <= settings.StepTolerance * springs.Size)
+    {
+      break;
+    }
+  }
+  solution.Displacement = t;
+  solution.Residual = residual;
+  return solution;
+}
+} // namespace ElasticQuad

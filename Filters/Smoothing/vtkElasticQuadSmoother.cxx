@@ -1,0 +1,471 @@
+// The VTK side of the smoother: validate the input, hand the core flat arrays, run it on
+// vtkSMPTools, and write points and quality arrays back. All the mathematics is in
+// Filters/Core (no VTK there).
+#include "vtkElasticQuadSmoother.h"
+
+#include "OddyDistortion.h"
+#include "Orientation.h"
+#include "PlanarFrame.h"
+#include "QualityMeasures.h"
+#include "Sweeps.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+vtkStandardNewMacro(vtkElasticQuadSmoother);
+
+namespace
+{
+using namespace ElasticQuad;
+
+const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDistortion",
+  "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
+  "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+constexpr int NumberOfSummaryComponents =
+  static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
+
+// Everything the core needs, read from the input once.
+struct CoreInput
+{
+  std::vector<Quad> Quads;
+  std::vector<Vector3> Points;
+  std::vector<double> Size;
+  std::vector<std::uint8_t> Pinned;
+};
+
+std::string DescribeCellSize(vtkIdType size)
+{
+  switch (size)
+  {
+    case 3:
+      return "a triangle";
+    case 4:
+      return "a quad";
+    default:
+      return "a polygon with " + std::to_string(size) + " points";
+  }
+}
+
+// The polys as quads; an error names the first cell that is not one.
+std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
+{
+  const struct
+  {
+    vtkIdType Count;
+    const char* Kind;
+  } others[] = { { input->GetNumberOfVerts(), "vertex cells" },
+    { input->GetNumberOfLines(), "line cells" }, { input->GetNumberOfStrips(), "triangle strips" } };
+  for (const auto& other : others)
+  {
+    if (other.Count > 0)
+    {
+      return "the input has " + std::to_string(other.Count) + " " + other.Kind +
+        "; only quads are accepted";
+    }
+  }
+  quads.clear();
+  quads.reserve(input->GetNumberOfPolys());
+  auto iterator = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  vtkIdType cellId = 0;
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+       iterator->GoToNextCell(), ++cellId)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iterator->GetCurrentCell(size, ids);
+    if (size != 4)
+    {
+      return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
+        "; only quads are accepted";
+    }
+    quads.push_back({ ids[0], ids[1], ids[2], ids[3] });
+  }
+  return {};
+}
+
+std::vector<std::uint8_t> UsedPoints(vtkIdType numberOfPoints, const std::vector<Quad>& quads)
+{
+  std::vector<std::uint8_t> used(numberOfPoints, 0);
+  for (const Quad& quad : quads)
+  {
+    for (const Index v : quad)
+    {
+      if (v >= 0 && v < numberOfPoints)
+      {
+        used[v] = 1;
+      }
+    }
+  }
+  return used;
+}
+
+std::string ReadPoints(vtkPolyData* input, const std::vector<std::uint8_t>& used,
+  std::vector<Vector3>& points)
+{
+  const vtkIdType count = input->GetNumberOfPoints();
+  points.resize(count);
+  for (vtkIdType v = 0; v < count; ++v)
+  {
+    input->GetPoint(v, points[v].data());
+    if (used[v] && !points[v].allFinite())
+    {
+      return "point " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)";
+    }
+  }
+  return {};
+}
+
+std::string ReadSizes(vtkDataArray* array, const std::string& name, vtkIdType numberOfPoints,
+  const std::vector<std::uint8_t>& used, std::vector<double>& size)
+{
+  if (!array)
+  {
+    return "no point array named '" + name +
+      "' holds the desired sizes (choose one with SetInputArrayToProcess(0, ...))";
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    return "the size array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
+      " components; it needs exactly 1";
+  }
+  if (array->GetNumberOfTuples() != numberOfPoints)
+  {
+    return "the size array '" + name + "' has " + std::to_string(array->GetNumberOfTuples()) +
+      " values for " + std::to_string(numberOfPoints) + " points";
+  }
+  size.resize(numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    size[v] = array->GetComponent(v, 0);
+    if (used[v] && !(std::isfinite(size[v]) && size[v] > 0.0))
+    {
+      std::ostringstream message;
+      message << "the size array '" << name << "' has the value " << size[v] << " at point " << v
+              << "; sizes must be finite and positive";
+      return message.str();
+    }
+  }
+  return {};
+}
+
+// The name the user chose for input array `index`, or "" if none was set (or "None", which
+// is what ParaView's array chooser sends for "no array").
+std::string SelectedArrayName(vtkAlgorithm* algorithm, int index)
+{
+  vtkInformationVector* arrays =
+    algorithm->GetInformation()->Get(vtkAlgorithm::INPUT_ARRAYS_TO_PROCESS());
+  if (!arrays || arrays->GetNumberOfInformationObjects() <= index)
+  {
+    return {};
+  }
+  vtkInformation* info = arrays->GetInformationObject(index);
+  if (!info || !info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    return {};
+  }
+  const std::string name = info->Get(vtkDataObject::FIELD_NAME());
+  return name == "None" ? std::string() : name;
+}
+
+// Turns the core's range loop into vtkSMPTools::For.
+void SMPFor(Index n, const std::function<void(Index, Index)>& body)
+{
+  if (n > 0)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+      [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
+  }
+}
+
+void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
+  const SmoothingResult* run, double seconds)
+{
+  const double values[NumberOfSummaryComponents] = { quality.MeanOddyDistortion,
+    quality.P99OddyDistortion, quality.MeanSideSizeError, quality.SidesWithin10Percent,
+    quality.MaxGrowthError, quality.MeanAbsGrowthError,
+    static_cast<double>(quality.InvertedCells), run ? static_cast<double>(run->Sweeps) : 0.0,
+    run && run->Converged ? 1.0 : 0.0, run ? seconds : 0.0 };
+  array->InsertNextTuple(values);
+}
+
+vtkNew<vtkDoubleArray> NewCellArray(const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+} // namespace
+
+vtkElasticQuadSmoother::vtkElasticQuadSmoother()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+}
+
+vtkElasticQuadSmoother::~vtkElasticQuadSmoother() = default;
+
+int vtkElasticQuadSmoother::GetQualitySummaryNumberOfComponents()
+{
+  return NumberOfSummaryComponents;
+}
+
+const char* vtkElasticQuadSmoother::GetQualitySummaryComponentName(int component)
+{
+  return (component >= 0 && component < NumberOfSummaryComponents)
+    ? SummaryComponentNames[component]
+    : nullptr;
+}
+
+double vtkElasticQuadSmoother::InvertedCornerDistortion()
+{
+  return ElasticQuad::InvertedCornerDistortion;
+}
+
+int vtkElasticQuadSmoother::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !output)
+  {
+    return 0;
+  }
+  output->Initialize();
+  if (input->GetNumberOfCells() == 0)
+  {
+    output->ShallowCopy(input); // nothing to smooth is not an error
+    return 1;
+  }
+
+  // Read and check everything before touching the output, so a bad input leaves it empty.
+  CoreInput data;
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  auto fail = [this](const std::string& message) {
+    vtkErrorMacro(<< message);
+    return 0;
+  };
+  std::string error = ReadQuads(input, data.Quads);
+  if (!error.empty())
+  {
+    return fail(error);
+  }
+  QuadMeshOrError built = BuildQuadMesh(numberOfPoints, data.Quads);
+  if (!built.Error.empty())
+  {
+    return fail(built.Error);
+  }
+  const std::vector<std::uint8_t> used = UsedPoints(numberOfPoints, data.Quads);
+  if (!(error = ReadPoints(input, used, data.Points)).empty())
+  {
+    return fail(error);
+  }
+  const std::string sizeName = SelectedArrayName(this, 0);
+  if (!(error = ReadSizes(this->GetInputArrayToProcess(0, inputVector),
+          sizeName.empty() ? "size" : sizeName, numberOfPoints, used, data.Size))
+         .empty())
+  {
+    return fail(error);
+  }
+  const std::string pinnedName = SelectedArrayName(this, 1);
+  if (!pinnedName.empty())
+  {
+    vtkDataArray* mask = input->GetPointData()->GetArray(pinnedName.c_str());
+    if (!mask)
+    {
+      return fail("no point array named '" + pinnedName + "' for the fixed points");
+    }
+    if (mask->GetNumberOfComponents() != 1)
+    {
+      return fail("the fixed-point array '" + pinnedName + "' must have 1 component");
+    }
+    data.Pinned.resize(numberOfPoints);
+    for (vtkIdType v = 0; v < numberOfPoints; ++v)
+    {
+      data.Pinned[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
+    }
+  }
+  const PlanarFrameOrError frame = FitPlanarFrame(data.Points, data.Quads);
+  if (!frame.Error.empty())
+  {
+    return fail(frame.Error);
+  }
+  std::vector<Vector2> positions(numberOfPoints, Vector2::Zero());
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (used[v])
+    {
+      positions[v] = frame.Frame.ToPlane(data.Points[v]);
+    }
+  }
+  const OrientationResult orientation = OrientQuadsCounterClockwise(data.Quads, positions);
+  if (!orientation.Error.empty())
+  {
+    return fail(orientation.Error);
+  }
+  if (orientation.FlippedQuads > 0)
+  {
+    vtkWarningMacro(<< orientation.FlippedQuads << " of " << data.Quads.size()
+                    << " quads were clockwise and have been re-oriented counter-clockwise");
+    built = BuildQuadMesh(numberOfPoints, data.Quads); // corners moved: rebuild the fans
+  }
+  const QuadMesh& mesh = built.Mesh;
+
+  SmoothingSettings settings;
+  settings.Mode = this->SweepMode == GAUSS_SEIDEL ? SweepMode::GaussSeidel : SweepMode::Jacobi;
+  settings.RelaxationFactor = this->RelaxationFactor;
+  settings.MaximumSweeps = this->MaximumNumberOfSweeps;
+  settings.Tolerance = this->ConvergenceTolerance;
+  settings.Springs.SideStiffnessC = this->SideStiffnessC;
+  settings.Springs.SideStiffnessD = this->SideStiffnessD;
+  settings.Springs.DiagonalWeight = this->DiagonalWeight;
+  settings.Springs.DiagonalRescaling = this->DiagonalRescaling;
+  settings.Springs.Jacobian = this->DiagonalJacobian == PAPER_SECANT
+    ? ElasticQuad::DiagonalJacobian::PaperSecant
+    : ElasticQuad::DiagonalJacobian::ActiveCorner;
+  settings.Newton.MaximumIterations = this->MaximumNewtonIterations;
+  settings.Newton.ResidualTolerance = this->NewtonResidualTolerance;
+  settings.Newton.StepTolerance = this->NewtonStepTolerance;
+  settings.Newton.DistortionBound = this->DistortionBound;
+
+  const QualitySummary before = SummarizeQuality(mesh, positions, data.Size);
+
+  // Progress: the larger of the share of the sweep cap used and how far the largest move
+  // has come down (on a log scale) from the first sweep towards the tolerance.
+  double firstMove = 0.0;
+  const SweepObserver observer = [&](int sweep, double move) {
+    if (sweep == 1)
+    {
+      firstMove = move;
+    }
+    double progress = static_cast<double>(sweep) / std::max(1, settings.MaximumSweeps);
+    if (firstMove > settings.Tolerance && move > 0.0 && settings.Tolerance > 0.0)
+    {
+      progress = std::max(progress,
+        std::log(firstMove / move) / std::log(firstMove / settings.Tolerance));
+    }
+    this->UpdateProgress(std::clamp(progress, 0.0, 0.99));
+    return !this->CheckAbort();
+  };
+
+  // ParaView's VTK defaults to the Sequential backend: run on STDThread unless the user
+  // chose a real backend, with the requested number of threads.
+  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
+  if (backend.empty() || backend == "Sequential")
+  {
+    backend = "STDThread";
+  }
+  const int threads = this->NumberOfThreads > 0
+    ? this->NumberOfThreads
+    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const std::vector<std::uint8_t> movable = MovableVertices(mesh, data.Pinned);
+  SmoothingResult run;
+  const auto start = std::chrono::steady_clock::now();
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false },
+    [&]() { run = SmoothMesh(mesh, data.Size, movable, settings, SMPFor, observer, positions); });
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (run.Aborted)
+  {
+    vtkWarningMacro(<< "smoothing aborted after " << run.Sweeps << " sweeps");
+  }
+  else if (!run.Converged && !movable.empty() && settings.MaximumSweeps > 0)
+  {
+    vtkWarningMacro(<< "not converged after " << run.Sweeps
+                    << " sweeps: the largest move is " << run.LargestRelativeMove
+                    << " of the local size (tolerance " << settings.Tolerance << ")");
+  }
+
+  // Output: the input with the moved points (same precision as the input's points; the
+  // points that did not move are copied untouched) and re-oriented quads if any were flipped.
+  output->ShallowCopy(input);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->DeepCopy(input->GetPoints());
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (movable[v])
+    {
+      points->SetPoint(v, frame.Frame.FromPlane(positions[v], data.Points[v]).data());
+      // Measure what the user gets: the point as stored (float points round).
+      Vector3 stored;
+      points->GetPoint(v, stored.data());
+      positions[v] = frame.Frame.ToPlane(stored);
+    }
+  }
+  output->SetPoints(points);
+  if (orientation.FlippedQuads > 0)
+  {
+    vtkNew<vtkCellArray> polys;
+    polys->AllocateExact(static_cast<vtkIdType>(data.Quads.size()),
+      4 * static_cast<vtkIdType>(data.Quads.size()));
+    for (const Quad& quad : data.Quads)
+    {
+      const vtkIdType ids[4] = { quad[0], quad[1], quad[2], quad[3] };
+      polys->InsertNextCell(4, ids);
+    }
+    output->SetPolys(polys);
+  }
+
+  const CellQuality cells = MeasureCells(mesh, positions, data.Size);
+  vtkCellData* cellData = output->GetCellData();
+  cellData->AddArray(NewCellArray("OddyDistortion", cells.OddyDistortion));
+  cellData->AddArray(NewCellArray("SideSizeError", cells.SideSizeError));
+  cellData->AddArray(NewCellArray("GrowthError", cells.GrowthError));
+
+  vtkNew<vtkDoubleArray> summary;
+  summary->SetName("QualitySummary");
+  summary->SetNumberOfComponents(NumberOfSummaryComponents);
+  for (int c = 0; c < NumberOfSummaryComponents; ++c)
+  {
+    summary->SetComponentName(c, SummaryComponentNames[c]);
+  }
+  AppendSummary(summary, before, nullptr, 0.0);
+  AppendSummary(summary, SummarizeQuality(mesh, positions, data.Size), &run, seconds);
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(input->GetFieldData());
+  fieldData->AddArray(summary);
+  output->SetFieldData(fieldData);
+
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SweepMode: " << (this->SweepMode == GAUSS_SEIDEL ? "GaussSeidel" : "Jacobi")
+     << "\n";
+  os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
+  os << indent << "MaximumNumberOfSweeps: " << this->MaximumNumberOfSweeps << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
+  os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";
+  os << indent << "DiagonalWeight: " << this->DiagonalWeight << "\n";
+  os << indent << "DiagonalRescaling: " << (this->DiagonalRescaling ? "On" : "Off") << "\n";
+  os << indent << "DiagonalJacobian: "
+     << (this->DiagonalJacobian == PAPER_SECANT ? "PaperSecant" : "ActiveCorner") << "\n";
+  os << indent << "MaximumNewtonIterations: " << this->MaximumNewtonIterations << "\n";
+  os << indent << "NewtonResidualTolerance: " << this->NewtonResidualTolerance << "\n";
+  os << indent << "NewtonStepTolerance: " << this->NewtonStepTolerance << "\n";
+  os << indent << "DistortionBound: " << this->DistortionBound << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

@@ -1,0 +1,220 @@
+/**
+ * @class   vtkElasticQuadSmoother
+ * @brief   smooth a planar quadrilateral mesh with Blecua & Falco's elastic springs
+ *
+ * vtkElasticQuadSmoother moves the interior vertices of a planar quad mesh to the
+ * equilibrium of nonlinear springs (C. Blecua, A. Falco, "An elasticity-based smoothing
+ * post-processing algorithm for the quality improvement of quadrilateral elements"):
+ * every quad side is a spring whose rest length comes from a per-vertex size field, and
+ * every quad diagonal is a spring whose rest length minimises the Oddy distortion of its
+ * quad and whose stiffness grows with that distortion. Each vertex is solved on its own by
+ * a semi-smooth Newton method, in parallel (Jacobi) or sequential (Gauss-Seidel) sweeps,
+ * until the largest move falls below ConvergenceTolerance times the local size.
+ * Topology never changes.
+ *
+ * Input: vtkPolyData whose polys are all quads lying in one plane (any plane: the mesh is
+ * smoothed in a 2D frame of that plane and mapped back). The desired element side length
+ * per vertex comes from the point-data array selected with
+ * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name)
+ * (default: "size"). An optional point-data mask selected with index 1 pins vertices
+ * (non-zero = fixed). Vertices on the boundary (edges used by exactly one quad) never move:
+ * their coordinates are copied bit for bit.
+ *
+ * Output: the input with moved points, its point and cell data passed through, and
+ * - cell array "OddyDistortion": max over the 4 corners of 2(Q^2-1), Q=(|a|^2+|b|^2)/(2 a x b)
+ *   (eq. 12-13); a corner with a x b <= 0 counts InvertedCornerDistortion (1e6);
+ * - cell array "SideSizeError": the worst of the cell's four relative side errors
+ *   |length - L| / L, with L the mean of the desired sizes at the side's ends;
+ * - cell array "GrowthError" (degrees): at interior vertices with exactly four edges, each
+ *   pair of opposite edges e1, e2 has growth slope error
+ *   atan((|e2|-|e1|)/((|e1|+|e2|)/2)) - atan((L2-L1)/((L1+L2)/2)); a cell holds the largest
+ *   absolute value over the pairs at its corners, NaN where no corner has such pairs;
+ * - field array "QualitySummary": 2 tuples (0 = input, 1 = output), one named component
+ *   per figure of the paper's Table 1 plus bookkeeping (see QualitySummaryComponents).
+ *
+ * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
+ * (non-quad cells, missing or non-positive or non-finite sizes, non-finite coordinates,
+ * a non-planar mesh, an edge shared by more than two quads) is an error and the output is
+ * empty. An empty input gives an empty output.
+ *
+ * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
+ * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
+ * vertex step is safeguarded so no corner of its quads becomes inverted and no quad's
+ * distortion rises above both its old value and DistortionBound (a guard the paper does not
+ * have; see there), and after every Jacobi sweep quads that the simultaneous moves of their
+ * vertices would spoil are pulled back.
+ *
+ * The cost of one sweep is linear in the number of vertices (a few Newton iterations of
+ * 2x2 systems per vertex); the number of sweeps to equilibrium grows with mesh size.
+ *
+ * @sa vtkConstrainedSmoothingFilter vtkSmoothPolyDataFilter vtkMeshQuality
+ */
+
+#ifndef vtkElasticQuadSmoother_h
+#define vtkElasticQuadSmoother_h
+
+#include "ElasticQuadSmoothingModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class ELASTICQUADSMOOTHING_EXPORT vtkElasticQuadSmoother : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkElasticQuadSmoother* New();
+  vtkTypeMacro(vtkElasticQuadSmoother, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** How vertices are updated within one sweep. */
+  enum SweepModes
+  {
+    /** Every vertex solves against the positions of the previous sweep; parallel. */
+    JACOBI = 0,
+    /** Each vertex moves as soon as it is solved; sequential, fewer sweeps. */
+    GAUSS_SEIDEL = 1
+  };
+
+  /** Which generalized Jacobian the per-vertex semi-smooth Newton uses for diagonals. */
+  enum DiagonalJacobians
+  {
+    /** Gradient of the active (maximum) corner distortion: an element of the B-subdifferential. */
+    ACTIVE_CORNER = 0,
+    /** The paper's secant-like matrix g * deltaD * t^T (section 4). */
+    PAPER_SECANT = 1
+  };
+
+  ///@{
+  /** Sweep mode, JACOBI (default) or GAUSS_SEIDEL. */
+  vtkSetClampMacro(SweepMode, int, JACOBI, GAUSS_SEIDEL);
+  vtkGetMacro(SweepMode, int);
+  void SetSweepModeToJacobi() { this->SetSweepMode(JACOBI); }
+  void SetSweepModeToGaussSeidel() { this->SetSweepMode(GAUSS_SEIDEL); }
+  ///@}
+
+  ///@{
+  /** Fraction of its Newton step a vertex moves in a Jacobi sweep, in (0, 1]. Default 0.5. */
+  vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
+  vtkGetMacro(RelaxationFactor, double);
+  ///@}
+
+  ///@{
+  /** Sweep cap. Default 5000 (under-relaxed Jacobi needs 700-2600 sweeps on the 2,000-vertex
+   * sample meshes to reach the default tolerance; Gauss-Seidel 150-300). */
+  vtkSetClampMacro(MaximumNumberOfSweeps, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumNumberOfSweeps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Stop when every vertex's Newton displacement is below this fraction of its desired
+   * size. Default 1e-4.
+   */
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
+  vtkSetMacro(SideStiffnessC, double);
+  vtkGetMacro(SideStiffnessC, double);
+  vtkSetMacro(SideStiffnessD, double);
+  vtkGetMacro(SideStiffnessD, double);
+  ///@}
+
+  ///@{
+  /** Diagonal weight m_d in E = m_d D_Oddy + 1 (eq. 14). Default 0.5. */
+  vtkSetClampMacro(DiagonalWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DiagonalWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Scale each ideal diagonal length by mean(desired side lengths) / mean(actual side
+   * lengths) of its quad (the paper's optional step, Listing 1 line 21). Default on.
+   */
+  vtkSetMacro(DiagonalRescaling, bool);
+  vtkGetMacro(DiagonalRescaling, bool);
+  vtkBooleanMacro(DiagonalRescaling, bool);
+  ///@}
+
+  ///@{
+  /** Generalized Jacobian for the diagonal springs. Default ACTIVE_CORNER. */
+  vtkSetClampMacro(DiagonalJacobian, int, ACTIVE_CORNER, PAPER_SECANT);
+  vtkGetMacro(DiagonalJacobian, int);
+  void SetDiagonalJacobianToActiveCorner() { this->SetDiagonalJacobian(ACTIVE_CORNER); }
+  void SetDiagonalJacobianToPaperSecant() { this->SetDiagonalJacobian(PAPER_SECANT); }
+  ///@}
+
+  ///@{
+  /**
+   * Per-vertex Newton: iteration cap (default 20), residual tolerance on |f| (the force
+   * sum is dimensionless; default 1e-10) and step tolerance relative to the local size
+   * (default 1e-8).
+   */
+  vtkSetClampMacro(MaximumNewtonIterations, int, 1, 1000);
+  vtkGetMacro(MaximumNewtonIterations, int);
+  vtkSetClampMacro(NewtonResidualTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NewtonResidualTolerance, double);
+  vtkSetClampMacro(NewtonStepTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NewtonStepTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distortion guard (not in the paper): a vertex move may not raise a quad's Oddy
+   * distortion above both its value before the move and this bound. Without it, rough graded
+   * meshes (thin cells along a wall) drift towards slivers over hundreds of sweeps; with it
+   * the worst output cell is never worse than max(worst input cell, bound). Default 2 (a 2:1
+   * rectangle scores 1.125). VTK_DOUBLE_MAX turns the guard off (validity is still kept).
+   */
+  vtkSetClampMacro(DistortionBound, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DistortionBound, double);
+  ///@}
+
+  ///@{
+  /**
+   * Threads for the Jacobi sweep and the quality measures; 0 (default) uses every core.
+   * The result is the same bit for bit for any number of threads.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /**
+   * Components of the "QualitySummary" field array, in order: MeanOddyDistortion,
+   * P99OddyDistortion, MeanSideSizeError (fraction), SidesWithin10Percent (fraction),
+   * MaxGrowthError (degrees), MeanAbsGrowthError (degrees), InvertedCells, Sweeps,
+   * Converged (0/1), SmoothingSeconds. Sweeps, Converged and SmoothingSeconds are 0 in the
+   * input tuple.
+   */
+  static int GetQualitySummaryNumberOfComponents();
+  static const char* GetQualitySummaryComponentName(int component);
+
+  /** Distortion counted for a corner whose local area is zero or negative. */
+  static double InvertedCornerDistortion();
+
+protected:
+  vtkElasticQuadSmoother();
+  ~vtkElasticQuadSmoother() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SweepMode = JACOBI;
+  double RelaxationFactor = 0.5;
+  int MaximumNumberOfSweeps = 5000;
+  double ConvergenceTolerance = 1e-4;
+  double SideStiffnessC = 1.0;
+  double SideStiffnessD = 0.0;
+  double DiagonalWeight = 0.5;
+  bool DiagonalRescaling = true;
+  int DiagonalJacobian = ACTIVE_CORNER;
+  int MaximumNewtonIterations = 20;
+  double NewtonResidualTolerance = 1e-10;
+  double NewtonStepTolerance = 1e-8;
+  double DistortionBound = 2.0;
+  int NumberOfThreads = 0;
+
+private:
+  vtkElasticQuadSmoother(const vtkElasticQuadSmoother&) = delete;
+  void operator=(const vtkElasticQuadSmoother&) = delete;
+};
+
+#endif

@@ -1,0 +1,237 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ElasticQuadSmoother"
+                 class="vtkElasticQuadSmoother"
+                 label="Elastic Quad Smoother">
+      <Documentation
+        long_help="Smooth a planar quadrilateral mesh with nonlinear side and diagonal springs (Blecua and Falco)."
+        short_help="Elastic smoothing of planar quad meshes.">
+        Moves the interior vertices of a planar quad mesh to the equilibrium of nonlinear
+        springs: every quad side is a spring whose rest length comes from a per-vertex size
+        field, and every diagonal is a spring whose rest length minimises the Oddy distortion
+        of its quad. Boundary vertices and vertices flagged in the optional fixed-points array
+        never move; topology never changes. The output carries the cell arrays OddyDistortion,
+        SideSizeError and GrowthError (degrees) and the field array QualitySummary (tuple 0:
+        input, tuple 1: output).
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <!-- The size field is required: the filter is greyed out without a point array. -->
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <!-- The mask is optional, so its domain must not make the filter unavailable. -->
+        <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
+                          optional="1" />
+        <Documentation>A vtkPolyData made only of quads lying in one plane, with a
+        point-data size array.</Documentation>
+      </InputProperty>
+
+      <!-- SetInputArrayToProcess(idx, port, connection, association, name). The full-length
+           default (";"-separated) carries idx 0 and prefers an array called "size". -->
+      <StringVectorProperty name="SizeArray"
+                            label="Size Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values_delimiter=";"
+                            default_values="0;0;0;0;size"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array with the desired element side length at each vertex
+        (positive, finite). Defaults to the array named "size".</Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="FixedPointsArray"
+                            label="Fixed Points Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values_delimiter=";"
+                            default_values="1;0;0;0;None"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="fixed_array"
+                         none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Optional point array; vertices where it is non-zero never move.
+        "None" pins no vertex (boundary vertices are always fixed).</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="SweepMode"
+                         label="Sweep Mode"
+                         command="SetSweepMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Jacobi" />
+          <Entry value="1" text="Gauss-Seidel" />
+        </EnumerationDomain>
+        <Documentation>Jacobi: every vertex solves against the previous sweep's positions
+        (parallel, relaxed by Relaxation Factor). Gauss-Seidel: each vertex moves as soon as
+        it is solved (sequential, fewer sweeps).</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="RelaxationFactor"
+                            label="Relaxation Factor"
+                            command="SetRelaxationFactor"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1.0" />
+        <Documentation>Fraction of its Newton step a vertex moves in a Jacobi sweep. Full
+        steps (1) oscillate on graded unstructured meshes.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SweepMode" value="0" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaximumNumberOfSweeps"
+                         label="Maximum Number Of Sweeps"
+                         command="SetMaximumNumberOfSweeps"
+                         number_of_elements="1"
+                         default_values="5000">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Upper bound on the number of sweeps over the mesh.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceTolerance"
+                            label="Convergence Tolerance"
+                            command="SetConvergenceTolerance"
+                            number_of_elements="1"
+                            default_values="1e-4">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Stop when every vertex's Newton displacement is below this fraction of
+        its desired size.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SideStiffnessC"
+                            label="Side Stiffness C"
+                            command="SetSideStiffnessC"
+                            number_of_elements="1"
+                            default_values="1.0"
+                            panel_visibility="advanced">
+        <Documentation>c in the side stiffness E = 1 + exp(c (|1 - L/l| - d)) (eq. 8): how
+        fast a side stiffens as its length departs from the desired one.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SideStiffnessD"
+                            label="Side Stiffness D"
+                            command="SetSideStiffnessD"
+                            number_of_elements="1"
+                            default_values="0.0"
+                            panel_visibility="advanced">
+        <Documentation>d in the side stiffness E = 1 + exp(c (|1 - L/l| - d)) (eq. 8): the
+        relative length error at which stiffening sets in.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="DiagonalWeight"
+                            label="Diagonal Weight"
+                            command="SetDiagonalWeight"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>m_d in the diagonal stiffness E = m_d D_Oddy + 1 (eq. 14): weight of
+        element shape against element size.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="DiagonalRescaling"
+                         label="Diagonal Rescaling"
+                         command="SetDiagonalRescaling"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Scale each ideal diagonal length by the ratio of the mean desired to
+        the mean actual side length of its quad (Listing 1, line 21).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="DiagonalJacobian"
+                         label="Diagonal Jacobian"
+                         command="SetDiagonalJacobian"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Active corner" />
+          <Entry value="1" text="Paper secant" />
+        </EnumerationDomain>
+        <Documentation>Generalized Jacobian of the diagonal springs in the per-vertex
+        semi-smooth Newton: the gradient of the active (largest) corner distortion, or the
+        paper's secant-like matrix g deltaD t^T (section 4).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaximumNewtonIterations"
+                         label="Maximum Newton Iterations"
+                         command="SetMaximumNewtonIterations"
+                         number_of_elements="1"
+                         default_values="20"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Iteration cap of each vertex's Newton solve.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="NewtonResidualTolerance"
+                            label="Newton Residual Tolerance"
+                            command="SetNewtonResidualTolerance"
+                            number_of_elements="1"
+                            default_values="1e-10"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>A vertex's Newton solve stops when the (dimensionless) force sum |f|
+        falls below this.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="NewtonStepTolerance"
+                            label="Newton Step Tolerance"
+                            command="SetNewtonStepTolerance"
+                            number_of_elements="1"
+                            default_values="1e-8"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>A vertex's Newton solve stops when its step is below this fraction of
+        the local desired size.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="DistortionBound"
+                            label="Distortion Bound"
+                            command="SetDistortionBound"
+                            number_of_elements="1"
+                            default_values="2.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Distortion guard (not in the paper): a vertex move may not raise a
+        quad's Oddy distortion above both its value before the move and this bound, so the
+        worst output cell is never worse than max(worst input cell, bound). Without it, rough
+        graded meshes drift towards slivers over many sweeps. Use a huge value to turn it
+        off.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         label="Number Of Threads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024" />
+        <Documentation>Threads for the Jacobi sweep and the quality measures; 0 uses every
+        core. The result is identical for any number of threads.</Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="Quad Mesh" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,28 @@
+# GoogleTest suite of the smoothing core (Filters/Core): every formula against an
+# independent computation (closed forms, finite differences, brute-force scans).
+# Expects the including project to have run find_package(GTest) and enable_testing(), and
+# to define the ElasticQuadCore target.
+find_package(Threads REQUIRED)
+
+add_executable(ElasticQuadCoreTests
+  TestMeshes.cxx
+  IdealDiagonalTest.cxx
+  OddyDistortionTest.cxx
+  OrientationTest.cxx
+  PlanarFrameTest.cxx
+  PolynomialRootsTest.cxx
+  QualityMeasuresTest.cxx
+  QuadMeshTest.cxx
+  SpringsTest.cxx
+  SweepsTest.cxx
+  VertexSolverTest.cxx
+)
+target_link_libraries(ElasticQuadCoreTests PRIVATE ElasticQuadCore GTest::gtest_main Threads::Threads)
+target_compile_features(ElasticQuadCoreTests PRIVATE cxx_std_17)
+
+include(GoogleTest)
+# One ctest test per TEST(); the random tests honour ELASTICQUAD_TEST_SEED.
+gtest_discover_tests(ElasticQuadCoreTests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "core"
+)

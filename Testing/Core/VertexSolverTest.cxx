@@ -1,0 +1,500 @@
+// VertexSolver.h: the ISP of one vertex: fixed points, Jacobian of f_P against finite
+// differences, the return of a displaced vertex, both generalized Jacobians, the safeguard.
+#include "VertexSolver.h"
+
+#include "OddyDistortion.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace ElasticQuad;
+using namespace ElasticQuadTest;
+
+namespace
+{
+// The corner values of {P, J, Pi, K} (Verdict form, capped), [P, J, Pi, K].
+std::array<double, 4> ReferenceCorners(
+  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
+{
+  const std::array<Vector2, 4> q{ p, j, pi, k };
+  std::array<double, 4> values;
+  for (int i = 0; i < 4; ++i)
+  {
+    const Vector2 a = q[(i + 1) % 4] - q[i];
+    const Vector2 b = q[(i + 3) % 4] - q[i];
+    values[i] = CrossReference(a, b) > 0
+      ? std::min(VerdictCornerOddy(a, b), InvertedCornerDistortion)
+      : InvertedCornerDistortion;
+  }
+  return values;
+}
+
+// f_P(t) of eq. (7) from the gathered springs, written independently of Springs.cxx.
+Vector2 ReferenceForce(const VertexSprings& springs, const SpringParameters& parameters,
+  const Vector2& t)
+{
+  const Vector2 moved = springs.Position + t;
+  Vector2 total = Vector2::Zero();
+  for (std::size_t i = 0; i < springs.SideEnds.size(); ++i)
+  {
+    const Vector2 w = moved - springs.SideEnds[i];
+    const double l = w.norm();
+    const double L = springs.SideRestLengths[i];
+    const double E = 1.0 +
+      std::exp(parameters.SideStiffnessC * (std::abs(l - L) / l - parameters.SideStiffnessD));
+    total += w / l * (l - L) / L * E;
+  }
+  for (const DiagonalSpringInput& d : springs.Diagonals)
+  {
+    const Vector2 w = moved - d.Pi;
+    const double l = w.norm();
+    const std::array<double, 4> c = ReferenceCorners(moved, d.J, d.Pi, d.K);
+    const double E = parameters.DiagonalWeight * std::max({ c[0], c[1], c[2], c[3] }) + 1.0;
+    total += w / l * (l - d.RestLength) / d.RestLength * E;
+  }
+  return total;
+}
+
+// True when f_P is smooth near t: no side at its rest length, every diagonal's quad valid with
+// a unique active corner.
+bool SmoothAt(const VertexSprings& springs, const Vector2& t, double margin)
+{
+  const Vector2 moved = springs.Position + t;
+  for (std::size_t i = 0; i < springs.SideEnds.size(); ++i)
+  {
+    const double l = (moved - springs.SideEnds[i]).norm();
+    if (std::abs(l - springs.SideRestLengths[i]) < margin * springs.SideRestLengths[i])
+    {
+      return false;
+    }
+  }
+  for (const DiagonalSpringInput& d : springs.Diagonals)
+  {
+    std::array<double, 4> c = ReferenceCorners(moved, d.J, d.Pi, d.K);
+    std::sort(c.begin(), c.end());
+    if (c[3] > 1e4 || c[3] - c[2] < margin * (1.0 + c[3]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+struct Patch
+{
+  PlanarMesh Geometry;
+  QuadMesh Mesh;
+};
+
+Patch MakePatch(int nx, int ny, double h, const Vector2& origin = Vector2::Zero())
+{
+  Patch patch;
+  patch.Geometry = UniformGrid(nx, ny, h, origin);
+  patch.Mesh = BuildMeshOrFail(patch.Geometry);
+  return patch;
+}
+
+VertexSprings Gather(const Patch& patch, const std::vector<Vector2>& positions,
+  const SpringParameters& parameters, Index v)
+{
+  VertexSprings springs;
+  GatherVertexSprings(patch.Mesh, positions, patch.Geometry.Size, parameters, v, springs);
+  return springs;
+}
+
+// Repeats the ISP of vertex v (gather with the current positions, solve, move) until it stops
+// moving; returns the number of solves.
+int SolveRepeatedly(const Patch& patch, std::vector<Vector2>& positions,
+  const SpringParameters& parameters, Index v, int maximum, double stopBelow)
+{
+  const NewtonSettings newton;
+  for (int n = 1; n <= maximum; ++n)
+  {
+    const VertexSolution solution =
+      SolveVertex(Gather(patch, positions, parameters, v), parameters, newton);
+    positions[v] += solution.Displacement;
+    if (solution.Displacement.norm() < stopBelow)
+    {
+      return n;
+    }
+  }
+  return maximum;
+}
+} // namespace
+
+TEST(VertexSolver, GatheredSpringsOfAGridVertex)
+{
+  const double h = 0.7;
+  const Patch patch = MakePatch(2, 2, h, Vector2(5, -3));
+  const Index centre = GridIndex(2, 1, 1);
+  const VertexSprings springs = Gather(patch, patch.Geometry.Positions, SpringParameters{}, centre);
+  EXPECT_EQ(springs.Position, patch.Geometry.Positions[centre]);
+  EXPECT_EQ(springs.Size, h);
+  ASSERT_EQ(springs.SideEnds.size(), 4u);
+  ASSERT_EQ(springs.Diagonals.size(), 4u);
+  for (const double L : springs.SideRestLengths)
+  {
+    EXPECT_DOUBLE_EQ(L, h);
+  }
+  for (const DiagonalSpringInput& d : springs.Diagonals)
+  {
+    // The square's own diagonal, no rescaling needed (desired = actual sides).
+    EXPECT_NEAR(d.RestLength, std::sqrt(2.0) * h, 1e-12 * h);
+    EXPECT_NEAR((d.P - d.Pi).norm(), std::sqrt(2.0) * h, 1e-12 * h);
+    EXPECT_EQ(d.P, springs.Position);
+  }
+}
+
+TEST(VertexSolver, SideRestLengthsAndDiagonalRescaling)
+{
+  // Sizes vary per vertex; the centre is moved along the (1,1) diagonal by delta, so for the
+  // two cells whose far corner is on that line the ideal diagonal is the square's, sqrt(2) h
+  // (closed form, see IdealDiagonal), rescaled by desired / actual side sums (Listing 1, l.21).
+  const double h = 2.0;
+  Patch patch = MakePatch(2, 2, h);
+  std::vector<double>& size = patch.Geometry.Size;
+  for (std::size_t v = 0; v < size.size(); ++v)
+  {
+    size[v] = h * (0.8 + 0.05 * v);
+  }
+  const Index centre = GridIndex(2, 1, 1);
+  std::vector<Vector2> positions = patch.Geometry.Positions;
+  const double delta = 0.15 * h;
+  positions[centre] += Vector2(delta, delta);
+  SpringParameters parameters;
+  const VertexSprings springs = Gather(patch, positions, parameters, centre);
+  ASSERT_EQ(springs.SideEnds.size(), 4u);
+  for (std::size_t i = 0; i < springs.SideEnds.size(); ++i)
+  {
+    // Find which grid vertex the end is.
+    Index end = -1;
+    for (Index v = 0; v < static_cast<Index>(positions.size()); ++v)
+    {
+      end = positions[v] == springs.SideEnds[i] ? v : end;
+    }
+    ASSERT_GE(end, 0);
+    EXPECT_DOUBLE_EQ(springs.SideRestLengths[i], 0.5 * (size[end] + size[centre]));
+  }
+  int checked = 0;
+  for (const DiagonalSpringInput& d : springs.Diagonals)
+  {
+    const Vector2 toFar = d.Pi - positions[centre];
+    if (std::abs(toFar.x() - toFar.y()) > 1e-12)
+    {
+      continue; // far corner not on the displacement line
+    }
+    ++checked;
+    // The quad's vertex ids: P, J, Pi, K.
+    auto id = [&](const Vector2& p) {
+      for (Index v = 0; v < static_cast<Index>(positions.size()); ++v)
+      {
+        if (positions[v] == p)
+        {
+          return v;
+        }
+      }
+      return Index(-1);
+    };
+    const Index ids[4] = { centre, id(d.J), id(d.Pi), id(d.K) };
+    double desired = 0.0, actual = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      desired += 0.5 * (size[ids[i]] + size[ids[(i + 1) % 4]]);
+      actual += (positions[ids[i]] - positions[ids[(i + 1) % 4]]).norm();
+    }
+    // (to 5e-8: m* of a square is determined to about sqrt(epsilon), see IdealDiagonalTest)
+    EXPECT_NEAR(d.RestLength, std::sqrt(2.0) * h * desired / actual, 5e-8 * h);
+
+    // Without rescaling: the bare square diagonal.
+    SpringParameters bare = parameters;
+    bare.DiagonalRescaling = false;
+    const VertexSprings unscaled = Gather(patch, positions, bare, centre);
+    for (const DiagonalSpringInput& u : unscaled.Diagonals)
+    {
+      if (u.Pi == d.Pi)
+      {
+        EXPECT_NEAR(u.RestLength, std::sqrt(2.0) * h, 5e-8 * h);
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
+
+TEST(VertexSolver, UniformGridCentreIsAFixedPoint)
+{
+  for (const double h : { 1e-3, 0.7, 1e3 })
+  {
+    SCOPED_TRACE("h=" + std::to_string(h));
+    const Patch patch = MakePatch(2, 2, h, Vector2(0.3 * h, -2.0 * h));
+    const Index centre = GridIndex(2, 1, 1);
+    for (const DiagonalJacobian jacobian :
+      { DiagonalJacobian::ActiveCorner, DiagonalJacobian::PaperSecant })
+    {
+      SpringParameters parameters;
+      parameters.Jacobian = jacobian;
+      const VertexSprings springs = Gather(patch, patch.Geometry.Positions, parameters, centre);
+      const SpringForce f = VertexForce(springs, parameters, Vector2::Zero());
+      EXPECT_LE(f.Force.norm(), 1e-13);
+      const VertexSolution solution = SolveVertex(springs, parameters, NewtonSettings{});
+      EXPECT_LE(solution.Displacement.norm(), 1e-12 * h);
+      EXPECT_LE(solution.Residual, 1e-10);
+    }
+  }
+}
+
+TEST(VertexSolver, ForceMatchesEquation7AndJacobianMatchesFiniteDifferences)
+{
+  const std::uint64_t seed = TestSeed(601);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int checked = 0;
+  for (int sample = 0; sample < 400; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const double h = std::pow(10.0, 2.0 * unit(random));
+    Patch patch = MakePatch(2, 2, h);
+    PerturbGridInterior(patch.Geometry, 2, 2, h, 0.25, seed * 1000 + sample);
+    // Perturb the ring too (it is just the neighbourhood here) and vary the sizes.
+    for (Index v = 0; v < 9; ++v)
+    {
+      if (v != 4)
+      {
+        patch.Geometry.Positions[v] += 0.2 * h * Vector2(unit(random), unit(random));
+      }
+      patch.Geometry.Size[v] = h * (1.0 + 0.3 * unit(random));
+    }
+    SpringParameters parameters;
+    parameters.SideStiffnessC = 1.0 + 0.5 * unit(random);
+    parameters.SideStiffnessD = 0.3 * unit(random);
+    parameters.DiagonalWeight = 0.5 + 0.4 * unit(random);
+    const VertexSprings springs = Gather(patch, patch.Geometry.Positions, parameters, 4);
+    const Vector2 t = 0.1 * h * Vector2(unit(random), unit(random));
+    const SpringForce f = VertexForce(springs, parameters, t);
+    const Vector2 expected = ReferenceForce(springs, parameters, t);
+    EXPECT_LE((f.Force - expected).norm(), 1e-11 * (1.0 + expected.norm()));
+    if (!SmoothAt(springs, t, 1e-3))
+    {
+      continue;
+    }
+    ++checked;
+    const double step = 1e-7 * h;
+    Matrix2 numeric;
+    for (int k = 0; k < 2; ++k)
+    {
+      Vector2 plus = t, minus = t;
+      plus[k] += step;
+      minus[k] -= step;
+      numeric.col(k) = (ReferenceForce(springs, parameters, plus) -
+                         ReferenceForce(springs, parameters, minus)) /
+        (2 * step);
+    }
+    EXPECT_LE((f.Jacobian - numeric).norm(), 1e-5 * numeric.norm())
+      << "analytic\n" << f.Jacobian << "\nnumeric\n" << numeric;
+  }
+  EXPECT_GT(checked, 200);
+}
+
+TEST(VertexSolver, DisplacedCentreReturnsToTheCentre)
+{
+  // The only interior vertex of a 2 x 2-cell patch (3 x 3 vertices), displaced; each ISP
+  // uses springs gathered at the displaced position, so it takes a few repeated solves.
+  const std::uint64_t seed = TestSeed(602);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const double h : { 1e-3, 1.0, 50.0 })
+  {
+    for (int sample = 0; sample < 6; ++sample)
+    {
+      SCOPED_TRACE(CaseLabel(seed, sample) + " h=" + std::to_string(h));
+      const Patch patch = MakePatch(2, 2, h, Vector2(h, 2 * h));
+      const Index centre = GridIndex(2, 1, 1);
+      std::vector<Vector2> positions = patch.Geometry.Positions;
+      positions[centre] += 0.35 * h * Vector2(unit(random), unit(random));
+      for (const DiagonalJacobian jacobian :
+        { DiagonalJacobian::ActiveCorner, DiagonalJacobian::PaperSecant })
+      {
+        std::vector<Vector2> moving = positions;
+        SpringParameters parameters;
+        parameters.Jacobian = jacobian;
+        const int solves = SolveRepeatedly(patch, moving, parameters, centre, 200, 1e-12 * h);
+        EXPECT_LE((moving[centre] - patch.Geometry.Positions[centre]).norm(), 1e-8 * h)
+          << "after " << solves << " solves, jacobian " << static_cast<int>(jacobian);
+      }
+    }
+  }
+}
+
+TEST(VertexSolver, DisplacedVertexOfA3x3CellPatchReturns)
+{
+  // 3 x 3 cells: each of the four interior vertices, displaced alone (its neighbours at the
+  // grid), comes back to its grid position.
+  const double h = 0.25;
+  const Patch patch = MakePatch(3, 3, h);
+  const std::uint64_t seed = TestSeed(603);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const auto& [i, j] : { std::pair<int, int>{ 1, 1 }, { 2, 1 }, { 1, 2 }, { 2, 2 } })
+  {
+    SCOPED_TRACE("vertex (" + std::to_string(i) + "," + std::to_string(j) + ")");
+    const Index v = GridIndex(3, i, j);
+    std::vector<Vector2> positions = patch.Geometry.Positions;
+    positions[v] += 0.3 * h * Vector2(unit(random), unit(random));
+    const int solves = SolveRepeatedly(patch, positions, SpringParameters{}, v, 200, 1e-12 * h);
+    EXPECT_LE((positions[v] - patch.Geometry.Positions[v]).norm(), 1e-8 * h)
+      << "after " << solves << " solves";
+  }
+}
+
+TEST(VertexSolver, ActiveCornerAndPaperSecantReachTheSameRoot)
+{
+  const std::uint64_t seed = TestSeed(604);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int same = 0, tried = 0;
+  int iterationsActive = 0, iterationsSecant = 0;
+  for (int sample = 0; sample < 100; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const double h = 1.0;
+    Patch patch = MakePatch(2, 2, h);
+    for (Index v = 0; v < 9; ++v)
+    {
+      patch.Geometry.Positions[v] += 0.15 * h * Vector2(unit(random), unit(random));
+      patch.Geometry.Size[v] = h * (1.0 + 0.2 * unit(random));
+    }
+    SpringParameters active;
+    active.Jacobian = DiagonalJacobian::ActiveCorner;
+    SpringParameters secant;
+    secant.Jacobian = DiagonalJacobian::PaperSecant;
+    NewtonSettings newton;
+    newton.MaximumIterations = 200; // the secant matrix is not a derivative: allow more
+    const VertexSprings springsActive = Gather(patch, patch.Geometry.Positions, active, 4);
+    const VertexSprings springsSecant = Gather(patch, patch.Geometry.Positions, secant, 4);
+    const VertexSolution a = SolveVertex(springsActive, active, newton);
+    const VertexSolution b = SolveVertex(springsSecant, secant, newton);
+    ++tried;
+    iterationsActive += a.Iterations;
+    iterationsSecant += b.Iterations;
+    // Both are roots of the same f (the force does not depend on the Jacobian choice).
+    EXPECT_LE(ReferenceForce(springsActive, active, a.Displacement).norm(), 1e-9);
+    EXPECT_LE(ReferenceForce(springsSecant, secant, b.Displacement).norm(), 1e-9)
+      << "PaperSecant did not converge: residual " << b.Residual << " after " << b.Iterations;
+    const double gap = (a.Displacement - b.Displacement).norm();
+    EXPECT_LE(gap, 1e-7 * h) << "ActiveCorner t=" << a.Displacement.transpose()
+                             << " PaperSecant t=" << b.Displacement.transpose();
+    same += gap <= 1e-7 * h ? 1 : 0;
+  }
+  RecordProperty("MeanIterationsActiveCorner", std::to_string(double(iterationsActive) / tried));
+  RecordProperty("MeanIterationsPaperSecant", std::to_string(double(iterationsSecant) / tried));
+  std::cout << "[ info ] mean Newton iterations: ActiveCorner "
+            << double(iterationsActive) / tried << ", PaperSecant "
+            << double(iterationsSecant) / tried << " (" << same << "/" << tried
+            << " same root)\n";
+}
+
+TEST(VertexSolver, KeepsQuadsAcceptableRejectsAMoveAcrossANeighbour)
+{
+  // Validity alone: an infinite distortion bound.
+  const double off = INFINITY;
+  const double h = 1.0;
+  const Patch patch = MakePatch(2, 2, h);
+  const Index centre = GridIndex(2, 1, 1);
+  const VertexSprings springs = Gather(patch, patch.Geometry.Positions, SpringParameters{}, centre);
+  const Vector2 from = springs.Position; // (1, 1)
+  EXPECT_TRUE(KeepsQuadsAcceptable(springs, from, from + Vector2(0.1, 0.1), off));
+  EXPECT_TRUE(KeepsQuadsAcceptable(springs, from, from + Vector2(0.5, 0.0), off));
+  EXPECT_TRUE(KeepsQuadsAcceptable(springs, from, from + Vector2(-0.4, 0.4), off));
+  // Past the line J-K of cell (0, 1): its corner at P turns reflex.
+  EXPECT_FALSE(KeepsQuadsAcceptable(springs, from, from + Vector2(-0.9, 0.9), off));
+  // Across the right neighbour (2, 1), across the bottom one (1, 0), onto a neighbour.
+  EXPECT_FALSE(KeepsQuadsAcceptable(springs, from, from + Vector2(1.5, 0.0), off));
+  EXPECT_FALSE(KeepsQuadsAcceptable(springs, from, from + Vector2(0.0, -1.2), off));
+  EXPECT_FALSE(KeepsQuadsAcceptable(springs, from, from + Vector2(1.0, 0.0), off));
+  // Out past the far corner (2, 2).
+  EXPECT_FALSE(KeepsQuadsAcceptable(springs, from, from + Vector2(1.2, 1.2), off));
+  // Independent check on a ring of targets: the verdict equals "all cells valid".
+  for (int n = 0; n < 72; ++n)
+  {
+    const double angle = 2.0 * std::acos(-1.0) * n / 72.0;
+    for (const double radius : { 0.3, 0.9, 1.1, 1.6 })
+    {
+      std::vector<Vector2> positions = patch.Geometry.Positions;
+      positions[centre] = from + radius * Vector2(std::cos(angle), std::sin(angle));
+      const bool valid = CountInvertedCells(positions, patch.Geometry.Quads) == 0;
+      EXPECT_EQ(KeepsQuadsAcceptable(springs, from, positions[centre], off), valid)
+        << "target " << positions[centre].transpose();
+    }
+  }
+}
+
+TEST(VertexSolver, KeepsQuadsAcceptableDistortionGuard)
+{
+  // A move is refused when some quad at the vertex ends above both its distortion before the
+  // move and the bound; checked against the reference D_Oddy of the four cells.
+  const std::uint64_t seed = TestSeed(605);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const Patch patch = MakePatch(2, 2, 1.0);
+  const Index centre = GridIndex(2, 1, 1);
+  int refused = 0, allowed = 0;
+  for (int sample = 0; sample < 2000; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    std::vector<Vector2> before = patch.Geometry.Positions;
+    before[centre] += 0.4 * Vector2(unit(random), unit(random));
+    std::vector<Vector2> after = before;
+    after[centre] += 0.4 * Vector2(unit(random), unit(random));
+    const double bound = 0.5 + 1.5 * (unit(random) + 1.0) / 2.0;
+    const VertexSprings springs = Gather(patch, before, SpringParameters{}, centre);
+    bool acceptable = CountInvertedCells(after, patch.Geometry.Quads) == 0;
+    for (const Quad& q : patch.Geometry.Quads)
+    {
+      const double d0 = ReferenceQuadOddy(CornersOf(before, q));
+      const double d1 = ReferenceQuadOddy(CornersOf(after, q));
+      if (std::abs(d1 - bound) < 1e-9 || std::abs(d1 - d0) < 1e-9)
+      {
+        acceptable = false;
+        goto skip; // too close to call
+      }
+      acceptable = acceptable && !(d1 > bound && d1 > d0);
+    }
+    EXPECT_EQ(KeepsQuadsAcceptable(springs, before[centre], after[centre], bound), acceptable)
+      << "from " << before[centre].transpose() << " to " << after[centre].transpose()
+      << " bound " << bound;
+    (acceptable ? allowed : refused) += 1;
+  skip:;
+  }
+  EXPECT_GT(refused, 100);
+  EXPECT_GT(allowed, 100);
+  // QuadDistortionWithVertexAt is the quad's D_Oddy with P moved.
+  const VertexSprings springs = Gather(patch, patch.Geometry.Positions, SpringParameters{}, centre);
+  for (const DiagonalSpringInput& quad : springs.Diagonals)
+  {
+    const Vector2 p = quad.P + Vector2(0.1, -0.05);
+    EXPECT_NEAR(QuadDistortionWithVertexAt(quad, p), ReferenceQuadOddy({ p, quad.J, quad.Pi, quad.K }),
+      1e-12);
+  }
+}
+
+TEST(VertexSolver, SolveNeverInvertsACell)
+{
+  // A strong pull: the left neighbour wants a side 10x too long, pushing the centre towards
+  // the right neighbour. Repeated solves must keep every cell valid.
+  const double h = 1.0;
+  Patch patch = MakePatch(2, 2, h);
+  const Index centre = GridIndex(2, 1, 1);
+  patch.Geometry.Size[GridIndex(2, 0, 1)] = 20.0 * h;
+  std::vector<Vector2> positions = patch.Geometry.Positions;
+  for (int n = 0; n < 30; ++n)
+  {
+    const VertexSolution solution =
+      SolveVertex(Gather(patch, positions, SpringParameters{}, centre), SpringParameters{},
+        NewtonSettings{});
+    positions[centre] += solution.Displacement;
+    ASSERT_EQ(CountInvertedCells(positions, patch.Geometry.Quads), 0)
+      << "solve " << n << " moved the centre to " << positions[centre].transpose();
+  }
+  EXPECT_GT(positions[centre].x(), 1.0 * h); // it did move right
+}

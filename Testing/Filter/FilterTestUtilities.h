@@ -1,0 +1,41 @@
+// Meshes and checks shared by the filter tests.
+#ifndef FilterTestUtilities_h
+#define FilterTestUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+/// An nx-by-ny grid of unit-spaced quads (counter-clockwise) with a `size` point array of 1,
+/// interior points perturbed by up to `jitter` (seeded).
+vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, double jitter, unsigned seed = 7);
+
+/// A sample mesh from Data/.
+vtkSmartPointer<vtkPolyData> ReadSampleMesh(const std::string& name);
+
+/// Records the text of every error and warning an object emits.
+class MessageRecorder : public vtkCommand
+{
+public:
+  static MessageRecorder* New() { return new MessageRecorder; }
+  void Execute(vtkObject*, unsigned long event, void* data) override;
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+/// True when points `ids` of a and b are bitwise identical.
+bool SamePointsBitwise(vtkPolyData* a, vtkPolyData* b, const std::vector<vtkIdType>& ids);
+
+/// The points on edges used by exactly one quad.
+std::vector<vtkIdType> BoundaryPoints(vtkPolyData* mesh);
+
+/// Number of quads with a corner whose local area (counter-clockwise) is <= 0.
+int CountInvertedQuads(vtkPolyData* mesh);
+
+/// Component `name` of tuple `row` (0 input, 1 output) of the QualitySummary field array.
+double Summary(vtkPolyData* output, int row, const std::string& name);
+
+#endif

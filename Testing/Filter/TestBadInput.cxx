@@ -1,0 +1,225 @@
+// Every kind of bad input gets a specific error and an empty output; fixable ones (clockwise
+// cells) a warning and a good output; an empty input an empty output.
+#include "FilterTestUtilities.h"
+#include "vtkElasticQuadSmoother.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace
+{
+struct Outcome
+{
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+  vtkSmartPointer<vtkPolyData> Output;
+};
+
+Outcome Smooth(vtkPolyData* input, const std::function<void(vtkElasticQuadSmoother*)>& setup = {})
+{
+  vtkNew<MessageRecorder> messages;
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->AddObserver(vtkCommand::ErrorEvent, messages);
+  smoother->AddObserver(vtkCommand::WarningEvent, messages);
+  smoother->SetInputData(input);
+  if (setup)
+  {
+    setup(smoother);
+  }
+  smoother->Update();
+  Outcome outcome{ messages->Errors, messages->Warnings, vtkSmartPointer<vtkPolyData>::New() };
+  outcome.Output->DeepCopy(smoother->GetOutput());
+  return outcome;
+}
+
+void ExpectRejected(vtkPolyData* input, const std::string& phrase,
+  const std::function<void(vtkElasticQuadSmoother*)>& setup = {})
+{
+  const Outcome outcome = Smooth(input, setup);
+  ASSERT_EQ(outcome.Errors.size(), 1u);
+  EXPECT_NE(outcome.Errors[0].find(phrase), std::string::npos) << outcome.Errors[0];
+  EXPECT_EQ(outcome.Output->GetNumberOfPoints(), 0);
+  EXPECT_EQ(outcome.Output->GetNumberOfCells(), 0);
+}
+
+void SetSize(vtkPolyData* mesh, vtkIdType point, double value)
+{
+  vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->SetTuple1(point, value);
+}
+
+TEST(BadInput, TriangleIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  const vtkIdType triangle[3] = { 0, 1, 5 };
+  mesh->GetPolys()->InsertNextCell(3, triangle);
+  ExpectRejected(mesh, "cell 9 is a triangle; only quads are accepted");
+}
+
+TEST(BadInput, PolygonIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  const vtkIdType pentagon[5] = { 0, 1, 2, 6, 5 };
+  mesh->GetPolys()->InsertNextCell(5, pentagon);
+  ExpectRejected(mesh, "a polygon with 5 points");
+}
+
+TEST(BadInput, LinesMixedInAreRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  mesh->SetLines(lines);
+  ExpectRejected(mesh, "1 line cells; only quads");
+}
+
+TEST(BadInput, MissingSizeArrayIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  mesh->GetPointData()->RemoveArray("size");
+  ExpectRejected(mesh, "no point array named 'size'");
+}
+
+TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  ExpectRejected(mesh, "no point array named 'h'", [](vtkElasticQuadSmoother* smoother) {
+    smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "h");
+  });
+  mesh->GetPointData()->GetArray("size")->SetName("h");
+  const Outcome renamed = Smooth(mesh, [](vtkElasticQuadSmoother* smoother) {
+    smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "h");
+  });
+  EXPECT_TRUE(renamed.Errors.empty());
+  EXPECT_EQ(renamed.Output->GetNumberOfCells(), 9);
+}
+
+TEST(BadInput, NonPositiveOrNonFiniteSizesAreRejected)
+{
+  for (const double bad : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+         std::numeric_limits<double>::infinity() })
+  {
+    auto mesh = MakeGrid(3, 3, 0.1);
+    SetSize(mesh, 5, bad);
+    SCOPED_TRACE(bad);
+    ExpectRejected(mesh, "at point 5; sizes must be finite and positive");
+  }
+}
+
+TEST(BadInput, MultiComponentSizeIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  vtkNew<vtkDoubleArray> size;
+  size->SetName("size");
+  size->SetNumberOfComponents(2);
+  size->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  size->Fill(1.0);
+  mesh->GetPointData()->AddArray(size);
+  ExpectRejected(mesh, "has 2 components; it needs exactly 1");
+}
+
+TEST(BadInput, NonFiniteCoordinatesAreRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  mesh->GetPoints()->SetPoint(6, std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0);
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+  mesh->GetPoints()->SetPoint(6, 1.0, std::numeric_limits<double>::infinity(), 0.0);
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+}
+
+TEST(BadInput, NonPlanarMeshIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  double p[3];
+  mesh->GetPoint(5, p);
+  mesh->GetPoints()->SetPoint(5, p[0], p[1], 0.3);
+  ExpectRejected(mesh, "the mesh is not planar");
+}
+
+TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)
+{
+  auto mesh = MakeGrid(2, 1, 0.0);
+  // A third quad on the edge between points 1 and 4 (shared by the two grid quads already).
+  const vtkIdType extra = mesh->GetPoints()->InsertNextPoint(1.0, 0.5, 0.0);
+  const vtkIdType extra2 = mesh->GetPoints()->InsertNextPoint(1.5, 0.5, 0.0);
+  vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->InsertNextTuple1(1.0);
+  vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->InsertNextTuple1(1.0);
+  const vtkIdType quad[4] = { 1, 4, extra2, extra };
+  mesh->GetPolys()->InsertNextCell(4, quad);
+  ExpectRejected(mesh, "is shared by 3 quads");
+}
+
+TEST(BadInput, DegenerateQuadIsRejected)
+{
+  auto mesh = MakeGrid(2, 2, 0.0);
+  const vtkIdType quad[4] = { 0, 1, 1, 3 };
+  mesh->GetPolys()->InsertNextCell(4, quad);
+  ExpectRejected(mesh, "uses point 1 twice");
+}
+
+TEST(BadInput, MissingFixedPointArrayIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  ExpectRejected(mesh, "no point array named 'pins' for the fixed points",
+    [](vtkElasticQuadSmoother* smoother) {
+      smoother->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "pins");
+    });
+}
+
+TEST(FixableInput, ClockwiseCellIsReorientedWithAWarning)
+{
+  auto mesh = MakeGrid(4, 4, 0.1);
+  // Reverse cell 5's order: {a, b, c, d} -> {a, d, c, b}.
+  vtkNew<vtkCellArray> polys;
+  vtkIdType count;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(count, ids); ++cell)
+  {
+    const vtkIdType reversed[4] = { ids[0], ids[3], ids[2], ids[1] };
+    polys->InsertNextCell(4, cell == 5 ? reversed : ids);
+  }
+  mesh->SetPolys(polys);
+  const Outcome outcome = Smooth(mesh);
+  EXPECT_TRUE(outcome.Errors.empty());
+  ASSERT_EQ(outcome.Warnings.size(), 1u);
+  EXPECT_NE(outcome.Warnings[0].find("1 of 16 quads were clockwise"), std::string::npos)
+    << outcome.Warnings[0];
+  EXPECT_EQ(CountInvertedQuads(outcome.Output), 0);
+}
+
+TEST(FixableInput, WhollyClockwiseMeshIsReoriented)
+{
+  auto mesh = MakeGrid(4, 4, 0.1);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfPolys(); ++c)
+  {
+    mesh->GetPolys()->ReverseCellAtId(c);
+  }
+  const Outcome outcome = Smooth(mesh);
+  EXPECT_TRUE(outcome.Errors.empty());
+  ASSERT_EQ(outcome.Warnings.size(), 1u);
+  EXPECT_NE(outcome.Warnings[0].find("16 of 16 quads"), std::string::npos);
+  EXPECT_EQ(CountInvertedQuads(outcome.Output), 0);
+  EXPECT_LT(Summary(outcome.Output, 1, "MeanOddyDistortion"),
+    Summary(outcome.Output, 0, "MeanOddyDistortion"));
+}
+
+TEST(FixableInput, EmptyInputGivesEmptyOutput)
+{
+  vtkNew<vtkPolyData> empty;
+  const Outcome outcome = Smooth(empty);
+  EXPECT_TRUE(outcome.Errors.empty());
+  EXPECT_TRUE(outcome.Warnings.empty());
+  EXPECT_EQ(outcome.Output->GetNumberOfPoints(), 0);
+  EXPECT_EQ(outcome.Output->GetNumberOfCells(), 0);
+}
+} // namespace

@@ -1,0 +1,207 @@
+// The filter's settings and guarantees: thread-count independence, Gauss-Seidel, pinned
+// points, any plane, abort, progress, PrintSelf.
+#include "FilterTestUtilities.h"
+#include "vtkElasticQuadSmoother.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkTransform.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> Smoothed(vtkPolyData* input, int threads, int mode, int sweeps = 60)
+{
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  smoother->SetNumberOfThreads(threads);
+  smoother->SetSweepMode(mode);
+  smoother->SetMaximumNumberOfSweeps(sweeps);
+  smoother->Update();
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->DeepCopy(smoother->GetOutput());
+  return output;
+}
+
+std::vector<vtkIdType> AllPoints(vtkPolyData* mesh)
+{
+  std::vector<vtkIdType> ids(mesh->GetNumberOfPoints());
+  std::iota(ids.begin(), ids.end(), 0);
+  return ids;
+}
+
+TEST(Settings, JacobiResultIsIndependentOfThreadCount)
+{
+  auto input = ReadSampleMesh("rectangle_circle.vtp");
+  auto one = Smoothed(input, 1, vtkElasticQuadSmoother::JACOBI);
+  for (const int threads : { 2, 3, 8 })
+  {
+    auto many = Smoothed(input, threads, vtkElasticQuadSmoother::JACOBI);
+    EXPECT_TRUE(SamePointsBitwise(one, many, AllPoints(one))) << threads << " threads";
+  }
+  EXPECT_FALSE(SamePointsBitwise(one, input, AllPoints(one))) << "the mesh must have moved";
+}
+
+TEST(Settings, GaussSeidelImprovesAndKeepsTheMeshValid)
+{
+  auto input = ReadSampleMesh("plate_with_hole.vtp");
+  auto output = Smoothed(input, 0, vtkElasticQuadSmoother::GAUSS_SEIDEL, 1000);
+  EXPECT_EQ(CountInvertedQuads(output), 0);
+  EXPECT_TRUE(SamePointsBitwise(input, output, BoundaryPoints(input)));
+  EXPECT_EQ(Summary(output, 1, "Converged"), 1.0);
+  EXPECT_LT(Summary(output, 1, "P99OddyDistortion"), Summary(output, 0, "P99OddyDistortion"));
+}
+
+TEST(Settings, FullStepJacobiStillNeverInverts)
+{
+  // The paper's Listing 2 as printed (relaxation 1): it need not settle, but the
+  // simultaneous-move safeguard must keep every quad valid.
+  auto input = ReadSampleMesh("l_shape.vtp");
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  smoother->SetRelaxationFactor(1.0);
+  smoother->SetMaximumNumberOfSweeps(100);
+  smoother->Update();
+  EXPECT_EQ(CountInvertedQuads(smoother->GetOutput()), 0);
+  EXPECT_TRUE(SamePointsBitwise(input, smoother->GetOutput(), BoundaryPoints(input)));
+}
+
+TEST(Settings, FixedPointsDoNotMove)
+{
+  auto input = MakeGrid(8, 8, 0.25);
+  vtkNew<vtkIntArray> pins;
+  pins->SetName("pins");
+  pins->SetNumberOfTuples(input->GetNumberOfPoints());
+  pins->Fill(0);
+  const std::vector<vtkIdType> pinned = { 10, 30, 40 };
+  for (const vtkIdType id : pinned)
+  {
+    pins->SetValue(id, 1);
+  }
+  input->GetPointData()->AddArray(pins);
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  smoother->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "pins");
+  smoother->Update();
+  EXPECT_TRUE(SamePointsBitwise(input, smoother->GetOutput(), pinned));
+  EXPECT_FALSE(SamePointsBitwise(input, smoother->GetOutput(), { 11 }));
+}
+
+TEST(Settings, ATiltedPlaneSmoothsLikeTheXYPlane)
+{
+  auto flat = MakeGrid(6, 5, 0.3);
+  vtkNew<vtkTransform> tilt;
+  tilt->Translate(3.0, -2.0, 7.0);
+  tilt->RotateWXYZ(37.0, 1.0, 2.0, 0.5);
+  vtkNew<vtkPoints> tiltedPoints;
+  tiltedPoints->SetDataTypeToDouble();
+  tilt->TransformPoints(flat->GetPoints(), tiltedPoints);
+  auto tilted = vtkSmartPointer<vtkPolyData>::New();
+  tilted->DeepCopy(flat);
+  tilted->SetPoints(tiltedPoints);
+
+  auto flatOut = Smoothed(flat, 0, vtkElasticQuadSmoother::JACOBI, 30);
+  auto tiltedOut = Smoothed(tilted, 0, vtkElasticQuadSmoother::JACOBI, 30);
+  ASSERT_EQ(tiltedOut->GetNumberOfPoints(), flat->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < flat->GetNumberOfPoints(); ++v)
+  {
+    double expected[3], got[3];
+    tilt->TransformPoint(flatOut->GetPoint(v), expected);
+    tiltedOut->GetPoint(v, got);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(got[k], expected[k], 1e-9) << "point " << v;
+    }
+  }
+}
+
+TEST(Settings, AbortStopsAfterTheCurrentSweep)
+{
+  // VTK's CheckAbort contract: the filter stops at the next check (here, the end of the
+  // sweep in progress) and the executive hands downstream an empty output.
+  auto input = ReadSampleMesh("rectangle_circle.vtp");
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  struct AbortOnFirstProgress : vtkCommand
+  {
+    static AbortOnFirstProgress* New() { return new AbortOnFirstProgress; }
+    void Execute(vtkObject* caller, unsigned long, void* progress) override
+    {
+      const double value = *static_cast<double*>(progress);
+      if (value > 0.0 && value < 1.0)
+      {
+        ++this->SweepReports;
+        vtkAlgorithm::SafeDownCast(caller)->SetAbortExecute(1);
+      }
+    }
+    int SweepReports = 0;
+  };
+  vtkNew<AbortOnFirstProgress> abort;
+  smoother->AddObserver(vtkCommand::ProgressEvent, abort);
+  smoother->Update();
+  EXPECT_EQ(abort->SweepReports, 1) << "one sweep, then stop";
+  EXPECT_EQ(smoother->GetOutput()->GetNumberOfCells(), 0);
+  smoother->SetAbortExecute(0);
+  smoother->RemoveAllObservers();
+  smoother->SetMaximumNumberOfSweeps(3);
+  smoother->Update();
+  EXPECT_EQ(smoother->GetOutput()->GetNumberOfCells(), input->GetNumberOfCells())
+    << "runs normally once the abort is cleared";
+}
+
+TEST(Settings, ProgressReachesOne)
+{
+  auto input = MakeGrid(5, 5, 0.2);
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  double last = -1.0;
+  struct RecordProgress : vtkCommand
+  {
+    static RecordProgress* New() { return new RecordProgress; }
+    void Execute(vtkObject*, unsigned long, void* progress) override
+    {
+      *this->Last = *static_cast<double*>(progress);
+    }
+    double* Last = nullptr;
+  };
+  vtkNew<RecordProgress> record;
+  record->Last = &last;
+  smoother->AddObserver(vtkCommand::ProgressEvent, record);
+  smoother->Update();
+  EXPECT_EQ(last, 1.0);
+}
+
+TEST(Settings, PrintSelfShowsEverySetting)
+{
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  std::ostringstream printed;
+  smoother->Print(printed);
+  for (const char* name : { "SweepMode", "RelaxationFactor", "MaximumNumberOfSweeps",
+         "ConvergenceTolerance", "SideStiffnessC", "SideStiffnessD", "DiagonalWeight",
+         "DiagonalRescaling", "DiagonalJacobian", "MaximumNewtonIterations",
+         "NewtonResidualTolerance", "NewtonStepTolerance", "DistortionBound", "NumberOfThreads" })
+  {
+    EXPECT_NE(printed.str().find(name), std::string::npos) << name;
+  }
+}
+
+TEST(Settings, QualitySummaryComponentsAreNamed)
+{
+  auto output = Smoothed(MakeGrid(3, 3, 0.1), 0, vtkElasticQuadSmoother::JACOBI);
+  for (int c = 0; c < vtkElasticQuadSmoother::GetQualitySummaryNumberOfComponents(); ++c)
+  {
+    const char* name = vtkElasticQuadSmoother::GetQualitySummaryComponentName(c);
+    ASSERT_NE(name, nullptr);
+    EXPECT_FALSE(std::isnan(Summary(output, 1, name))) << name;
+  }
+}
+} // namespace

@@ -1,0 +1,48 @@
+# Python-level tests: the plugin in pvpython / pvbatch / mpiexec pvbatch / the
+# paraview GUI, and the wrapped module on its own. Executables are used by full
+# path so a stray pvpython or python3 on PATH (pyenv, conda) is never picked up.
+foreach (prog IN ITEMS pvpython pvbatch paraview xvfb-run mpiexec)
+  string(TOUPPER "${prog}_EXECUTABLE" var)
+  string(REPLACE "-" "_" var "${var}")
+  find_program("${var}" "${prog}")
+  if (NOT ${var})
+    message(FATAL_ERROR "${prog} not found: run scripts/install-deps.sh")
+  endif ()
+endforeach ()
+
+set(test_env
+  "ELASTICQUAD_PLUGIN=${ELASTICQUAD_PLUGIN_FILE}"
+  # eqtest.py, and the `elasticquad` package of the build tree.
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}:${CMAKE_BINARY_DIR}/${ELASTICQUAD_PYTHON_DESTINATION}"
+  # OpenMPI: CI runs as root; shared memory only, no network fabric probing.
+  "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1" "OMPI_MCA_btl=self,vader")
+set(plugin_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py")
+set(module_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonModule.py")
+
+function (elasticquad_python_test name)
+  add_test(NAME "${name}" COMMAND ${ARGN})
+  set_tests_properties("${name}" PROPERTIES
+    ENVIRONMENT "${test_env}" TIMEOUT 300 LABELS python)
+endfunction ()
+
+# (a) plugin in pvpython, (b) in pvbatch, on 1 and 2 MPI ranks.
+elasticquad_python_test(Python.Plugin.pvpython
+  "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${plugin_script}")
+elasticquad_python_test(Python.Plugin.pvbatch
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${plugin_script}")
+elasticquad_python_test(Python.Plugin.pvbatch.mpi2
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root -np 2
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${plugin_script}")
+set_tests_properties(Python.Plugin.pvbatch.mpi2 PROPERTIES PROCESSORS 2)
+
+# (c) plugin in the paraview GUI under Xvfb.
+elasticquad_python_test(Python.Plugin.paraview-gui
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh"
+  "${XVFB_RUN_EXECUTABLE}" "${PARAVIEW_EXECUTABLE}" "${plugin_script}")
+# xvfb-run -a picks a free display, but two starting at once can still race.
+set_tests_properties(Python.Plugin.paraview-gui PROPERTIES RUN_SERIAL ON)
+
+# (d) the wrapped module, without the plugin, in pvpython and Debian's python3.
+elasticquad_python_test(Python.Module.pvpython
+  "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${module_script}")
+elasticquad_python_test(Python.Module.python3 "${Python3_EXECUTABLE}" "${module_script}")

@@ -1,0 +1,100 @@
+"""Shared bits of the Python tests: a small quad mesh and a check recorder.
+
+Uses only vtkmodules, so it works in pvpython, pvbatch, the paraview GUI and
+Debian's /usr/bin/python3 alike.
+"""
+import os
+import sys
+import tempfile
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+# Spec of vtkElasticQuadSmoother's output (see vtkElasticQuadSmoother.h).
+CELL_ARRAYS = ("OddyDistortion", "SideSizeError", "GrowthError")
+FIELD_ARRAY = "QualitySummary"
+SUMMARY_COMPONENTS = 10
+
+
+def make_mesh(n=6):
+    """n x n nodes, (n-1)^2 unit quads, one interior node pulled off its place.
+
+    Point arrays: "fixed" (all 0) comes first on purpose, so a GUI default that
+    merely picks the first array would select it instead of "size".
+    """
+    pts = vtkPoints()
+    for j in range(n):
+        for i in range(n):
+            pts.InsertNextPoint(float(i), float(j), 0.0)
+    k = 2 * n + 2  # node (2, 2): interior
+    x, y, _ = pts.GetPoint(k)
+    pts.SetPoint(k, x + 0.35, y + 0.25, 0.0)
+    quads = vtkCellArray()
+    for j in range(n - 1):
+        for i in range(n - 1):
+            a = j * n + i
+            quads.InsertNextCell(4, (a, a + 1, a + n + 1, a + n))  # counter-clockwise
+    mesh = vtkPolyData()
+    mesh.SetPoints(pts)
+    mesh.SetPolys(quads)
+    fixed = vtkIntArray()
+    fixed.SetName("fixed")
+    size = vtkDoubleArray()
+    size.SetName("size")
+    for _ in range(n * n):
+        fixed.InsertNextValue(0)
+        size.InsertNextValue(1.0)
+    mesh.GetPointData().AddArray(fixed)
+    mesh.GetPointData().AddArray(size)
+    return mesh, k
+
+
+def write_mesh(directory=None):
+    """Write make_mesh() as .vtp and return its path."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    directory = directory or tempfile.mkdtemp(prefix="eqtest-")
+    path = os.path.join(directory, "grid6x6.vtp")
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(make_mesh()[0])
+    if writer.Write() != 1:
+        raise RuntimeError("could not write " + path)
+    return path
+
+
+def plugin_path():
+    path = os.environ.get("ELASTICQUAD_PLUGIN", "")
+    if not os.path.isfile(path):
+        raise RuntimeError("ELASTICQUAD_PLUGIN does not name the plugin .so: %r" % path)
+    return path
+
+
+class Checks:
+    """Run every check even after a failure, so one log shows all that is wrong."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failed = []
+
+    def check(self, label, condition, detail=""):
+        ok = bool(condition)
+        print("%s: %s%s" % ("PASS" if ok else "FAIL", label, "" if ok else "  (%s)" % detail))
+        sys.stdout.flush()
+        if not ok:
+            self.failed.append(label)
+        return ok
+
+    def attempt(self, label, func):
+        """check() that `func()` runs without raising; returns its result or None."""
+        try:
+            result = func()
+        except Exception as err:  # noqa: BLE001 - a test reports, never crashes
+            self.check(label, False, "%s: %s" % (type(err).__name__, err))
+            return None
+        self.check(label, True)
+        return result
+
+    def summary(self):
+        print("%s: %d failed: %s" % (self.name, len(self.failed), ", ".join(self.failed) or "-"))
+        return 1 if self.failed else 0

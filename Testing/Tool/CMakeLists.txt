@@ -1,0 +1,294 @@
+# Tests of the quadsmooth command-line tool. All test names start with "quadsmooth." so
+# `ctest -R quadsmooth` runs exactly these.
+#
+# - quadsmooth.unit.*   GoogleTest: command-line parsing and table/JSON formatting (no VTK)
+# - quadsmooth.fixtures writes the input meshes into the build tree (setup fixture)
+# - quadsmooth.<case>   runs the binary on one input and checks exit code, stderr, outputs
+#
+# Cases labelled "quadsmooth-filter-validation" depend on vtkElasticQuadSmoother itself:
+# rejecting a mesh the tool passes on, warning, or producing its QualitySummary.
+
+if (NOT TARGET quadsmooth OR NOT TARGET QuadsmoothCommon)
+  message(FATAL_ERROR "Testing/Tool needs the quadsmooth targets: add Tools/quadsmooth first.")
+endif ()
+if (NOT TARGET GTest::gtest_main)
+  find_package(GTest REQUIRED)
+endif ()
+include(GoogleTest)
+
+# --- unit tests (no VTK)
+add_executable(QuadsmoothUnitTests
+  TestCommandLine.cxx
+  TestQualityReport.cxx)
+target_link_libraries(QuadsmoothUnitTests PRIVATE QuadsmoothCommon GTest::gtest_main)
+gtest_discover_tests(QuadsmoothUnitTests TEST_PREFIX "quadsmooth.unit." DISCOVERY_TIMEOUT 60)
+
+# --- helpers of the end-to-end tests
+add_executable(QuadsmoothMakeFixtures MakeFixtures.cxx)
+target_link_libraries(QuadsmoothMakeFixtures PRIVATE
+  VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+add_executable(QuadsmoothCheckMesh CheckMesh.cxx)
+target_link_libraries(QuadsmoothCheckMesh PRIVATE
+  VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+vtk_module_autoinit(TARGETS QuadsmoothMakeFixtures QuadsmoothCheckMesh
+  MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOLegacy VTK::IOXML)
+
+# The JSON is checked with Debian's Python: a python3 earlier on PATH may be a different one.
+if (EXISTS /usr/bin/python3)
+  set(quadsmooth_test_python /usr/bin/python3)
+elseif (Python3_EXECUTABLE)
+  set(quadsmooth_test_python "${Python3_EXECUTABLE}")
+else ()
+  find_program(quadsmooth_test_python NAMES python3 REQUIRED)
+endif ()
+
+set(quadsmooth_fixture_dir "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+set(quadsmooth_case_root "${CMAKE_CURRENT_BINARY_DIR}/cases")
+# 6x6 quads on 7x7 points (see MakeFixtures.cxx).
+set(quadsmooth_grid_points 49)
+set(quadsmooth_grid_quads 36)
+
+add_test(NAME quadsmooth.fixtures
+  COMMAND QuadsmoothMakeFixtures "${quadsmooth_fixture_dir}")
+set_tests_properties(quadsmooth.fixtures PROPERTIES
+  FIXTURES_SETUP quadsmooth_inputs LABELS "quadsmooth")
+
+# quadsmooth_case(NAME EXPECT success|usage|failure ARGS ... [OUTPUT p] [METRICS p]
+#   [REFERENCE input [PINNED array]]
+#   [ERROR_MATCH re] [STDOUT_MATCH re] [STDERR_MATCH re] [TABLE_ROWS re...] [JSON_CHECK expr] [QUIET]
+#   [FILTER_VALIDATION])
+# In ARGS/OUTPUT/METRICS/REFERENCE, @FIX@ is the fixture folder and @CASE@ the case's own folder.
+# Regexes are CMake regexes; avoid ';' and backslashes (write [.] for a literal dot).
+function(quadsmooth_case name)
+  cmake_parse_arguments(PARSE_ARGV 1 qs "QUIET;FILTER_VALIDATION"
+    "EXPECT;OUTPUT;METRICS;REFERENCE;PINNED;ERROR_MATCH;STDOUT_MATCH;STDERR_MATCH;JSON_CHECK"
+    "ARGS;TABLE_ROWS")
+  set(case_dir "${quadsmooth_case_root}/${name}")
+  set(substituted)
+  foreach (arg IN LISTS qs_ARGS)
+    string(REPLACE "@FIX@" "${quadsmooth_fixture_dir}" arg "${arg}")
+    string(REPLACE "@CASE@" "${case_dir}" arg "${arg}")
+    list(APPEND substituted "${arg}")
+  endforeach ()
+  # '|' separates the arguments: a ';' would be split by add_test itself.
+  string(REPLACE ";" "|" joined "${substituted}")
+  string(REPLACE ";" "|" rows "${qs_TABLE_ROWS}")
+  foreach (var OUTPUT METRICS REFERENCE)
+    string(REPLACE "@FIX@" "${quadsmooth_fixture_dir}" qs_${var} "${qs_${var}}")
+    string(REPLACE "@CASE@" "${case_dir}" qs_${var} "${qs_${var}}")
+  endforeach ()
+  set(labels "quadsmooth")
+  if (qs_FILTER_VALIDATION)
+    list(APPEND labels "quadsmooth-filter-validation")
+  endif ()
+  add_test(NAME "quadsmooth.${name}"
+    COMMAND "${CMAKE_COMMAND}"
+      "-DQUADSMOOTH=$<TARGET_FILE:quadsmooth>"
+      "-DARGS=${joined}"
+      "-DEXPECT=${qs_EXPECT}"
+      "-DCASE_DIR=${case_dir}"
+      "-DOUTPUT=${qs_OUTPUT}"
+      "-DMETRICS=${qs_METRICS}"
+      "-DCHECKER=$<TARGET_FILE:QuadsmoothCheckMesh>"
+      "-DPOINTS=${quadsmooth_grid_points}"
+      "-DQUADS=${quadsmooth_grid_quads}"
+      "-DREFERENCE=${qs_REFERENCE}"
+      "-DPINNED=${qs_PINNED}"
+      "-DPYTHON=${quadsmooth_test_python}"
+      "-DERROR_MATCH=${qs_ERROR_MATCH}"
+      "-DSTDOUT_MATCH=${qs_STDOUT_MATCH}"
+      "-DSTDERR_MATCH=${qs_STDERR_MATCH}"
+      "-DTABLE_ROWS=${rows}"
+      "-DJSON_CHECK=${qs_JSON_CHECK}"
+      "-DQUIET=${qs_QUIET}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCase.cmake")
+  set_tests_properties("quadsmooth.${name}" PROPERTIES
+    FIXTURES_REQUIRED quadsmooth_inputs
+    LABELS "${labels}"
+    TIMEOUT 120)
+endfunction()
+
+# Every successful run prints the table header; the progress line ends at 100%.
+set(table "Quality +input +output")
+set(progress "quadsmooth: smoothing 100%")
+
+# --- good inputs: every reader, both writers, options anywhere on the line
+quadsmooth_case(vtp_to_vtp EXPECT success
+  REFERENCE @FIX@/grid.vtp
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  STDOUT_MATCH "${table}" STDERR_MATCH "${progress}")
+quadsmooth_case(vtk_to_vtk EXPECT success
+  REFERENCE @FIX@/grid.vtk
+  ARGS @FIX@/grid.vtk @CASE@/out.vtk
+  OUTPUT @CASE@/out.vtk STDOUT_MATCH "${table}")
+quadsmooth_case(vtu_to_vtp EXPECT success
+  REFERENCE @FIX@/grid.vtu
+  ARGS @FIX@/grid.vtu @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}")
+quadsmooth_case(vtp_to_vtk EXPECT success
+  REFERENCE @FIX@/grid.vtp
+  ARGS @FIX@/grid.vtp @CASE@/out.vtk
+  OUTPUT @CASE@/out.vtk STDOUT_MATCH "${table}")
+quadsmooth_case(vtu_to_vtk EXPECT success
+  REFERENCE @FIX@/grid.vtu
+  ARGS @FIX@/grid.vtu @CASE@/out.vtk
+  OUTPUT @CASE@/out.vtk STDOUT_MATCH "${table}")
+quadsmooth_case(legacy_unstructured_to_vtp EXPECT success
+  REFERENCE @FIX@/grid_unstructured.vtk
+  ARGS @FIX@/grid_unstructured.vtk @CASE@/out.vtp
+  OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+quadsmooth_case(vtu_pixels_to_vtp EXPECT success
+  REFERENCE @FIX@/pixels.vtu
+  ARGS @FIX@/pixels.vtu @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  JSON_CHECK "d['input'] is None or (d['input']['InvertedCells'] == 0 and d['output']['InvertedCells'] == 0)")
+quadsmooth_case(options_before_paths EXPECT success
+  ARGS --sweep gauss-seidel --max-sweeps 200 --tolerance 1e-3 --threads 1
+       --metrics @CASE@/metrics.json @FIX@/grid.vtp @CASE@/out.vtp
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  JSON_CHECK "d['settings']['sweep'] == 'gauss-seidel' and d['settings']['max_sweeps'] == 200 and d['settings']['tolerance'] == 0.001 and d['settings']['threads'] == 1")
+quadsmooth_case(options_after_paths EXPECT success
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --sweep jacobi --relaxation 0.7 --diagonal-weight 0.25
+       --no-diagonal-rescaling --threads=2 --metrics=@CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  JSON_CHECK "d['settings']['relaxation'] == 0.7 and d['settings']['diagonal_weight'] == 0.25 and d['settings']['diagonal_rescaling'] is False and d['settings']['threads'] == 2")
+quadsmooth_case(options_between_paths EXPECT success
+  ARGS @FIX@/grid.vtp --size-array size @CASE@/out.vtp --max-sweeps 50
+  OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+quadsmooth_case(fixed_array EXPECT success
+  REFERENCE @FIX@/grid.vtp PINNED fixed
+  ARGS --fixed-array fixed @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  JSON_CHECK "d['settings']['fixed_array'] == 'fixed'")
+quadsmooth_case(quiet EXPECT success QUIET
+  ARGS --quiet @FIX@/grid.vtp @CASE@/out.vtp
+  OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+quadsmooth_case(zero_sweeps EXPECT success
+  ARGS --max-sweeps 0 @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  JSON_CHECK "d['sweeps'] in (0, None)")
+quadsmooth_case(clockwise_warns EXPECT success FILTER_VALIDATION
+  ARGS @FIX@/clockwise.vtp @CASE@/out.vtp
+  OUTPUT @CASE@/out.vtp STDERR_MATCH "quadsmooth: warning: [^\n]*clockwise")
+# The full table and metrics of a real run (needs the smoother's QualitySummary): every
+# component, percentages for the fractions, degrees for the growth errors.
+quadsmooth_case(table_and_metrics EXPECT success FILTER_VALIDATION
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  TABLE_ROWS
+    "Quality +input +output"
+    "MeanOddyDistortion +[0-9.e+-]+ +[0-9.e+-]+"
+    "P99OddyDistortion +[0-9.e+-]+ +[0-9.e+-]+"
+    "MeanSideSizeError +[0-9.]+% +[0-9.]+%"
+    "SidesWithin10Percent +[0-9.]+% +[0-9.]+%"
+    "MaxGrowthError +[0-9.]+ deg +[0-9.]+ deg"
+    "MeanAbsGrowthError +[0-9.]+ deg +[0-9.]+ deg"
+    "InvertedCells +0 +0"
+    "Sweeps +- +[0-9]+"
+    "Converged +- +yes"
+    "SmoothingSeconds +- +[0-9.]+ s"
+  JSON_CHECK "sorted(d['input']) == sorted(['MeanOddyDistortion', 'P99OddyDistortion', 'MeanSideSizeError', 'SidesWithin10Percent', 'MaxGrowthError', 'MeanAbsGrowthError', 'InvertedCells']) and d['converged'] is True and d['sweeps'] > 0 and d['output']['MeanOddyDistortion'] < d['input']['MeanOddyDistortion']")
+quadsmooth_case(help EXPECT success ARGS --help STDOUT_MATCH "Usage: quadsmooth")
+quadsmooth_case(version EXPECT success ARGS --version STDOUT_MATCH "^quadsmooth [0-9]")
+
+# --- usage errors (exit 2)
+quadsmooth_case(unknown_option EXPECT usage
+  ARGS --frobnicate @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "unknown option '--frobnicate'")
+quadsmooth_case(missing_value EXPECT usage
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --max-sweeps OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "'--max-sweeps' needs a value")
+quadsmooth_case(bad_number EXPECT usage
+  ARGS --tolerance abc @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "invalid value 'abc' for --tolerance")
+quadsmooth_case(out_of_range EXPECT usage
+  ARGS --relaxation 2 @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "--relaxation")
+quadsmooth_case(bad_sweep EXPECT usage
+  ARGS --sweep fast @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "jacobi")
+quadsmooth_case(missing_paths EXPECT usage ARGS --quiet
+  ERROR_MATCH "missing INPUT and OUTPUT")
+quadsmooth_case(missing_output EXPECT usage ARGS @FIX@/grid.vtp
+  ERROR_MATCH "missing OUTPUT")
+quadsmooth_case(extra_path EXPECT usage
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp @CASE@/more.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "unexpected extra argument")
+quadsmooth_case(unknown_input_extension EXPECT usage
+  ARGS @FIX@/grid.obj @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "unsupported extension '[.]obj'")
+quadsmooth_case(unknown_output_extension EXPECT usage
+  ARGS @FIX@/grid.vtp @CASE@/out.stl OUTPUT @CASE@/out.stl
+  ERROR_MATCH "unsupported extension '[.]stl'")
+
+# --- bad files and destinations (exit 1)
+quadsmooth_case(nonexistent_input EXPECT failure
+  ARGS @FIX@/does-not-exist.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "does-not-exist[.]vtp.*No such file")
+quadsmooth_case(input_is_folder EXPECT failure
+  ARGS @FIX@/folder.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "folder[.]vtp' is a folder")
+quadsmooth_case(garbage_vtp EXPECT failure
+  ARGS @FIX@/garbage.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "garbage[.]vtp' is not a VTK XML PolyData")
+quadsmooth_case(garbage_vtk EXPECT failure
+  ARGS @FIX@/garbage.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "not a legacy VTK file")
+quadsmooth_case(garbage_vtu EXPECT failure
+  ARGS @FIX@/garbage.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "not a VTK XML UnstructuredGrid")
+quadsmooth_case(truncated_vtp EXPECT failure
+  ARGS @FIX@/truncated.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "truncated[.]vtp")
+quadsmooth_case(empty_mesh EXPECT failure
+  ARGS @FIX@/empty.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "[Pp]oints")
+quadsmooth_case(legacy_image EXPECT failure
+  ARGS @FIX@/image.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "STRUCTURED_POINTS")
+quadsmooth_case(vtu_with_triangle EXPECT failure
+  ARGS @FIX@/triangle.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkTriangle")
+quadsmooth_case(missing_size_array EXPECT failure
+  ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "no point array 'size'")
+quadsmooth_case(wrong_size_array_name EXPECT failure
+  ARGS --size-array spacing @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "no point array 'spacing'.*'size'")
+quadsmooth_case(missing_fixed_array EXPECT failure
+  ARGS --fixed-array pinned @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "no point array 'pinned'")
+quadsmooth_case(unwritable_output EXPECT failure
+  ARGS @FIX@/grid.vtp /proc/forbidden/out.vtp OUTPUT /proc/forbidden/out.vtp
+  ERROR_MATCH "/proc/forbidden/out[.]vtp")
+quadsmooth_case(output_is_folder EXPECT failure
+  ARGS @FIX@/grid.vtp @FIX@/folder.vtp
+  ERROR_MATCH "folder[.]vtp' is a folder")
+quadsmooth_case(unwritable_metrics EXPECT failure
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics /proc/forbidden/m.json
+  OUTPUT @CASE@/out.vtp METRICS /proc/forbidden/m.json
+  ERROR_MATCH "--metrics: .*/proc/forbidden/m[.]json")
+
+# --- meshes only the filter can reject (exit 1, filter's message)
+quadsmooth_case(triangle EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/triangle.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "triangle")
+quadsmooth_case(zero_size EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/zerosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "size")
+quadsmooth_case(negative_size EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/negsize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "size")
+quadsmooth_case(nan_size EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/nansize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "size")
+quadsmooth_case(nan_coordinates EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/nancoords.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "finite")
+quadsmooth_case(non_planar EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/nonplanar.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "planar")
+quadsmooth_case(edge_three_quads EXPECT failure FILTER_VALIDATION
+  ARGS @FIX@/threequads.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "edge")

@@ -1,0 +1,202 @@
+// Verifies that a file written by quadsmooth is a readable mesh of the expected size.
+//
+//   QuadsmoothCheckMesh FILE POINTS QUADS [REFERENCE [PINNED_ARRAY]]
+//
+// Reads FILE (.vtp or .vtk) with its own error observer and fails (exit 1, one message on
+// stderr) unless it has POINTS points, QUADS four-point polys, the "size" point array passed
+// through and, when the smoother reported a QualitySummary, its three quality cell arrays.
+// With REFERENCE (the input mesh, any format quadsmooth reads) the points on the reference's
+// bounding box - the fixture grids' boundary - and the points where PINNED_ARRAY is non-zero
+// must be bit-for-bit unchanged: the tool's readers, conversion and writers must not round.
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataSet.h"
+#include "vtkFieldData.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkPointSet.h"
+#include "vtkXMLGenericDataObjectReader.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace
+{
+class Failed : public vtkCommand
+{
+public:
+  static Failed* New() { return new Failed; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Error = true;
+    this->Message = data ? static_cast<const char*>(data) : "";
+  }
+  bool Error = false;
+  std::string Message;
+};
+
+int Fail(const std::string& message)
+{
+  std::cerr << "QuadsmoothCheckMesh: " << message << "\n";
+  return 1;
+}
+
+bool EndsWith(const std::string& s, const std::string& tail)
+{
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+vtkSmartPointer<vtkPointSet> ReadReference(const std::string& path, Failed* failed)
+{
+  vtkSmartPointer<vtkDataObject> data;
+  if (EndsWith(path, ".vtk"))
+  {
+    vtkNew<vtkGenericDataObjectReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, failed);
+    reader->SetFileName(path.c_str());
+    reader->ReadAllScalarsOn();
+    reader->ReadAllFieldsOn();
+    reader->Update();
+    data = reader->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkXMLGenericDataObjectReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, failed);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    data = reader->GetOutput();
+  }
+  return vtkPointSet::SafeDownCast(data);
+}
+
+// Compares the points that must not move, bit for bit.
+std::string CompareFixedPoints(vtkPointSet* reference, vtkPolyData* mesh, const char* pinnedName)
+{
+  if (reference->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+  {
+    return "the reference has a different number of points";
+  }
+  double bounds[6];
+  reference->GetBounds(bounds);
+  vtkDataArray* pinned =
+    pinnedName ? reference->GetPointData()->GetArray(pinnedName) : nullptr;
+  if (pinnedName && !pinned)
+  {
+    return std::string("the reference has no point array '") + pinnedName + "'";
+  }
+  int compared = 0;
+  for (vtkIdType v = 0; v < reference->GetNumberOfPoints(); ++v)
+  {
+    double r[3];
+    double m[3];
+    reference->GetPoint(v, r);
+    mesh->GetPoint(v, m);
+    const bool onBox = r[0] == bounds[0] || r[0] == bounds[1] || r[1] == bounds[2] ||
+      r[1] == bounds[3];
+    const bool isPinned = pinned && pinned->GetComponent(v, 0) != 0;
+    if (!onBox && !isPinned)
+    {
+      continue;
+    }
+    ++compared;
+    if (std::memcmp(r, m, sizeof(r)) != 0)
+    {
+      return "point " + std::to_string(v) + (isPinned ? " (pinned)" : " (boundary)") +
+        " changed: reference (" + std::to_string(r[0]) + ", " + std::to_string(r[1]) + ", " +
+        std::to_string(r[2]) + ") output (" + std::to_string(m[0]) + ", " +
+        std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")";
+    }
+  }
+  return compared > 0 ? std::string() : std::string("no boundary point to compare");
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 4 || argc > 6)
+  {
+    return Fail("usage: QuadsmoothCheckMesh FILE POINTS QUADS [REFERENCE [PINNED_ARRAY]]");
+  }
+  const std::string path = argv[1];
+  const long long points = std::atoll(argv[2]);
+  const long long quads = std::atoll(argv[3]);
+
+  vtkNew<Failed> failed;
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (EndsWith(path, ".vtp"))
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, failed);
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    mesh = reader->GetOutput();
+  }
+  else if (EndsWith(path, ".vtk"))
+  {
+    vtkNew<vtkPolyDataReader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, failed);
+    reader->SetFileName(path.c_str());
+    reader->ReadAllScalarsOn();
+    reader->ReadAllFieldsOn();
+    reader->Update();
+    mesh = reader->GetOutput();
+  }
+  else
+  {
+    return Fail("cannot check " + path + ": not .vtp or .vtk");
+  }
+  if (failed->Error || !mesh)
+  {
+    return Fail("cannot read " + path + ": " + failed->Message);
+  }
+  if (mesh->GetNumberOfPoints() != points)
+  {
+    return Fail(path + " has " + std::to_string(mesh->GetNumberOfPoints()) + " points, expected " +
+      std::to_string(points));
+  }
+  if (mesh->GetNumberOfPolys() != quads || mesh->GetPolys()->IsHomogeneous() != 4)
+  {
+    return Fail(path + " has " + std::to_string(mesh->GetNumberOfPolys()) +
+      " polys (or not all quads), expected " + std::to_string(quads) + " quads");
+  }
+  if (!mesh->GetPointData()->GetArray("size"))
+  {
+    return Fail(path + " lost the 'size' point array");
+  }
+  if (mesh->GetFieldData()->GetArray("QualitySummary"))
+  {
+    for (const char* name : { "OddyDistortion", "SideSizeError", "GrowthError" })
+    {
+      if (!mesh->GetCellData()->GetArray(name))
+      {
+        return Fail(path + " has a QualitySummary but no '" + std::string(name) + "' cell array");
+      }
+    }
+  }
+  if (argc >= 5)
+  {
+    vtkNew<Failed> referenceFailed;
+    auto reference = ReadReference(argv[4], referenceFailed);
+    if (referenceFailed->Error || !reference)
+    {
+      return Fail(std::string("cannot read the reference ") + argv[4]);
+    }
+    const std::string problem = CompareFixedPoints(reference, mesh, argc >= 6 ? argv[5] : nullptr);
+    if (!problem.empty())
+    {
+      return Fail(path + " vs " + argv[4] + ": " + problem);
+    }
+  }
+  std::cout << path << ": " << mesh->GetNumberOfPoints() << " points, "
+            << mesh->GetNumberOfPolys() << " quads\n";
+  return 0;
+}

@@ -1,0 +1,179 @@
+// Unit tests of quadsmooth's command-line parsing (no VTK involved).
+#include "CommandLine.h"
+#include "FileFormats.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using quadsmooth::ParseCommandLine;
+using quadsmooth::ParseResult;
+using quadsmooth::SweepMode;
+
+namespace
+{
+ParseResult Parse(std::vector<std::string> args)
+{
+  return ParseCommandLine(args);
+}
+
+// Error text must be one line: the tool prints it after "quadsmooth: error: ".
+void ExpectError(const ParseResult& r, const std::string& fragment)
+{
+  ASSERT_EQ(r.What, ParseResult::Error) << "expected an error containing '" << fragment << "'";
+  EXPECT_NE(r.ErrorMessage.find(fragment), std::string::npos) << r.ErrorMessage;
+  EXPECT_EQ(r.ErrorMessage.find('\n'), std::string::npos) << r.ErrorMessage;
+}
+} // namespace
+
+TEST(CommandLine, DefaultsLeaveFilterSettingsUnset)
+{
+  const auto r = Parse({ "in.vtp", "out.vtp" });
+  ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
+  EXPECT_EQ(r.Opts.InputPath, "in.vtp");
+  EXPECT_EQ(r.Opts.OutputPath, "out.vtp");
+  EXPECT_EQ(r.Opts.SizeArray, "size");
+  EXPECT_FALSE(r.Opts.FixedArray);
+  EXPECT_FALSE(r.Opts.Sweep);
+  EXPECT_FALSE(r.Opts.MaxSweeps);
+  EXPECT_FALSE(r.Opts.Tolerance);
+  EXPECT_FALSE(r.Opts.Threads);
+  EXPECT_FALSE(r.Opts.Relaxation);
+  EXPECT_FALSE(r.Opts.DiagonalWeight);
+  EXPECT_FALSE(r.Opts.NoDiagonalRescaling);
+  EXPECT_FALSE(r.Opts.MetricsPath);
+  EXPECT_FALSE(r.Opts.Quiet);
+}
+
+TEST(CommandLine, AllOptionsBeforePaths)
+{
+  const auto r = Parse({ "--size-array", "h", "--fixed-array", "pin", "--sweep", "gauss-seidel",
+    "--max-sweeps", "25", "--tolerance", "1e-6", "--threads", "2", "--relaxation", "0.75",
+    "--diagonal-weight", "0.3", "--no-diagonal-rescaling", "--metrics", "m.json", "--quiet",
+    "a.vtu", "b.vtk" });
+  ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
+  EXPECT_EQ(r.Opts.SizeArray, "h");
+  EXPECT_EQ(r.Opts.FixedArray.value_or(""), "pin");
+  EXPECT_EQ(r.Opts.Sweep, SweepMode::GaussSeidel);
+  EXPECT_EQ(r.Opts.MaxSweeps.value_or(-1), 25);
+  EXPECT_DOUBLE_EQ(r.Opts.Tolerance.value_or(-1), 1e-6);
+  EXPECT_EQ(r.Opts.Threads.value_or(-1), 2);
+  EXPECT_DOUBLE_EQ(r.Opts.Relaxation.value_or(-1), 0.75);
+  EXPECT_DOUBLE_EQ(r.Opts.DiagonalWeight.value_or(-1), 0.3);
+  EXPECT_TRUE(r.Opts.NoDiagonalRescaling);
+  EXPECT_EQ(r.Opts.MetricsPath.value_or(""), "m.json");
+  EXPECT_TRUE(r.Opts.Quiet);
+  EXPECT_EQ(r.Opts.InputPath, "a.vtu");
+  EXPECT_EQ(r.Opts.OutputPath, "b.vtk");
+}
+
+TEST(CommandLine, OptionsAfterAndBetweenPaths)
+{
+  const auto after = Parse({ "in.vtk", "out.vtp", "--sweep", "jacobi", "-q" });
+  ASSERT_EQ(after.What, ParseResult::Run) << after.ErrorMessage;
+  EXPECT_EQ(after.Opts.Sweep, SweepMode::Jacobi);
+  EXPECT_TRUE(after.Opts.Quiet);
+  EXPECT_EQ(after.Opts.InputPath, "in.vtk");
+
+  const auto between = Parse({ "in.vtk", "--max-sweeps", "3", "out.vtp" });
+  ASSERT_EQ(between.What, ParseResult::Run) << between.ErrorMessage;
+  EXPECT_EQ(between.Opts.MaxSweeps.value_or(-1), 3);
+  EXPECT_EQ(between.Opts.OutputPath, "out.vtp");
+}
+
+TEST(CommandLine, EqualsSyntax)
+{
+  const auto r = Parse({ "--threads=4", "--size-array=desired", "in.vtp", "out.vtp" });
+  ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
+  EXPECT_EQ(r.Opts.Threads.value_or(-1), 4);
+  EXPECT_EQ(r.Opts.SizeArray, "desired");
+}
+
+TEST(CommandLine, DoubleDashEndsOptions)
+{
+  const auto r = Parse({ "--", "-odd.vtp", "out.vtp" });
+  ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
+  EXPECT_EQ(r.Opts.InputPath, "-odd.vtp");
+}
+
+TEST(CommandLine, LastRepeatedOptionWins)
+{
+  const auto r = Parse({ "--max-sweeps", "1", "--max-sweeps", "9", "in.vtp", "out.vtp" });
+  ASSERT_EQ(r.What, ParseResult::Run);
+  EXPECT_EQ(r.Opts.MaxSweeps.value_or(-1), 9);
+}
+
+TEST(CommandLine, HelpAndVersionWinOverErrors)
+{
+  EXPECT_EQ(Parse({ "--help" }).What, ParseResult::ShowHelp);
+  EXPECT_EQ(Parse({ "-h", "--bogus" }).What, ParseResult::ShowHelp);
+  EXPECT_EQ(Parse({ "--version" }).What, ParseResult::ShowVersion);
+  EXPECT_EQ(Parse({ "--size-array", "--help" }).What, ParseResult::ShowHelp);
+  EXPECT_NE(quadsmooth::UsageText().find("--size-array"), std::string::npos);
+}
+
+TEST(CommandLine, UnknownOption)
+{
+  ExpectError(Parse({ "--frobnicate", "in.vtp", "out.vtp" }), "unknown option '--frobnicate'");
+  ExpectError(Parse({ "-x", "in.vtp", "out.vtp" }), "unknown option '-x'");
+  ExpectError(Parse({ "--quiet=yes", "in.vtp", "out.vtp" }), "takes no value");
+}
+
+TEST(CommandLine, MissingValue)
+{
+  ExpectError(Parse({ "in.vtp", "out.vtp", "--max-sweeps" }), "'--max-sweeps' needs a value");
+  ExpectError(Parse({ "--size-array", "--quiet", "in.vtp", "out.vtp" }),
+    "'--size-array' needs a value");
+  ExpectError(Parse({ "--metrics=", "in.vtp", "out.vtp" }), "--metrics");
+}
+
+TEST(CommandLine, BadNumbers)
+{
+  ExpectError(Parse({ "--max-sweeps", "ten", "a.vtp", "b.vtp" }), "invalid value 'ten'");
+  ExpectError(Parse({ "--max-sweeps", "12abc", "a.vtp", "b.vtp" }), "--max-sweeps");
+  ExpectError(Parse({ "--max-sweeps", "-1", "a.vtp", "b.vtp" }), "integer >= 0");
+  ExpectError(Parse({ "--max-sweeps", "99999999999", "a.vtp", "b.vtp" }), "--max-sweeps");
+  ExpectError(Parse({ "--tolerance", "nan", "a.vtp", "b.vtp" }), "--tolerance");
+  ExpectError(Parse({ "--tolerance", "-1e-3", "a.vtp", "b.vtp" }), "--tolerance");
+  ExpectError(Parse({ "--tolerance", "1e999", "a.vtp", "b.vtp" }), "--tolerance");
+  ExpectError(Parse({ "--threads", "2000", "a.vtp", "b.vtp" }), "--threads");
+  ExpectError(Parse({ "--threads", "1.5", "a.vtp", "b.vtp" }), "--threads");
+  ExpectError(Parse({ "--relaxation", "0", "a.vtp", "b.vtp" }), "--relaxation");
+  ExpectError(Parse({ "--relaxation", "1.5", "a.vtp", "b.vtp" }), "--relaxation");
+  ExpectError(Parse({ "--diagonal-weight", "inf", "a.vtp", "b.vtp" }), "--diagonal-weight");
+  ExpectError(Parse({ "--sweep", "fast", "a.vtp", "b.vtp" }), "'jacobi' or 'gauss-seidel'");
+}
+
+TEST(CommandLine, FirstErrorIsReported)
+{
+  ExpectError(Parse({ "--bogus", "--max-sweeps", "x", "a.vtp", "b.vtp" }), "--bogus");
+}
+
+TEST(CommandLine, PathCount)
+{
+  ExpectError(Parse({}), "missing INPUT and OUTPUT");
+  ExpectError(Parse({ "--quiet" }), "missing INPUT and OUTPUT");
+  ExpectError(Parse({ "in.vtp" }), "missing OUTPUT");
+  ExpectError(Parse({ "a.vtp", "b.vtp", "c.vtp" }), "unexpected extra argument 'c.vtp'");
+}
+
+TEST(CommandLine, Extensions)
+{
+  EXPECT_EQ(Parse({ "IN.VTP", "OUT.VTK" }).What, ParseResult::Run); // case-insensitive
+  EXPECT_EQ(Parse({ "dir.v1/in.vtu", "out.vtp" }).What, ParseResult::Run);
+  ExpectError(Parse({ "in.stl", "out.vtp" }), "unsupported extension '.stl'");
+  ExpectError(Parse({ "in", "out.vtp" }), "no extension");
+  ExpectError(Parse({ "dir.vtp/in", "out.vtp" }), "no extension");
+  ExpectError(Parse({ "in.vtp", "out.vtu" }), "output 'out.vtu' has unsupported extension");
+  ExpectError(Parse({ "in.vtp", "out.vtp", "--metrics", "out.vtp" }), "must differ");
+}
+
+TEST(CommandLine, FileExtension)
+{
+  EXPECT_EQ(quadsmooth::FileExtension("a/b/Mesh.VtP"), ".vtp");
+  EXPECT_EQ(quadsmooth::FileExtension("a.b/c"), "");
+  EXPECT_EQ(quadsmooth::FileExtension(".vtp"), "");
+  EXPECT_EQ(quadsmooth::FileExtension("d/.vtp"), "");
+  EXPECT_EQ(quadsmooth::FileExtension("x.tar.vtk"), ".vtk");
+}

@@ -1,0 +1,172 @@
+#include "AtomicFile.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace quadsmooth
+{
+namespace
+{
+
+// Temporary files still pending, so an interrupted run (Ctrl-C, kill) removes them too.
+// Plain arrays and sig_atomic_t flags because a signal handler may only touch such data.
+constexpr int MaxPending = 4;
+constexpr std::size_t MaxPathLength = 4096;
+char PendingPaths[MaxPending][MaxPathLength];
+volatile std::sig_atomic_t PendingUsed[MaxPending] = {};
+
+extern "C" void RemovePendingAndDie(int sig)
+{
+  for (int i = 0; i < MaxPending; ++i)
+  {
+    if (PendingUsed[i])
+    {
+      ::unlink(PendingPaths[i]); // async-signal-safe
+    }
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void InstallSignalCleanupOnce()
+{
+  static bool installed = false;
+  if (!installed)
+  {
+    installed = true;
+    for (int sig : { SIGINT, SIGTERM, SIGHUP })
+    {
+      std::signal(sig, RemovePendingAndDie);
+    }
+  }
+}
+
+int RegisterPending(const std::string& path)
+{
+  if (path.size() >= MaxPathLength)
+  {
+    return -1;
+  }
+  for (int i = 0; i < MaxPending; ++i)
+  {
+    if (!PendingUsed[i])
+    {
+      std::memcpy(PendingPaths[i], path.c_str(), path.size() + 1);
+      PendingUsed[i] = 1;
+      return i;
+    }
+  }
+  return -1;
+}
+
+void UnregisterPending(int slot)
+{
+  if (slot >= 0 && slot < MaxPending)
+  {
+    PendingUsed[slot] = 0;
+  }
+}
+
+std::string Describe(int err)
+{
+  return std::strerror(err);
+}
+
+} // namespace
+
+AtomicFile::~AtomicFile()
+{
+  this->Discard();
+}
+
+bool AtomicFile::Create(const std::string& finalPath, std::string& error)
+{
+  this->Discard();
+  const std::size_t slash = finalPath.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? std::string(".") : finalPath.substr(0, slash + 1);
+  const std::string name = slash == std::string::npos ? finalPath : finalPath.substr(slash + 1);
+  if (name.empty())
+  {
+    error = "output path '" + finalPath + "' names a folder, not a file";
+    return false;
+  }
+  struct stat st;
+  if (::stat(finalPath.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  {
+    error = "output path '" + finalPath + "' is a folder, not a file";
+    return false;
+  }
+
+  // Keep the extension at the end so the temporary is recognisably the same kind of file.
+  const std::size_t dot = name.find_last_of('.');
+  const std::string ext = (dot == std::string::npos || dot == 0) ? std::string() : name.substr(dot);
+  std::string pattern = (slash == std::string::npos ? std::string() : dir) + "." + name +
+    ".quadsmooth-XXXXXX" + ext;
+  std::vector<char> buffer(pattern.begin(), pattern.end());
+  buffer.push_back('\0');
+  InstallSignalCleanupOnce();
+  const int fd = ::mkstemps(buffer.data(), static_cast<int>(ext.size()));
+  if (fd < 0)
+  {
+    const int err = errno;
+    error = "cannot create '" + finalPath + "': " + Describe(err) +
+      (err == ENOENT || err == ENOTDIR ? " (folder '" + dir + "' does not exist)" : "");
+    return false;
+  }
+  // mkstemps creates mode 0600; give the final file the usual permissions (0666 minus umask)
+  // so smoothing a mesh does not make it private by surprise.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
+  ::close(fd);
+  this->Temp = buffer.data();
+  this->Final = finalPath;
+  this->Slot = RegisterPending(this->Temp);
+  return true;
+}
+
+bool AtomicFile::Commit(std::string& error)
+{
+  if (this->Temp.empty())
+  {
+    error = "internal error: nothing to commit for '" + this->Final + "'";
+    return false;
+  }
+  // Flush the data before the rename so a crash cannot leave a renamed but empty file.
+  const int fd = ::open(this->Temp.c_str(), O_RDONLY);
+  if (fd >= 0)
+  {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  if (std::rename(this->Temp.c_str(), this->Final.c_str()) != 0)
+  {
+    error = "cannot create '" + this->Final + "': " + Describe(errno);
+    this->Discard();
+    return false;
+  }
+  UnregisterPending(this->Slot);
+  this->Slot = -1;
+  this->Temp.clear();
+  return true;
+}
+
+void AtomicFile::Discard()
+{
+  if (!this->Temp.empty())
+  {
+    ::unlink(this->Temp.c_str());
+    this->Temp.clear();
+  }
+  UnregisterPending(this->Slot);
+  this->Slot = -1;
+}
+
+} // namespace quadsmooth

@@ -1,0 +1,81 @@
+# quadsmooth: command-line driver of vtkElasticQuadSmoother.
+#
+# Expects the including project to have found ParaView/VTK and defined the VTK module target
+# ElasticQuad::Smoothing before add_subdirectory(Tools/quadsmooth).
+
+if (NOT TARGET ElasticQuad::Smoothing)
+  message(FATAL_ERROR
+    "Tools/quadsmooth needs the ElasticQuad::Smoothing target: add_subdirectory(Tools/quadsmooth) "
+    "after the smoothing module is built.")
+endif ()
+
+# ParaView's config imports every VTK target but only resolves the third-party dependencies
+# (expat for IOXML, ...) of the components the top level asked for. Asking VTK again for the
+# modules used here is cheap (VTK_DIR is already known) and makes this folder independent of
+# the exact ParaView COMPONENTS list.
+find_package(VTK 9.2 REQUIRED
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML)
+
+if (PROJECT_VERSION)
+  set(quadsmooth_version "${PROJECT_VERSION}")
+else ()
+  set(quadsmooth_version "0.1.0")
+endif ()
+
+# Plain C++ (no VTK): command-line parsing and report formatting. A separate library so the
+# unit tests in Testing/Tool can link it without VTK.
+add_library(QuadsmoothCommon STATIC
+  CommandLine.cxx
+  QualityReport.cxx
+)
+target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(QuadsmoothCommon PUBLIC cxx_std_17)
+
+add_executable(quadsmooth
+  main.cxx
+  Application.cxx
+  AtomicFile.cxx
+  ErrorCapture.cxx
+  MeshFiles.cxx
+  ProgressLine.cxx
+  QuadGridConversion.cxx
+  Smoothing.cxx
+)
+target_link_libraries(quadsmooth
+  PRIVATE
+    QuadsmoothCommon
+    ElasticQuad::Smoothing
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::CommonMisc
+    VTK::IOLegacy
+    VTK::IOXML
+)
+target_compile_definitions(quadsmooth PRIVATE "QUADSMOOTH_VERSION=\"${quadsmooth_version}\"")
+include(GNUInstallDirs)
+set_target_properties(quadsmooth PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
+  # Installed next to the project's libraries (bin/ and lib/ of one prefix): find
+  # libElasticQuadSmoothing.so relative to the executable instead of relying on ldconfig.
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(QuadsmoothCommon PRIVATE -Wall -Wextra)
+  target_compile_options(quadsmooth PRIVATE -Wall -Wextra)
+endif ()
+
+# Registers object-factory overrides of the linked modules (none of these need one today, but
+# a module that gains one, e.g. an SMP backend, would otherwise silently fall back).
+vtk_module_autoinit(
+  TARGETS quadsmooth
+  MODULES
+    ElasticQuad::Smoothing
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::IOLegacy
+    VTK::IOXML
+)
+
+install(TARGETS quadsmooth RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,407 @@
+#include "CommandLine.h"
+
+#include "FileFormats.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+
+namespace quadsmooth
+{
+namespace
+{
+
+std::string HelpHint()
+{
+  return " (see 'quadsmooth --help')";
+}
+
+// Whole-string integer parse: "12abc", "", "1e3" and out-of-range values are all rejected so a
+// typo never silently becomes a different setting.
+bool ParseInteger(const std::string& text, long long minValue, long long maxValue, int& out)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (errno != 0 || end == text.c_str() || *end != '\0' || v < minValue || v > maxValue)
+  {
+    return false;
+  }
+  out = static_cast<int>(v);
+  return true;
+}
+
+// Whole-string, finite floating-point parse ("nan" and "inf" are not valid settings).
+bool ParseReal(const std::string& text, double minValue, double maxValue, double& out)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (errno == ERANGE || end == text.c_str() || *end != '\0' || !std::isfinite(v) ||
+    v < minValue || v > maxValue)
+  {
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+// One entry per option: its name, whether it takes a value, and what to do with the value.
+// Returning a non-empty string from Apply is an error message.
+struct OptionSpec
+{
+  const char* Name;
+  bool TakesValue;
+  std::function<std::string(Options&, const std::string&)> Apply;
+};
+
+std::string BadValue(const std::string& name, const std::string& value, const char* expected)
+{
+  return "invalid value '" + value + "' for " + name + ": expected " + expected;
+}
+
+const std::vector<OptionSpec>& OptionTable()
+{
+  static const std::vector<OptionSpec> table = {
+    { "--size-array", true,
+      [](Options& o, const std::string& v) -> std::string {
+        if (v.empty())
+        {
+          return BadValue("--size-array", v, "a point array name");
+        }
+        o.SizeArray = v;
+        return {};
+      } },
+    { "--fixed-array", true,
+      [](Options& o, const std::string& v) -> std::string {
+        if (v.empty())
+        {
+          return BadValue("--fixed-array", v, "a point array name");
+        }
+        o.FixedArray = v;
+        return {};
+      } },
+    { "--sweep", true,
+      [](Options& o, const std::string& v) -> std::string {
+        if (v == "jacobi")
+        {
+          o.Sweep = SweepMode::Jacobi;
+        }
+        else if (v == "gauss-seidel")
+        {
+          o.Sweep = SweepMode::GaussSeidel;
+        }
+        else
+        {
+          return BadValue("--sweep", v, "'jacobi' or 'gauss-seidel'");
+        }
+        return {};
+      } },
+    { "--max-sweeps", true,
+      [](Options& o, const std::string& v) -> std::string {
+        int n = 0;
+        if (!ParseInteger(v, 0, INT_MAX, n))
+        {
+          return BadValue("--max-sweeps", v, "an integer >= 0");
+        }
+        o.MaxSweeps = n;
+        return {};
+      } },
+    { "--tolerance", true,
+      [](Options& o, const std::string& v) -> std::string {
+        double t = 0;
+        if (!ParseReal(v, 0.0, HUGE_VAL, t))
+        {
+          return BadValue("--tolerance", v, "a finite number >= 0");
+        }
+        o.Tolerance = t;
+        return {};
+      } },
+    { "--threads", true,
+      [](Options& o, const std::string& v) -> std::string {
+        int n = 0;
+        // The filter clamps to [0, 1024]; saying so beats silently using a different count.
+        if (!ParseInteger(v, 0, 1024, n))
+        {
+          return BadValue("--threads", v, "an integer from 0 (all cores) to 1024");
+        }
+        o.Threads = n;
+        return {};
+      } },
+    { "--relaxation", true,
+      [](Options& o, const std::string& v) -> std::string {
+        double w = 0;
+        // Same range as the filter's clamp, so what is printed in the metrics is what ran.
+        if (!ParseReal(v, 0.01, 1.0, w))
+        {
+          return BadValue("--relaxation", v, "a number from 0.01 to 1");
+        }
+        o.Relaxation = w;
+        return {};
+      } },
+    { "--diagonal-weight", true,
+      [](Options& o, const std::string& v) -> std::string {
+        double m = 0;
+        if (!ParseReal(v, 0.0, HUGE_VAL, m))
+        {
+          return BadValue("--diagonal-weight", v, "a finite number >= 0");
+        }
+        o.DiagonalWeight = m;
+        return {};
+      } },
+    { "--no-diagonal-rescaling", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.NoDiagonalRescaling = true;
+        return {};
+      } },
+    { "--metrics", true,
+      [](Options& o, const std::string& v) -> std::string {
+        if (v.empty())
+        {
+          return BadValue("--metrics", v, "a file name");
+        }
+        o.MetricsPath = v;
+        return {};
+      } },
+    { "--quiet", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.Quiet = true;
+        return {};
+      } },
+  };
+  return table;
+}
+
+const OptionSpec* FindOption(const std::string& name)
+{
+  for (const auto& spec : OptionTable())
+  {
+    if (name == spec.Name)
+    {
+      return &spec;
+    }
+  }
+  return nullptr;
+}
+
+// Checks that need both paths; the extension test lives here (not in the reader) so an
+// unsupported format is a usage error reported before anything is read or smoothed.
+std::string CheckPaths(const Options& o, const std::vector<std::string>& positionals)
+{
+  if (positionals.empty())
+  {
+    return "missing INPUT and OUTPUT paths" + HelpHint();
+  }
+  if (positionals.size() == 1)
+  {
+    return "missing OUTPUT path after '" + positionals[0] + "'" + HelpHint();
+  }
+  if (positionals.size() > 2)
+  {
+    return "unexpected extra argument '" + positionals[2] + "': expected only INPUT and OUTPUT";
+  }
+  const std::string inExt = FileExtension(o.InputPath);
+  if (!CanReadFormat(FormatFromExtension(inExt)))
+  {
+    return "input '" + o.InputPath + "' has " +
+      (inExt.empty() ? std::string("no extension") : "unsupported extension '" + inExt + "'") +
+      " (readable: " + ReadableExtensions + ")";
+  }
+  const std::string outExt = FileExtension(o.OutputPath);
+  if (!CanWriteFormat(FormatFromExtension(outExt)))
+  {
+    return "output '" + o.OutputPath + "' has " +
+      (outExt.empty() ? std::string("no extension") : "unsupported extension '" + outExt + "'") +
+      " (writable: " + WritableExtensions + ")";
+  }
+  if (o.MetricsPath && (*o.MetricsPath == o.OutputPath || *o.MetricsPath == o.InputPath))
+  {
+    return "--metrics file '" + *o.MetricsPath + "' must differ from INPUT and OUTPUT";
+  }
+  return {};
+}
+
+} // namespace
+
+ParseResult ParseCommandLine(const std::vector<std::string>& args)
+{
+  ParseResult result;
+  std::vector<std::string> positionals;
+  std::string firstError;
+  bool help = false;
+  bool version = false;
+  bool onlyPositionals = false;
+
+  auto fail = [&firstError](const std::string& message) {
+    // Keep the first problem: later ones are often consequences of it.
+    if (firstError.empty())
+    {
+      firstError = message;
+    }
+  };
+
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& arg = args[i];
+    if (onlyPositionals || arg.size() < 2 || arg[0] != '-')
+    {
+      // "-" alone is a path too (and later fails the extension check with a clear message).
+      positionals.push_back(arg);
+      continue;
+    }
+    if (arg == "--")
+    {
+      onlyPositionals = true; // lets a path start with '-'
+      continue;
+    }
+    if (arg == "--help" || arg == "-h")
+    {
+      help = true;
+      continue;
+    }
+    if (arg == "--version")
+    {
+      version = true;
+      continue;
+    }
+
+    std::string name = arg;
+    std::optional<std::string> inlineValue;
+    const std::size_t eq = arg.find('=');
+    if (arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
+    {
+      name = arg.substr(0, eq);
+      inlineValue = arg.substr(eq + 1);
+    }
+    if (name == "-q")
+    {
+      name = "--quiet";
+    }
+
+    const OptionSpec* spec = FindOption(name);
+    if (!spec)
+    {
+      fail("unknown option '" + name + "'" + HelpHint());
+      continue;
+    }
+    std::string value;
+    if (spec->TakesValue)
+    {
+      if (inlineValue)
+      {
+        value = *inlineValue;
+      }
+      else if (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0)
+      {
+        // A following "--option" is not taken as a value: "--size-array --quiet" is far
+        // more likely a forgotten value than an array called "--quiet".
+        value = args[++i];
+      }
+      else
+      {
+        fail("option '" + name + "' needs a value");
+        continue;
+      }
+    }
+    else if (inlineValue)
+    {
+      fail("option '" + name + "' takes no value");
+      continue;
+    }
+    const std::string problem = spec->Apply(result.Opts, value);
+    if (!problem.empty())
+    {
+      fail(problem);
+    }
+  }
+
+  // --help and --version win over any other mistake so they always work as a way out.
+  if (help)
+  {
+    result.What = ParseResult::ShowHelp;
+    return result;
+  }
+  if (version)
+  {
+    result.What = ParseResult::ShowVersion;
+    return result;
+  }
+  if (positionals.size() >= 1)
+  {
+    result.Opts.InputPath = positionals[0];
+  }
+  if (positionals.size() >= 2)
+  {
+    result.Opts.OutputPath = positionals[1];
+  }
+  if (firstError.empty())
+  {
+    firstError = CheckPaths(result.Opts, positionals);
+  }
+  if (!firstError.empty())
+  {
+    result.What = ParseResult::Error;
+    result.ErrorMessage = firstError;
+    return result;
+  }
+  result.What = ParseResult::Run;
+  return result;
+}
+
+ParseResult ParseCommandLine(int argc, const char* const* argv)
+{
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i)
+  {
+    args.emplace_back(argv[i] ? argv[i] : "");
+  }
+  return ParseCommandLine(args);
+}
+
+std::string UsageText()
+{
+  return R"(Usage: quadsmooth [options] INPUT OUTPUT
+
+Smooths a planar quadrilateral mesh with elastic springs (vtkElasticQuadSmoother) and prints
+the mesh quality before and after.
+
+  INPUT                   .vtp or legacy .vtk poly data, or a .vtu/.vtk unstructured grid
+                          of quads
+  OUTPUT                  .vtp or legacy .vtk poly data (written atomically)
+
+Options (before or after the paths; '--name=value' also works):
+  --size-array NAME       point array with the desired element sizes (default: size)
+  --fixed-array NAME      point array marking pinned vertices (non-zero = fixed)
+  --sweep MODE            jacobi (default) or gauss-seidel
+  --max-sweeps N          sweep cap (filter default 1000)
+  --tolerance T           stop when every move is below T times the local size
+                          (filter default 1e-4)
+  --threads N             worker threads, 0 = all cores (default)
+  --relaxation W          fraction of each Newton step taken in a Jacobi sweep, 0.01..1
+                          (filter default 0.5)
+  --diagonal-weight M     diagonal spring weight m_d (filter default 0.5)
+  --no-diagonal-rescaling do not rescale ideal diagonals to the desired sizes
+  --metrics FILE.json     also write the before/after quality, sweeps, convergence and
+                          smoothing time as JSON
+  -q, --quiet             no progress or warning output
+  -h, --help              show this help
+      --version           show the version
+
+Exit status: 0 success, 1 bad input or processing/writing error, 2 usage error (unknown
+option, bad value, wrong number of paths, unsupported file extension).
+)";
+}
+
+} // namespace quadsmooth

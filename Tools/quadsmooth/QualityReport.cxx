@@ -1,0 +1,295 @@
+#include "QualityReport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace quadsmooth
+{
+namespace
+{
+
+enum class Unit
+{
+  Plain,    // a number
+  Percent,  // a fraction shown as a percentage
+  Degrees,  // already in degrees
+  Count,    // an integer
+  YesNo,    // 0/1 flag
+  Seconds
+};
+
+// Units come from the documented meaning of each component; anything unknown (a component
+// added to the filter later) is shown as a plain number rather than refused.
+Unit UnitOf(const std::string& name)
+{
+  if (name == "MeanSideSizeError" || name == "SidesWithin10Percent")
+  {
+    return Unit::Percent;
+  }
+  if (name.size() >= 11 && name.compare(name.size() - 11, 11, "GrowthError") == 0)
+  {
+    return Unit::Degrees;
+  }
+  if (name == "InvertedCells" || name == "Sweeps")
+  {
+    return Unit::Count;
+  }
+  if (name == "Converged")
+  {
+    return Unit::YesNo;
+  }
+  if (name == "SmoothingSeconds")
+  {
+    return Unit::Seconds;
+  }
+  return Unit::Plain;
+}
+
+std::string Printf(const char* format, double value)
+{
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+std::string FormatValue(double v, Unit unit)
+{
+  if (!std::isfinite(v))
+  {
+    // NaN means "not defined for this mesh" (e.g. no interior vertex with four edges).
+    return std::isnan(v) ? "n/a" : (v > 0 ? "inf" : "-inf");
+  }
+  switch (unit)
+  {
+    case Unit::Percent:
+      return Printf("%.2f%%", 100.0 * v);
+    case Unit::Degrees:
+      return Printf("%.2f deg", v);
+    case Unit::Count:
+      return std::fabs(v) < 1e15 && v == std::floor(v) ? Printf("%.0f", v) : Printf("%.4g", v);
+    case Unit::YesNo:
+      return v != 0 ? "yes" : "no";
+    case Unit::Seconds:
+      return Printf("%.3f s", v);
+    case Unit::Plain:
+    default:
+      return Printf("%.4g", v);
+  }
+}
+
+std::string PadLeft(const std::string& s, std::size_t width)
+{
+  return s.size() >= width ? s : std::string(width - s.size(), ' ') + s;
+}
+
+std::string PadRight(const std::string& s, std::size_t width)
+{
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
+double At(const std::vector<double>& values, std::size_t i)
+{
+  return i < values.size() ? values[i] : std::nan("");
+}
+
+std::string QualityObject(const QualitySummary& summary, const std::vector<double>& tuple)
+{
+  std::string out = "{";
+  bool first = true;
+  for (std::size_t i = 0; i < summary.Names.size(); ++i)
+  {
+    if (IsBookkeepingComponent(summary.Names[i]))
+    {
+      continue;
+    }
+    out += first ? "\n    " : ",\n    ";
+    first = false;
+    out += JsonString(summary.Names[i]) + ": " + JsonNumber(At(tuple, i));
+  }
+  out += first ? "}" : "\n  }";
+  return out;
+}
+
+std::string ObjectOf(const std::vector<std::pair<std::string, std::string>>& members)
+{
+  if (members.empty())
+  {
+    return "{}";
+  }
+  std::string out = "{";
+  for (std::size_t i = 0; i < members.size(); ++i)
+  {
+    out += (i ? ",\n    " : "\n    ") + JsonString(members[i].first) + ": " + members[i].second;
+  }
+  return out + "\n  }";
+}
+
+} // namespace
+
+int QualitySummary::Find(const std::string& name) const
+{
+  const auto it = std::find(this->Names.begin(), this->Names.end(), name);
+  return it == this->Names.end() ? -1 : static_cast<int>(it - this->Names.begin());
+}
+
+const std::vector<std::string>& DocumentedComponentNames()
+{
+  static const std::vector<std::string> names = { "MeanOddyDistortion", "P99OddyDistortion",
+    "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
+    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+  return names;
+}
+
+bool IsBookkeepingComponent(const std::string& name)
+{
+  return name == "Sweeps" || name == "Converged" || name == "SmoothingSeconds";
+}
+
+std::string FormatQualityTable(const QualitySummary& summary)
+{
+  const std::string header = "Quality";
+  std::size_t nameWidth = header.size();
+  for (const auto& name : summary.Names)
+  {
+    nameWidth = std::max(nameWidth, name.size());
+  }
+  std::vector<std::pair<std::string, std::string>> cells;
+  std::size_t valueWidth = 12;
+  for (std::size_t i = 0; i < summary.Names.size(); ++i)
+  {
+    const Unit unit = UnitOf(summary.Names[i]);
+    cells.emplace_back(IsBookkeepingComponent(summary.Names[i])
+        ? std::string("-")
+        : FormatValue(At(summary.Input, i), unit),
+      FormatValue(At(summary.Output, i), unit));
+    valueWidth = std::max({ valueWidth, cells.back().first.size() + 2, cells.back().second.size() + 2 });
+  }
+
+  std::ostringstream out;
+  out << PadRight(header, nameWidth) << PadLeft("input", valueWidth) << PadLeft("output", valueWidth)
+      << "\n";
+  if (!summary.Present)
+  {
+    out << "(no QualitySummary in the smoother's output: nothing to compare)\n";
+    return out.str();
+  }
+  for (std::size_t i = 0; i < summary.Names.size(); ++i)
+  {
+    out << PadRight(summary.Names[i], nameWidth) << PadLeft(cells[i].first, valueWidth)
+        << PadLeft(cells[i].second, valueWidth) << "\n";
+  }
+  return out.str();
+}
+
+std::string FormatMetricsJson(const QualitySummary& summary, const MetricsContext& context)
+{
+  auto output = [&](const std::string& name) {
+    const int i = summary.Present ? summary.Find(name) : -1;
+    return i < 0 ? std::nan("") : At(summary.Output, static_cast<std::size_t>(i));
+  };
+  const double sweeps = output("Sweeps");
+  const double converged = output("Converged");
+  double seconds = output("SmoothingSeconds");
+  if (!std::isfinite(seconds))
+  {
+    seconds = context.WallSeconds; // placeholder filters may not time themselves
+  }
+
+  std::ostringstream out;
+  out << "{\n";
+  out << "  \"input\": " << (summary.Present ? QualityObject(summary, summary.Input) : "null")
+      << ",\n";
+  out << "  \"output\": " << (summary.Present ? QualityObject(summary, summary.Output) : "null")
+      << ",\n";
+  out << "  \"sweeps\": " << JsonNumber(sweeps) << ",\n";
+  out << "  \"converged\": " << (std::isfinite(converged) ? JsonBool(converged != 0) : "null")
+      << ",\n";
+  out << "  \"seconds\": " << JsonNumber(seconds) << ",\n";
+  out << "  \"wall_seconds\": " << JsonNumber(context.WallSeconds) << ",\n";
+  out << "  \"settings\": " << ObjectOf(context.Settings) << ",\n";
+  out << "  \"files\": "
+      << ObjectOf({ { "input", JsonString(context.InputPath) },
+           { "output", JsonString(context.OutputPath) } })
+      << ",\n";
+  out << "  \"version\": " << JsonString(context.Version) << "\n";
+  out << "}\n";
+  return out.str();
+}
+
+std::string JsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (const char ch : text)
+  {
+    const auto c = static_cast<unsigned char>(ch);
+    switch (c)
+    {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      default:
+        if (c < 0x20)
+        {
+          char buffer[8];
+          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+          out += buffer;
+        }
+        else
+        {
+          out += ch; // UTF-8 bytes pass through unchanged, which JSON allows
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null"; // JSON has no NaN/Infinity
+  }
+  if (value == 0)
+  {
+    return "0"; // also turns -0 into 0
+  }
+  // The shortest of 15..17 significant digits that reads back as the same double: exact, but
+  // 0.1 stays "0.1". %g never emits a leading '+' or a bare '.', both invalid in JSON.
+  for (const char* format : { "%.15g", "%.16g" })
+  {
+    const std::string text = Printf(format, value);
+    if (std::strtod(text.c_str(), nullptr) == value)
+    {
+      return text;
+    }
+  }
+  return Printf("%.17g", value);
+}
+
+std::string JsonBool(bool value)
+{
+  return value ? "true" : "false";
+}
+
+} // namespace quadsmooth

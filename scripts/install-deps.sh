@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Install everything a fresh Debian 12 needs to build and test the project.
+# Fast on reruns: apt is only touched when a package is missing.
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive  # CI has no stdin: never prompt
+
+packages=(
+  # toolchain
+  cmake g++ make pkgconf
+  # ParaView 5.11 (its VTK 9.2, the GUI for the GUI test, pvpython/pvbatch)
+  paraview paraview-dev python3-paraview
+  # what ParaView's/VTK's CMake config find_package()s for the components we use
+  python3-dev libdouble-conversion-dev libexpat1-dev liblzma-dev zlib1g-dev
+  libopenmpi-dev openmpi-bin
+  # the project's own dependencies
+  libeigen3-dev libgtest-dev
+  # the paraview GUI test runs under a virtual X server
+  xvfb xauth
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == installed ]] || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo=()
+[[ $(id -u) -eq 0 ]] || sudo=(sudo)
+"${sudo[@]}" apt-get update
+"${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
