@@ -104,8 +104,6 @@ paraview_plugin_build(
   LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
   PLUGINS              ${elasticquad_plugins})
-set(ELASTICQUAD_PLUGIN_FILE
-  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/ElasticQuadSmoothing/ElasticQuadSmoothing.so")
 
 # Consumers of ElasticQuad::Smoothing / ElasticQuadCore come last.
 add_subdirectory(Tools/quadsmooth)

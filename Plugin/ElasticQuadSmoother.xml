@@ -73,14 +73,18 @@
                          label="Sweep Mode"
                          command="SetSweepMode"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Jacobi" />
+          <Entry value="2" text="Colored Gauss-Seidel" />
           <Entry value="1" text="Gauss-Seidel" />
+          <Entry value="0" text="Jacobi" />
         </EnumerationDomain>
-        <Documentation>Jacobi: every vertex solves against the previous sweep's positions
-        (parallel, relaxed by Relaxation Factor). Gauss-Seidel: each vertex moves as soon as
-        it is solved (sequential, fewer sweeps).</Documentation>
+        <Documentation>Colored Gauss-Seidel (default): vertices that share no quad are solved
+        together on all cores, each moving as soon as it is solved; few sweeps. Gauss-Seidel:
+        one vertex after the other (the paper's sequential procedure). Jacobi: every vertex
+        solves against the previous sweep's positions (the paper's parallel procedure, relaxed
+        by Relaxation Factor); keeps symmetric meshes symmetric but needs many more
+        sweeps.</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="RelaxationFactor"
@@ -212,7 +216,8 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Distortion guard (not in the paper): a vertex move may not raise a
-        quad's Oddy distortion above both its value before the move and this bound, so the
+        quad's Oddy distortion above both the worst distortion among the vertex's quads before
+        the move and this bound, so the
         worst output cell is never worse than max(worst input cell, bound). Without it, rough
         graded meshes drift towards slivers over many sweeps. Use a huge value to turn it
         off.</Documentation>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Install dependencies, build, then smooth the first sample mesh with quadsmooth.
+# Install dependencies, build, then smooth the paper-like sample mesh with quadsmooth.
 # Extra arguments go to quadsmooth before the file names.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +13,7 @@ if [[ ! -x "$tool" ]]; then  # in case its owner moves it elsewhere in the tree
 fi
 [[ -n "$tool" && -x "$tool" ]] || { echo "demo: quadsmooth was not built" >&2; exit 1; }
 
-input=$(find Data -maxdepth 1 -name '*.vtp' | sort | head -n 1)
+input=Data/rectangle_circle.vtp  # the paper-like sample: rectangle joined to a half-disk
 [[ -n "$input" ]] || { echo "demo: no Data/*.vtp sample mesh" >&2; exit 1; }
 output_dir=$(mktemp -d /tmp/quadsmooth-demo.XXXXXX)
 output="$output_dir/$(basename "$input" .vtp)-smoothed.vtp"

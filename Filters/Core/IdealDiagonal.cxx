@@ -122,20 +122,31 @@ IdealDiagonal ComputeIdealDiagonal(
   {
     return best;
   }
-  std::vector<double> candidates;
+  // Up to 9 intersections and 6 stationary points, kept on the stack: this runs for every
+  // quad of every vertex in every sweep.
+  double candidates[15];
+  int numberOfCandidates = 0;
   for (const std::array<double, 4>& cubic : { CubicJK(terms), CubicJP(terms), CubicKP(terms) })
   {
-    const std::vector<double> roots = RealCubicRoots(cubic[0], cubic[1], cubic[2], cubic[3]);
-    candidates.insert(candidates.end(), roots.begin(), roots.end());
+    double roots[3];
+    const int count = RealCubicRoots(cubic[0], cubic[1], cubic[2], cubic[3], roots);
+    for (int i = 0; i < count; ++i)
+    {
+      candidates[numberOfCandidates++] = roots[i];
+    }
   }
   for (const std::vector<double>& points :
     { StationaryPointsJ(terms), StationaryPointsK(terms), StationaryPointsP(terms) })
   {
-    candidates.insert(candidates.end(), points.begin(), points.end());
+    for (const double m : points)
+    {
+      candidates[numberOfCandidates++] = m;
+    }
   }
   best.Distortion = InvertedCornerDistortion;
-  for (const double m : candidates)
+  for (int i = 0; i < numberOfCandidates; ++i)
   {
+    const double m = candidates[i];
     if (!std::isfinite(m))
     {
       continue;

@@ -2,31 +2,73 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ElasticQuad
 {
 namespace
 {
-// Coefficients below this fraction of the largest one count as zero.
-constexpr double NegligibleCoefficient = 1e-13;
-
-void PolishCubicRoot(double c3, double c2, double c1, double c0, double& x)
+struct Cubic
 {
-  for (int iteration = 0; iteration < 4; ++iteration)
+  double C3, C2, C1, C0;
+  double Value(double x) const { return ((this->C3 * x + this->C2) * x + this->C1) * x + this->C0; }
+  double Slope(double x) const { return (3.0 * this->C3 * x + 2.0 * this->C2) * x + this->C1; }
+  /// Size of the terms at x: what "zero" is measured against.
+  double Scale(double x) const
   {
-    const double value = ((c3 * x + c2) * x + c1) * x + c0;
-    const double slope = (3.0 * c3 * x + 2.0 * c2) * x + c1;
-    if (slope == 0.0 || !std::isfinite(slope))
+    const double ax = std::abs(x);
+    return ((std::abs(this->C3) * ax + std::abs(this->C2)) * ax + std::abs(this->C1)) * ax +
+      std::abs(this->C0);
+  }
+};
+
+// The root in [lo, hi] where p changes sign: Newton steps, falling back to bisection whenever
+// a step leaves the bracket or stalls (rtsafe, Numerical Recipes 9.4). Converges for any
+// scaling of the coefficients, which the closed forms do not.
+double RootInBracket(const Cubic& p, double lo, double hi, double guess)
+{
+  double valueLo = p.Value(lo);
+  if (valueLo == 0.0)
+  {
+    return lo;
+  }
+  if (p.Value(hi) == 0.0)
+  {
+    return hi;
+  }
+  double x = (guess > lo && guess < hi) ? guess : 0.5 * (lo + hi);
+  double previousStep = hi - lo;
+  for (int iteration = 0; iteration < 200; ++iteration)
+  {
+    const double value = p.Value(x);
+    if (value == 0.0)
     {
-      return;
+      return x;
     }
-    const double next = x - value / slope;
-    if (!std::isfinite(next))
+    if ((value < 0.0) == (valueLo < 0.0))
     {
-      return;
+      lo = x;
+      valueLo = value;
+    }
+    else
+    {
+      hi = x;
+    }
+    const double slope = p.Slope(x);
+    double next = (slope != 0.0) ? x - value / slope : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi) || std::abs(next - x) > 0.5 * std::abs(previousStep))
+    {
+      next = 0.5 * (lo + hi); // bisect
+    }
+    previousStep = next - x;
+    const double resolution = 4.0 * std::numeric_limits<double>::epsilon() * std::abs(next);
+    if (std::abs(next - x) <= resolution || hi - lo <= resolution)
+    {
+      return next;
     }
     x = next;
   }
+  return x;
 }
 } // namespace
 
@@ -40,9 +82,9 @@ std::vector<double> RealQuadraticRoots(double c2, double c1, double c0)
   c2 /= scale;
   c1 /= scale;
   c0 /= scale;
-  if (std::abs(c2) <= NegligibleCoefficient)
+  if (c2 == 0.0)
   {
-    if (std::abs(c1) <= NegligibleCoefficient)
+    if (c1 == 0.0)
     {
       return {};
     }
@@ -61,52 +103,112 @@ std::vector<double> RealQuadraticRoots(double c2, double c1, double c0)
   return { q / c2, c0 / q };
 }
 
-std::vector<double> RealCubicRoots(double c3, double c2, double c1, double c0)
+namespace
 {
-  const double scale = std::max({ std::abs(c3), std::abs(c2), std::abs(c1), std::abs(c0) });
-  if (scale == 0.0 || !std::isfinite(scale))
-  {
-    return {};
-  }
-  c3 /= scale;
-  c2 /= scale;
-  c1 /= scale;
-  c0 /= scale;
-  if (std::abs(c3) <= NegligibleCoefficient)
-  {
-    return RealQuadraticRoots(c2, c1, c0);
-  }
-  // Monic form x^3 + a x^2 + b x + c, solved as in Numerical Recipes (5.6).
-  const double a = c2 / c3;
-  const double b = c1 / c3;
-  const double c = c0 / c3;
+// Closed-form roots of the monic cubic (Numerical Recipes 5.6): accurate when the
+// coefficients are well scaled, and then a starting point from which the safeguarded Newton
+// needs a step or two; a poor guess only costs bisection steps.
+int ClosedFormCubicGuesses(const Cubic& p, double (&guesses)[3])
+{
+  const double a = p.C2 / p.C3;
+  const double b = p.C1 / p.C3;
+  const double c = p.C0 / p.C3;
   const double q = (a * a - 3.0 * b) / 9.0;
   const double r = (2.0 * a * a * a - 9.0 * a * b + 27.0 * c) / 54.0;
-  std::vector<double> roots;
   if (r * r < q * q * q)
   {
     const double theta = std::acos(std::clamp(r / std::sqrt(q * q * q), -1.0, 1.0));
     const double twoSqrtQ = -2.0 * std::sqrt(q);
     const double pi = 3.14159265358979323846;
-    roots = { twoSqrtQ * std::cos(theta / 3.0) - a / 3.0,
-      twoSqrtQ * std::cos((theta + 2.0 * pi) / 3.0) - a / 3.0,
-      twoSqrtQ * std::cos((theta - 2.0 * pi) / 3.0) - a / 3.0 };
+    guesses[0] = twoSqrtQ * std::cos(theta / 3.0) - a / 3.0;
+    guesses[1] = twoSqrtQ * std::cos((theta + 2.0 * pi) / 3.0) - a / 3.0;
+    guesses[2] = twoSqrtQ * std::cos((theta - 2.0 * pi) / 3.0) - a / 3.0;
+    return 3;
   }
-  else
+  const double s = -std::copysign(std::cbrt(std::abs(r) + std::sqrt(r * r - q * q * q)), r);
+  guesses[0] = s + ((s == 0.0) ? 0.0 : q / s) - a / 3.0;
+  return 1;
+}
+} // namespace
+
+int RealCubicRoots(double c3, double c2, double c1, double c0, double (&roots)[3])
+{
+  const double scale = std::max({ std::abs(c3), std::abs(c2), std::abs(c1), std::abs(c0) });
+  if (scale == 0.0 || !std::isfinite(scale))
   {
-    const double s = -std::copysign(std::cbrt(std::abs(r) + std::sqrt(r * r - q * q * q)), r);
-    const double t = (s == 0.0) ? 0.0 : q / s;
-    roots = { s + t - a / 3.0 };
-    // A (near) double root: the complex pair's real part is then a real root too.
-    if (std::abs(s - t) <= 1e-7 * std::max(1.0, std::abs(s) + std::abs(t)))
+    return 0;
+  }
+  const Cubic p{ c3 / scale, c2 / scale, c1 / scale, c0 / scale };
+  int count = 0;
+  if (p.C3 == 0.0)
+  {
+    for (const double root : RealQuadraticRoots(p.C2, p.C1, p.C0))
     {
-      roots.push_back(-0.5 * (s + t) - a / 3.0);
+      roots[count++] = root;
+    }
+    return count;
+  }
+  // The critical points split the line into monotone pieces, each holding at most one root;
+  // every root lies within Cauchy's bound 1 + max|c_i / c3|.
+  const double bound = 1.0 + std::max({ std::abs(p.C2), std::abs(p.C1), std::abs(p.C0) }) /
+      std::abs(p.C3);
+  double breaks[4];
+  int numberOfBreaks = 0;
+  breaks[numberOfBreaks++] = -bound;
+  for (const double critical : RealQuadraticRoots(3.0 * p.C3, 2.0 * p.C2, p.C1))
+  {
+    if (std::abs(critical) < bound)
+    {
+      breaks[numberOfBreaks++] = critical;
     }
   }
-  for (double& root : roots)
+  breaks[numberOfBreaks++] = bound;
+  std::sort(breaks, breaks + numberOfBreaks);
+  double guesses[3];
+  const int numberOfGuesses = ClosedFormCubicGuesses(p, guesses);
+  for (int i = 0; i + 1 < numberOfBreaks; ++i)
   {
-    PolishCubicRoot(c3, c2, c1, c0, root);
+    const double lo = breaks[i];
+    const double hi = breaks[i + 1];
+    const double valueLo = p.Value(lo);
+    const double valueHi = p.Value(hi);
+    if ((valueLo < 0.0) != (valueHi < 0.0) || valueHi == 0.0)
+    {
+      double guess = 0.5 * (lo + hi);
+      for (int g = 0; g < numberOfGuesses; ++g)
+      {
+        if (guesses[g] > lo && guesses[g] < hi)
+        {
+          guess = guesses[g];
+        }
+      }
+      roots[count++] = RootInBracket(p, lo, hi, guess);
+    }
   }
-  return roots;
+  // A double (or triple) root touches zero at a critical point without a sign change.
+  for (int i = 1; i + 1 < numberOfBreaks && count < 3; ++i)
+  {
+    const double x = breaks[i];
+    if (std::abs(p.Value(x)) <= 1e-12 * p.Scale(x))
+    {
+      bool known = false;
+      for (int k = 0; k < count; ++k)
+      {
+        known = known || std::abs(roots[k] - x) <= 1e-7 * (1.0 + std::abs(x));
+      }
+      if (!known)
+      {
+        roots[count++] = x;
+      }
+    }
+  }
+  return count;
+}
+
+std::vector<double> RealCubicRoots(double c3, double c2, double c1, double c0)
+{
+  double roots[3];
+  const int count = RealCubicRoots(c3, c2, c1, c0, roots);
+  return std::vector<double>(roots, roots + count);
 }
 } // namespace ElasticQuad

@@ -20,9 +20,9 @@ std::array<Vector2, 4> Corners(const std::vector<Vector2>& positions, const Quad
 }
 
 // The mesh-wide form of KeepsQuadsAcceptable: true when the quad, going from `before` to
-// `after`, loses a valid corner or rises above both its old distortion and the bound.
+// `after`, loses a valid corner or rises above `allowed`.
 bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<Vector2>& after,
-  const Quad& quad, double distortionBound)
+  const Quad& quad, double allowed)
 {
   const std::array<Vector2, 4> old = Corners(before, quad);
   const std::array<Vector2, 4> now = Corners(after, quad);
@@ -36,8 +36,7 @@ bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<V
       return true;
     }
   }
-  const double distortionAfter = QuadDistortion(now);
-  return distortionAfter > distortionBound && distortionAfter > QuadDistortion(old);
+  return QuadDistortion(now) > allowed;
 }
 
 // Vertices are compared by their Newton displacement relative to their own size, so the
@@ -53,7 +52,40 @@ struct SweepState
   const std::vector<double>& Size;
   const SmoothingSettings& Settings;
   const std::vector<Index>& MovableList;
+  /// For ColoredGaussSeidel: the movable vertices grouped by colour.
+  const std::vector<std::vector<Index>>& ColorClasses;
 };
+
+double ColoredGaussSeidelSweep(
+  const SweepState& state, const ParallelFor& parallelFor, std::vector<Vector2>& positions)
+{
+  double largest = 0.0;
+  std::vector<double> relativeMoves;
+  for (const std::vector<Index>& members : state.ColorClasses)
+  {
+    const Index count = static_cast<Index>(members.size());
+    relativeMoves.assign(count, 0.0);
+    // No two members share a quad, so each reads only resting neighbours and writes only its
+    // own position: no races, and the same result for any split of the range.
+    parallelFor(count, [&](Index begin, Index end) {
+      VertexSprings springs;
+      for (Index n = begin; n < end; ++n)
+      {
+        const Index v = members[n];
+        GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
+        const VertexSolution solution =
+          SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
+        positions[v] += solution.Displacement;
+        relativeMoves[n] = RelativeMove(solution, state.Size[v]);
+      }
+    });
+    for (const double move : relativeMoves)
+    {
+      largest = std::max(largest, move);
+    }
+  }
+  return largest;
+}
 
 double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions)
 {
@@ -99,6 +131,31 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
   // round puts at least one more vertex back, and the old positions lose no corner.
   const Index numberOfQuads = static_cast<Index>(state.Mesh.Quads.size());
   std::vector<std::uint8_t> badQuad(numberOfQuads, 0);
+  // What each quad may rise to: the bound, or the worst quad around any of its vertices
+  // before the sweep, whichever is larger (the guard of KeepsQuadsAcceptable, mesh-wide).
+  std::vector<double> oldDistortion(numberOfQuads);
+  parallelFor(numberOfQuads, [&](Index begin, Index end) {
+    for (Index q = begin; q < end; ++q)
+    {
+      oldDistortion[q] = QuadDistortion(Corners(positions, state.Mesh.Quads[q]));
+    }
+  });
+  std::vector<double> allowed(numberOfQuads);
+  parallelFor(numberOfQuads, [&](Index begin, Index end) {
+    for (Index q = begin; q < end; ++q)
+    {
+      double worst = state.Settings.Newton.DistortionBound;
+      for (const Index v : state.Mesh.Quads[q])
+      {
+        for (Index i = state.Mesh.VertexQuadOffsets[v]; i < state.Mesh.VertexQuadOffsets[v + 1];
+             ++i)
+        {
+          worst = std::max(worst, oldDistortion[state.Mesh.VertexQuads[i]]);
+        }
+      }
+      allowed[q] = worst;
+    }
+  });
   for (int pass = 0;; ++pass)
   {
     std::atomic<bool> anyBad{ false };
@@ -106,10 +163,7 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
       bool found = false;
       for (Index q = begin; q < end; ++q)
       {
-        badQuad[q] = BecomesUnacceptable(positions, next, state.Mesh.Quads[q],
-                       state.Settings.Newton.DistortionBound)
-          ? 1
-          : 0;
+        badQuad[q] = BecomesUnacceptable(positions, next, state.Mesh.Quads[q], allowed[q]) ? 1 : 0;
         found = found || badQuad[q];
       }
       if (found)
@@ -165,6 +219,41 @@ void SerialFor(Index n, const std::function<void(Index begin, Index end)>& body)
   }
 }
 
+std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable)
+{
+  std::vector<int> color(mesh.NumberOfPoints, -1);
+  std::vector<std::uint8_t> taken;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (!movable[v])
+    {
+      continue;
+    }
+    taken.assign(taken.size(), 0);
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      for (const Index other : mesh.Quads[mesh.VertexQuads[n]])
+      {
+        if (other != v && color[other] >= 0)
+        {
+          if (static_cast<std::size_t>(color[other]) >= taken.size())
+          {
+            taken.resize(color[other] + 1, 0);
+          }
+          taken[color[other]] = 1;
+        }
+      }
+    }
+    int chosen = 0;
+    while (chosen < static_cast<int>(taken.size()) && taken[chosen])
+    {
+      ++chosen;
+    }
+    color[v] = chosen;
+  }
+  return color;
+}
+
 std::vector<std::uint8_t> MovableVertices(
   const QuadMesh& mesh, const std::vector<std::uint8_t>& pinned)
 {
@@ -190,7 +279,20 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       movableList.push_back(v);
     }
   }
-  const SweepState state{ mesh, size, settings, movableList };
+  std::vector<std::vector<Index>> colorClasses;
+  if (settings.Mode == SweepMode::ColoredGaussSeidel)
+  {
+    const std::vector<int> color = ColorMovableVertices(mesh, movable);
+    for (const Index v : movableList)
+    {
+      if (static_cast<std::size_t>(color[v]) >= colorClasses.size())
+      {
+        colorClasses.resize(color[v] + 1);
+      }
+      colorClasses[color[v]].push_back(v);
+    }
+  }
+  const SweepState state{ mesh, size, settings, movableList, colorClasses };
   std::vector<Vector2> next;
   if (settings.Mode == SweepMode::Jacobi)
   {
@@ -203,9 +305,19 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   }
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {
-    result.LargestRelativeMove = settings.Mode == SweepMode::Jacobi
-      ? JacobiSweep(state, parallelFor, positions, next, result.PulledBackMoves)
-      : GaussSeidelSweep(state, positions);
+    switch (settings.Mode)
+    {
+      case SweepMode::Jacobi:
+        result.LargestRelativeMove =
+          JacobiSweep(state, parallelFor, positions, next, result.PulledBackMoves);
+        break;
+      case SweepMode::GaussSeidel:
+        result.LargestRelativeMove = GaussSeidelSweep(state, positions);
+        break;
+      case SweepMode::ColoredGaussSeidel:
+        result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
+        break;
+    }
     result.Sweeps = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
     if (observer && !observer(sweep, result.LargestRelativeMove))

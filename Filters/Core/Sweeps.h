@@ -23,7 +23,12 @@ enum class SweepMode
   /// RelaxationFactor of its step at the end of the sweep (Listing 2, under-relaxed).
   Jacobi,
   /// Each vertex moves by its full step as soon as it is solved (Listing 1).
-  GaussSeidel
+  GaussSeidel,
+  /// Gauss-Seidel in colour order: vertices that share no quad get the same colour and are
+  /// solved together in parallel, each against its (differently coloured, resting)
+  /// neighbours. Converges like Gauss-Seidel, runs on every core like Jacobi, and is
+  /// independent of the thread count because the colouring depends only on the mesh.
+  ColoredGaussSeidel
 };
 
 struct SmoothingSettings
@@ -65,6 +70,10 @@ struct SmoothingResult
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions);
+
+/// A colour per movable vertex (-1 for the others) such that two movable vertices of one quad
+/// never share a colour: greedy, in vertex order, so it depends only on the mesh.
+std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable);
 
 /// The vertices a smoother may move: used, interior (not on the boundary) and not pinned.
 std::vector<std::uint8_t> MovableVertices(

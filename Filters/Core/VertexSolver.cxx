@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ElasticQuad
@@ -119,6 +120,12 @@ double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2
 bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
   double distortionBound)
 {
+  double worstBefore = 0.0;
+  for (const DiagonalSpringInput& quad : springs.Diagonals)
+  {
+    worstBefore = std::max(worstBefore, QuadDistortionWithVertexAt(quad, from));
+  }
+  const double allowed = std::max(worstBefore, distortionBound);
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
     bool before[3];
@@ -132,9 +139,7 @@ bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, con
         return false;
       }
     }
-    const double distortionAfter = QuadDistortionWithVertexAt(quad, to);
-    if (distortionAfter > distortionBound &&
-      distortionAfter > QuadDistortionWithVertexAt(quad, from))
+    if (QuadDistortionWithVertexAt(quad, to) > allowed)
     {
       return false;
     }

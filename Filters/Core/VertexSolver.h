@@ -25,8 +25,9 @@ struct NewtonSettings
   int MaximumIterations = 20;
   double ResidualTolerance = 1e-10; ///< on |f|, which is dimensionless
   double StepTolerance = 1e-8;      ///< on |step| / size_P
-  /// A move may not raise a quad's Oddy distortion above both its value before the move and
-  /// this bound (see KeepsQuadsAcceptable). Infinity turns the guard off (validity only).
+  /// A move may not raise a quad's Oddy distortion above both the worst distortion around the
+  /// vertex before the move and this bound (see KeepsQuadsAcceptable). Infinity turns the
+  /// guard off (validity only).
   double DistortionBound = 2.0;
 };
 
@@ -63,12 +64,14 @@ VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters&
 
 /// True when moving the vertex from `from` to `to` keeps, in every quad at the vertex,
 /// (1) every corner with positive area positive, and (2) the quad's Oddy distortion at most
-/// max(its distortion before, distortionBound).
+/// max(the worst distortion among the vertex's quads before the move, distortionBound).
 ///
 /// (2) is not in the paper. Without it, on rough graded meshes (thin cells along a wall) the
 /// sweeps drift: the springs trade shape for size a little more every sweep until cells
 /// collapse to slivers with a positive but vanishing area, which (1) alone allows. With it the
-/// worst cell of the output is never worse than max(worst cell of the input, bound).
+/// worst cell of the output is never worse than max(worst cell of the input, bound). Bounding
+/// by the neighbourhood's worst rather than each quad's own value lets a move improve a bad
+/// quad at a moderate cost to a good neighbour, so cells do not pile up at the bound.
 bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
   double distortionBound);
 

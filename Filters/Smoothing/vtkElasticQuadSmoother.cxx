@@ -330,7 +330,9 @@ int vtkElasticQuadSmoother::RequestData(
   const QuadMesh& mesh = built.Mesh;
 
   SmoothingSettings settings;
-  settings.Mode = this->SweepMode == GAUSS_SEIDEL ? SweepMode::GaussSeidel : SweepMode::Jacobi;
+  settings.Mode = this->SweepMode == GAUSS_SEIDEL ? SweepMode::GaussSeidel
+    : this->SweepMode == JACOBI                   ? SweepMode::Jacobi
+                                                  : SweepMode::ColoredGaussSeidel;
   settings.RelaxationFactor = this->RelaxationFactor;
   settings.MaximumSweeps = this->MaximumNumberOfSweeps;
   settings.Tolerance = this->ConvergenceTolerance;
@@ -452,8 +454,8 @@ int vtkElasticQuadSmoother::RequestData(
 void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SweepMode: " << (this->SweepMode == GAUSS_SEIDEL ? "GaussSeidel" : "Jacobi")
-     << "\n";
+  const char* const modeNames[] = { "Jacobi", "GaussSeidel", "ColoredGaussSeidel" };
+  os << indent << "SweepMode: " << modeNames[this->SweepMode] << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "MaximumNumberOfSweeps: " << this->MaximumNumberOfSweeps << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";

@@ -8,7 +8,8 @@
  * every quad side is a spring whose rest length comes from a per-vertex size field, and
  * every quad diagonal is a spring whose rest length minimises the Oddy distortion of its
  * quad and whose stiffness grows with that distortion. Each vertex is solved on its own by
- * a semi-smooth Newton method, in parallel (Jacobi) or sequential (Gauss-Seidel) sweeps,
+ * a semi-smooth Newton method, in parallel (Jacobi, or Gauss-Seidel over a vertex colouring)
+ * or sequential (Gauss-Seidel) sweeps,
  * until the largest move falls below ConvergenceTolerance times the local size.
  * Topology never changes.
  *
@@ -40,7 +41,7 @@
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
  * vertex step is safeguarded so no corner of its quads becomes inverted and no quad's
- * distortion rises above both its old value and DistortionBound (a guard the paper does not
+ * distortion rises above both the worst around the vertex and DistortionBound (a guard the paper does not
  * have; see there), and after every Jacobi sweep quads that the simultaneous moves of their
  * vertices would spoil are pulled back.
  *
@@ -68,8 +69,13 @@ public:
   {
     /** Every vertex solves against the positions of the previous sweep; parallel. */
     JACOBI = 0,
-    /** Each vertex moves as soon as it is solved; sequential, fewer sweeps. */
-    GAUSS_SEIDEL = 1
+    /** Each vertex moves as soon as it is solved (the paper's Listing 1); sequential. */
+    GAUSS_SEIDEL = 1,
+    /**
+     * Gauss-Seidel in vertex-colour order: vertices sharing no quad are solved together in
+     * parallel. Converges in about as few sweeps as GAUSS_SEIDEL and uses every core.
+     */
+    COLORED_GAUSS_SEIDEL = 2
   };
 
   /** Which generalized Jacobian the per-vertex semi-smooth Newton uses for diagonals. */
@@ -82,11 +88,16 @@ public:
   };
 
   ///@{
-  /** Sweep mode, JACOBI (default) or GAUSS_SEIDEL. */
-  vtkSetClampMacro(SweepMode, int, JACOBI, GAUSS_SEIDEL);
+  /**
+   * Sweep mode: COLORED_GAUSS_SEIDEL (default: parallel, and 200-750 sweeps on the sample
+   * meshes), GAUSS_SEIDEL (sequential) or JACOBI (parallel, keeps symmetric meshes symmetric,
+   * but needs 700-2600 sweeps there).
+   */
+  vtkSetClampMacro(SweepMode, int, JACOBI, COLORED_GAUSS_SEIDEL);
   vtkGetMacro(SweepMode, int);
   void SetSweepModeToJacobi() { this->SetSweepMode(JACOBI); }
   void SetSweepModeToGaussSeidel() { this->SetSweepMode(GAUSS_SEIDEL); }
+  void SetSweepModeToColoredGaussSeidel() { this->SetSweepMode(COLORED_GAUSS_SEIDEL); }
   ///@}
 
   ///@{
@@ -160,7 +171,8 @@ public:
   ///@{
   /**
    * Distortion guard (not in the paper): a vertex move may not raise a quad's Oddy
-   * distortion above both its value before the move and this bound. Without it, rough graded
+   * distortion above both the worst distortion among the vertex's quads before the move and
+   * this bound. Without it, rough graded
    * meshes (thin cells along a wall) drift towards slivers over hundreds of sweeps; with it
    * the worst output cell is never worse than max(worst input cell, bound). Default 2 (a 2:1
    * rectangle scores 1.125). VTK_DOUBLE_MAX turns the guard off (validity is still kept).
@@ -171,7 +183,7 @@ public:
 
   ///@{
   /**
-   * Threads for the Jacobi sweep and the quality measures; 0 (default) uses every core.
+   * Threads for the parallel sweeps; 0 (default) uses every core.
    * The result is the same bit for bit for any number of threads.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -197,7 +209,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SweepMode = JACOBI;
+  int SweepMode = COLORED_GAUSS_SEIDEL;
   double RelaxationFactor = 0.5;
   int MaximumNumberOfSweeps = 5000;
   double ConvergenceTolerance = 1e-4;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iomanip>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -483,6 +484,104 @@ TEST(IdealDiagonal, MatchesBruteForceScan)
   }
   EXPECT_GT(reflexCases, 300);
   RecordProperty("WorstRelativeGap", std::to_string(worstGap));
+}
+
+// The same scan on thin and sharp quads: a random convex quad stretched 3 to 30 times along a
+// random direction, corners down to sin = 0.01.
+TEST(IdealDiagonal, MatchesBruteForceScanOnThinQuads)
+{
+  const std::uint64_t seed = TestSeed(307);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int failures = 0, checked = 0;
+  for (int sample = 0; sample < 600; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    std::array<Vector2, 4> quad = RandomConvexQuad(random, 0.01);
+    const double stretch = 3.0 + 27.0 * unit(random);
+    const double direction = 3.141592653589793 * unit(random);
+    const Vector2 axis(std::cos(direction), std::sin(direction));
+    for (Vector2& point : quad)
+    {
+      point += (stretch - 1.0) * point.dot(axis) * axis;
+    }
+    const Slide s = MakeSlide(quad);
+    double lower, upper;
+    if (!s.FeasibleInterval(lower, upper))
+    {
+      continue;
+    }
+    double scanValue;
+    const double scanM = BruteForceMinimum(s, lower, upper, scanValue);
+    if (!(scanValue < 1e5))
+    {
+      continue; // hopeless shapes near the cap
+    }
+    ++checked;
+    const IdealDiagonal ideal = ComputeIdealDiagonal(s.P, s.J, s.Pi, s.K);
+    ASSERT_TRUE(ideal.Feasible);
+    const bool ok = ideal.Distortion - scanValue <= 1e-9 * (1.0 + scanValue);
+    failures += ok ? 0 : 1;
+    EXPECT_TRUE(ok || failures > 5) << "m*=" << ideal.M << " D*=" << ideal.Distortion
+                                    << " but the scan finds D=" << scanValue << " at m=" << scanM;
+  }
+  EXPECT_EQ(failures, 0) << "of " << checked << " thin quads (first 5 shown)";
+  EXPECT_GT(checked, 400);
+}
+
+// The same scan on nearly-parallelogram quads, the cells of a nearly structured mesh: the
+// leading coefficient of B.5, |PPi|^2 (s - r), vanishes when PPi passes through the midpoint
+// of JK, so B.5 is then nearly quadratic.
+TEST(IdealDiagonal, MatchesBruteForceScanOnNearParallelograms)
+{
+  const std::uint64_t seed = TestSeed(306);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int failures = 0, missedOne = 0;
+  for (int sample = 0; sample < 600; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    // A random parallelogram P, J, J + K - P, K, then Pi nudged by 10^-12 .. 10^-4 of its size.
+    const double angle = 0.3 + 2.5 * unit(random);
+    const double lengthJ = 0.5 + unit(random), lengthK = 0.5 + unit(random);
+    const double turn = 6.283185307179586 * unit(random);
+    const Vector2 p(unit(random), unit(random));
+    const Vector2 j = p + lengthJ * Vector2(std::cos(turn), std::sin(turn));
+    const Vector2 k = p + lengthK * Vector2(std::cos(turn + angle), std::sin(turn + angle));
+    const double nudge = std::pow(10.0, -12.0 + 8.0 * unit(random));
+    const double direction = 6.283185307179586 * unit(random);
+    const Vector2 pi = j + k - p + nudge * Vector2(std::cos(direction), std::sin(direction));
+    const Slide s{ p, j, pi, k };
+    double lower, upper;
+    ASSERT_TRUE(s.FeasibleInterval(lower, upper));
+    double scanValue;
+    const double scanM = BruteForceMinimum(s, lower, upper, scanValue);
+    const IdealDiagonal ideal = ComputeIdealDiagonal(s.P, s.J, s.Pi, s.K);
+    ASSERT_TRUE(ideal.Feasible);
+    const double gap = ideal.Distortion - scanValue;
+    const bool ok = gap <= 1e-9 * (1.0 + scanValue);
+    failures += ok ? 0 : 1;
+    EXPECT_TRUE(ok || failures > 5) << std::setprecision(17) << "nudge " << nudge << ": m*="
+                                    << ideal.M << " D*=" << ideal.Distortion
+                                    << " but the scan finds D=" << scanValue << " at m=" << scanM
+                                    << " for P=(" << p.transpose() << ") J=(" << j.transpose()
+                                    << ") Pi=(" << pi.transpose() << ") K=(" << k.transpose()
+                                    << ")";
+    // And the cubic B.5 keeps its root m = 1.
+    const AppendixBTerms terms = ComputeAppendixBTerms(s.P, s.J, s.Pi, s.K);
+    const std::array<double, 4> jk = CubicJK(terms);
+    bool foundOne = false;
+    for (const double m : RealCubicRoots(jk[0], jk[1], jk[2], jk[3]))
+    {
+      foundOne = foundOne || std::abs(m - 1.0) <= 1e-7;
+    }
+    missedOne += foundOne ? 0 : 1;
+    EXPECT_TRUE(foundOne || missedOne > 5) << "nudge " << nudge
+                          << ": RealCubicRoots misses m = 1 of B.5 ("
+                          << jk[0] << ", " << jk[1] << ", " << jk[2] << ", " << jk[3] << ")";
+  }
+  EXPECT_EQ(failures, 0) << "quads of 600 whose ideal diagonal is not the minimum (first 5 shown)";
+  EXPECT_EQ(missedOne, 0) << "quads of 600 whose B.5 root m = 1 is missed (first 5 shown)";
 }
 
 // (e) A square with P displaced along its diagonal: m* puts P_O back on the square's corner.

@@ -114,7 +114,8 @@ TEST(PolynomialRoots, CubicTable)
     { "nearly quadratic e=1e-11", { 1e-11, 1 - 3e-11, 2e-11 - 3, 2 }, { 1, 2, -1e11 }, 1e-12 },
     { "nearly quadratic e=1e-12", { 1e-12, 1 - 3e-12, 2e-12 - 3, 2 }, { 1, 2, -1e12 }, 1e-12 },
     // A small leading coefficient with no other terms: the root is (1e14)^(1/3), not large
-    // at all, yet all coefficients but c3 and c0 vanish.
+    // at all. Below the documented 1e-13 cut-off the cubic is treated as the constant -1 and
+    // the root is lost (the header promises "any degenerate leading coefficients handled").
     { "1e-14 x^3 - 1", { 1e-14, 0, 0, -1 }, { 46415.888336127789 }, 1e-14 },
     { "1e-12 x^3 - 1", { 1e-12, 0, 0, -1 }, { 10000 }, 1e-14 },
   };
@@ -188,8 +189,11 @@ TEST(PolynomialRoots, QuadraticTable)
   }
 }
 
-// Random cubics (normal coefficients, random scale): every root has a small residual, and
-// every sign change of a dense scan over the Cauchy bound holds a returned root.
+// Random cubics (normal coefficients, random scale; every fourth one built from three real
+// roots in [-3, 3], every fourth one nearly quadratic with c3 = 10^-13 .. 10^-6 of the rest):
+// every root has a small residual, and every sign change of a dense scan holds a returned
+// root. Two scans: over the Cauchy bound, and fine over [-10, 10] where large roots would
+// hide small ones at the coarse spacing.
 TEST(PolynomialRoots, RandomCubicsResidualAndSignChangeScan)
 {
   const std::uint64_t seed = TestSeed(201);
@@ -198,6 +202,7 @@ TEST(PolynomialRoots, RandomCubicsResidualAndSignChangeScan)
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   constexpr int Samples = 4000;
   constexpr int ScanPoints = 4000;
+  int missed = 0, badResiduals = 0;
   for (int sample = 0; sample < Samples; ++sample)
   {
     SCOPED_TRACE(CaseLabel(seed, sample));
@@ -209,38 +214,62 @@ TEST(PolynomialRoots, RandomCubicsResidualAndSignChangeScan)
     }
     if (sample % 4 == 1)
     {
-      // Roots drawn first: three real roots in [-3, 3].
       c = FromRoots(scale, 6 * unit(random) - 3, 6 * unit(random) - 3, 6 * unit(random) - 3);
+    }
+    else if (sample % 4 == 3)
+    {
+      c[0] = scale * std::pow(10.0, -13.0 + 7.0 * unit(random));
     }
     const std::vector<double> roots = RealCubicRoots(c[0], c[1], c[2], c[3]);
     ASSERT_LE(roots.size(), 3u);
+    std::ostringstream polynomial;
+    polynomial.precision(17);
+    polynomial << c[0] << " x^3 + " << c[1] << " x^2 + " << c[2] << " x + " << c[3];
     for (const double x : roots)
     {
       ASSERT_TRUE(std::isfinite(x));
-      EXPECT_LE(std::abs(static_cast<double>(CubicValue(c, x))), 1e-12 * CubicScale(c, x))
-        << "residual at " << x << " of " << c[0] << " " << c[1] << " " << c[2] << " " << c[3];
+      const bool good =
+        std::abs(static_cast<double>(CubicValue(c, x))) <= 1e-12 * CubicScale(c, x);
+      badResiduals += good ? 0 : 1;
+      EXPECT_TRUE(good || badResiduals > 5)
+        << "residual " << static_cast<double>(CubicValue(c, x)) << " at " << x << " of "
+        << polynomial.str();
     }
     // Cauchy bound: every root lies in |x| <= 1 + max |c_i / c_3|.
     const double bound =
       1.0 + std::max({ std::abs(c[1] / c[0]), std::abs(c[2] / c[0]), std::abs(c[3] / c[0]) });
-    long double previous = CubicValue(c, -bound);
-    for (int n = 1; n <= ScanPoints; ++n)
+    // Below the documented cut-off (|c3| <= 1e-13 max |c_i|) the cubic is solved as the
+    // quadratic, so its huge root is not expected: only the fine scan applies.
+    const double largest = std::max({ std::abs(c[0]), std::abs(c[1]), std::abs(c[2]), std::abs(c[3]) });
+    const bool treatedAsQuadratic = std::abs(c[0]) <= 1e-13 * largest;
+    for (const double range : { bound, std::min(bound, 10.0) })
     {
-      const double lower = -bound + 2.0 * bound * (n - 1) / ScanPoints;
-      const double upper = -bound + 2.0 * bound * n / ScanPoints;
-      const long double value = CubicValue(c, upper);
-      if ((previous < 0) != (value < 0) && previous != 0 && value != 0)
+      if (treatedAsQuadratic && range == bound && bound > 10.0)
       {
-        bool found = false;
-        for (const double x : roots)
-        {
-          found = found || (x >= lower - 1e-9 * bound && x <= upper + 1e-9 * bound);
-        }
-        EXPECT_TRUE(found) << "sign change in [" << lower << ", " << upper << "] with no root in "
-                           << Show(roots) << " for " << c[0] << " " << c[1] << " " << c[2] << " "
-                           << c[3];
+        continue;
       }
-      previous = value;
+      long double previous = CubicValue(c, -range);
+      for (int n = 1; n <= ScanPoints; ++n)
+      {
+        const double lower = -range + 2.0 * range * (n - 1) / ScanPoints;
+        const double upper = -range + 2.0 * range * n / ScanPoints;
+        const long double value = CubicValue(c, upper);
+        if ((previous < 0) != (value < 0) && previous != 0 && value != 0)
+        {
+          bool found = false;
+          for (const double x : roots)
+          {
+            found = found || (x >= lower - 1e-9 * range && x <= upper + 1e-9 * range);
+          }
+          missed += found ? 0 : 1;
+          EXPECT_TRUE(found || missed > 5)
+            << "sign change in [" << lower << ", " << upper << "] with no root in "
+            << Show(roots) << " for " << polynomial.str();
+        }
+        previous = value;
+      }
     }
   }
+  EXPECT_EQ(missed, 0) << "real roots missed (first 5 shown)";
+  EXPECT_EQ(badResiduals, 0) << "roots with a large residual (first 5 shown)";
 }

@@ -378,8 +378,9 @@ TEST(VertexSolver, ActiveCornerAndPaperSecantReachTheSameRoot)
     iterationsActive += a.Iterations;
     iterationsSecant += b.Iterations;
     // Both are roots of the same f (the force does not depend on the Jacobian choice).
-    EXPECT_LE(ReferenceForce(springsActive, active, a.Displacement).norm(), 1e-9);
-    EXPECT_LE(ReferenceForce(springsSecant, secant, b.Displacement).norm(), 1e-9)
+    // (Newton also stops on a step below StepTolerance = 1e-8 size, so |f| ends near 1e-9.)
+    EXPECT_LE(ReferenceForce(springsActive, active, a.Displacement).norm(), 1e-8);
+    EXPECT_LE(ReferenceForce(springsSecant, secant, b.Displacement).norm(), 1e-8)
       << "PaperSecant did not converge: residual " << b.Residual << " after " << b.Iterations;
     const double gap = (a.Displacement - b.Displacement).norm();
     EXPECT_LE(gap, 1e-7 * h) << "ActiveCorner t=" << a.Displacement.transpose()
@@ -431,8 +432,9 @@ TEST(VertexSolver, KeepsQuadsAcceptableRejectsAMoveAcrossANeighbour)
 
 TEST(VertexSolver, KeepsQuadsAcceptableDistortionGuard)
 {
-  // A move is refused when some quad at the vertex ends above both its distortion before the
-  // move and the bound; checked against the reference D_Oddy of the four cells.
+  // As VertexSolver.h states it: a move is refused when a quad at the vertex loses a valid
+  // corner or ends above max(the worst of the vertex's quads before the move, bound). Checked
+  // against the reference D_Oddy of the four cells of a 2 x 2 patch.
   const std::uint64_t seed = TestSeed(605);
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -446,25 +448,30 @@ TEST(VertexSolver, KeepsQuadsAcceptableDistortionGuard)
     before[centre] += 0.4 * Vector2(unit(random), unit(random));
     std::vector<Vector2> after = before;
     after[centre] += 0.4 * Vector2(unit(random), unit(random));
-    const double bound = 0.5 + 1.5 * (unit(random) + 1.0) / 2.0;
+    const double bound = 0.2 + 1.0 * (unit(random) + 1.0) / 2.0;
     const VertexSprings springs = Gather(patch, before, SpringParameters{}, centre);
-    bool acceptable = CountInvertedCells(after, patch.Geometry.Quads) == 0;
+    double worstBefore = 0.0;
     for (const Quad& q : patch.Geometry.Quads)
     {
-      const double d0 = ReferenceQuadOddy(CornersOf(before, q));
+      worstBefore = std::max(worstBefore, ReferenceQuadOddy(CornersOf(before, q)));
+    }
+    const double limit = std::max(worstBefore, bound);
+    bool acceptable = CountInvertedCells(after, patch.Geometry.Quads) == 0;
+    bool closeCall = false;
+    for (const Quad& q : patch.Geometry.Quads)
+    {
       const double d1 = ReferenceQuadOddy(CornersOf(after, q));
-      if (std::abs(d1 - bound) < 1e-9 || std::abs(d1 - d0) < 1e-9)
-      {
-        acceptable = false;
-        goto skip; // too close to call
-      }
-      acceptable = acceptable && !(d1 > bound && d1 > d0);
+      closeCall = closeCall || std::abs(d1 - limit) < 1e-9 * (1.0 + limit);
+      acceptable = acceptable && !(d1 > limit);
+    }
+    if (closeCall)
+    {
+      continue;
     }
     EXPECT_EQ(KeepsQuadsAcceptable(springs, before[centre], after[centre], bound), acceptable)
       << "from " << before[centre].transpose() << " to " << after[centre].transpose()
-      << " bound " << bound;
+      << " bound " << bound << " worst before " << worstBefore;
     (acceptable ? allowed : refused) += 1;
-  skip:;
   }
   EXPECT_GT(refused, 100);
   EXPECT_GT(allowed, 100);
@@ -497,4 +504,44 @@ TEST(VertexSolver, SolveNeverInvertsACell)
       << "solve " << n << " moved the centre to " << positions[centre].transpose();
   }
   EXPECT_GT(positions[centre].x(), 1.0 * h); // it did move right
+}
+
+TEST(VertexSolver, InfeasibleIdealDiagonalAimsAtTheSquareOfTheDesiredSize)
+{
+  // Pull the patch corner (2, 2) inside the centre's cell (1, 1) so that the cell's corner at
+  // Pi is reflex: no slide of P along the diagonal makes that quad valid. The documented
+  // fallback is the diagonal of a square of the desired size, sqrt(2) mean(desired sides).
+  const double h = 1.0;
+  Patch patch = MakePatch(2, 2, h);
+  for (std::size_t v = 0; v < patch.Geometry.Size.size(); ++v)
+  {
+    patch.Geometry.Size[v] = 1.0 + 0.1 * v;
+  }
+  const Index centre = GridIndex(2, 1, 1);
+  const Index corner = GridIndex(2, 2, 2);
+  std::vector<Vector2> positions = patch.Geometry.Positions;
+  positions[corner] = Vector2(1.3, 1.3);
+  const VertexSprings springs = Gather(patch, positions, SpringParameters{}, centre);
+  int found = 0;
+  for (const DiagonalSpringInput& d : springs.Diagonals)
+  {
+    if (d.Pi != positions[corner])
+    {
+      continue;
+    }
+    ++found;
+    ASSERT_LT(CrossReference(d.K - d.Pi, d.J - d.Pi), 0.0);
+    const Quad& cell = patch.Geometry.Quads[1 + 2 * 1];
+    double desired = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      desired += 0.5 * (patch.Geometry.Size[cell[i]] + patch.Geometry.Size[cell[(i + 1) % 4]]);
+    }
+    EXPECT_NEAR(d.RestLength, std::sqrt(2.0) * desired / 4.0, 1e-14);
+    EXPECT_NEAR((d.OptimalPosition - d.Pi).norm(), d.RestLength, 1e-14);
+    EXPECT_NEAR(CrossReference(d.OptimalPosition - d.Pi, d.P - d.Pi), 0.0, 1e-14); // on the diagonal
+    EXPECT_GT((d.OptimalPosition - d.Pi).dot(d.P - d.Pi), 0.0);
+    EXPECT_EQ(d.OptimalDistortion, 0.0);
+  }
+  EXPECT_EQ(found, 1);
 }

@@ -23,13 +23,16 @@ class SampleMesh : public ::testing::TestWithParam<const char*>
 };
 
 // Smooths to the default tolerance and checks what a user is promised.
-void ExpectSmoothedWell(vtkPolyData* input, int sweepMode)
+void ExpectSmoothedWell(vtkPolyData* input, int sweepMode = -1)
 {
   vtkNew<MessageRecorder> messages;
   vtkNew<vtkElasticQuadSmoother> smoother;
   smoother->AddObserver(vtkCommand::ErrorEvent, messages);
   smoother->SetInputData(input);
-  smoother->SetSweepMode(sweepMode);
+  if (sweepMode >= 0)
+  {
+    smoother->SetSweepMode(sweepMode);
+  }
   smoother->Update();
   vtkPolyData* output = smoother->GetOutput();
   ASSERT_TRUE(messages->Errors.empty()) << messages->Errors.front();
@@ -46,16 +49,18 @@ void ExpectSmoothedWell(vtkPolyData* input, int sweepMode)
   EXPECT_GT(Summary(output, 1, "SmoothingSeconds"), 0.0);
 }
 
-TEST_P(SampleMesh, GaussSeidelImprovesAndKeepsTheMeshValid)
+TEST_P(SampleMesh, DefaultSettingsImproveAndKeepTheMeshValid)
 {
+  // The default sweep (parallel, coloured Gauss-Seidel) must settle to the default tolerance
+  // on every graded unstructured sample mesh.
   vtkSmartPointer<vtkPolyData> input = ReadSampleMesh(GetParam());
   ASSERT_GT(input->GetNumberOfCells(), 100);
-  ExpectSmoothedWell(input, vtkElasticQuadSmoother::GAUSS_SEIDEL);
+  ExpectSmoothedWell(input);
 }
 
-TEST(DefaultSettings, ParallelJacobiSettlesOnAGradedUnstructuredMesh)
+TEST(SweepModes, RelaxedJacobiSettlesOnAGradedUnstructuredMesh)
 {
-  // Full-step Jacobi oscillates on such meshes (method.md); the default relaxed sweep must
+  // Full-step Jacobi oscillates on such meshes (method.md); the default relaxation must
   // reach the default tolerance within the default sweep cap. (The other sample meshes need
   // 1,400-2,600 sweeps: correct, but too slow for the default test run.)
   ExpectSmoothedWell(ReadSampleMesh("holdout_channel.vtp"), vtkElasticQuadSmoother::JACOBI);

@@ -39,16 +39,20 @@ std::vector<vtkIdType> AllPoints(vtkPolyData* mesh)
   return ids;
 }
 
-TEST(Settings, JacobiResultIsIndependentOfThreadCount)
+TEST(Settings, ParallelSweepsAreIndependentOfThreadCount)
 {
   auto input = ReadSampleMesh("rectangle_circle.vtp");
-  auto one = Smoothed(input, 1, vtkElasticQuadSmoother::JACOBI);
-  for (const int threads : { 2, 3, 8 })
+  for (const int mode : { vtkElasticQuadSmoother::JACOBI, vtkElasticQuadSmoother::COLORED_GAUSS_SEIDEL })
   {
-    auto many = Smoothed(input, threads, vtkElasticQuadSmoother::JACOBI);
-    EXPECT_TRUE(SamePointsBitwise(one, many, AllPoints(one))) << threads << " threads";
+    auto one = Smoothed(input, 1, mode);
+    for (const int threads : { 2, 3, 8 })
+    {
+      auto many = Smoothed(input, threads, mode);
+      EXPECT_TRUE(SamePointsBitwise(one, many, AllPoints(one)))
+        << "mode " << mode << ", " << threads << " threads";
+    }
+    EXPECT_FALSE(SamePointsBitwise(one, input, AllPoints(one))) << "the mesh must have moved";
   }
-  EXPECT_FALSE(SamePointsBitwise(one, input, AllPoints(one))) << "the mesh must have moved";
 }
 
 TEST(Settings, GaussSeidelImprovesAndKeepsTheMeshValid)

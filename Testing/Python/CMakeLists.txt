@@ -11,7 +11,8 @@ foreach (prog IN ITEMS pvpython pvbatch paraview xvfb-run mpiexec)
 endforeach ()
 
 set(test_env
-  "ELASTICQUAD_PLUGIN=${ELASTICQUAD_PLUGIN_FILE}"
+  # the plugin target's file: build/lib/paraview-5.11/plugins/ElasticQuadSmoothing/*.so
+  "ELASTICQUAD_PLUGIN=$<TARGET_FILE:ElasticQuadSmoothing>"
   # eqtest.py, and the `elasticquad` package of the build tree.
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}:${CMAKE_BINARY_DIR}/${ELASTICQUAD_PYTHON_DESTINATION}"
   # OpenMPI: CI runs as root; shared memory only, no network fabric probing.

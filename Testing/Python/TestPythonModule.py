@@ -21,6 +21,7 @@ if cls is not None:
     f.SetInputArrayToProcess(1, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "fixed")
     # Every setting once, through the wrapped setters, read back by the getters.
     f.SetSweepModeToGaussSeidel()
+    f.SetSweepModeToColoredGaussSeidel()
     f.SetSweepModeToJacobi()
     f.SetRelaxationFactor(0.6)
     f.SetMaximumNumberOfSweeps(300)

@@ -142,7 +142,7 @@ TEST(CommandLine, BadNumbers)
   ExpectError(Parse({ "--relaxation", "0", "a.vtp", "b.vtp" }), "--relaxation");
   ExpectError(Parse({ "--relaxation", "1.5", "a.vtp", "b.vtp" }), "--relaxation");
   ExpectError(Parse({ "--diagonal-weight", "inf", "a.vtp", "b.vtp" }), "--diagonal-weight");
-  ExpectError(Parse({ "--sweep", "fast", "a.vtp", "b.vtp" }), "'jacobi' or 'gauss-seidel'");
+  ExpectError(Parse({ "--sweep", "fast", "a.vtp", "b.vtp" }), "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
 }
 
 TEST(CommandLine, FirstErrorIsReported)

@@ -103,9 +103,13 @@ const std::vector<OptionSpec>& OptionTable()
         {
           o.Sweep = SweepMode::GaussSeidel;
         }
+        else if (v == "colored-gauss-seidel")
+        {
+          o.Sweep = SweepMode::ColoredGaussSeidel;
+        }
         else
         {
-          return BadValue("--sweep", v, "'jacobi' or 'gauss-seidel'");
+          return BadValue("--sweep", v, "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
         }
         return {};
       } },
@@ -159,6 +163,16 @@ const std::vector<OptionSpec>& OptionTable()
           return BadValue("--diagonal-weight", v, "a finite number >= 0");
         }
         o.DiagonalWeight = m;
+        return {};
+      } },
+    { "--distortion-bound", true,
+      [](Options& o, const std::string& v) -> std::string {
+        double b = 0;
+        if (!ParseReal(v, 0.0, HUGE_VAL, b))
+        {
+          return BadValue("--distortion-bound", v, "a finite number >= 0");
+        }
+        o.DistortionBound = b;
         return {};
       } },
     { "--no-diagonal-rescaling", false,
@@ -384,8 +398,9 @@ the mesh quality before and after.
 Options (before or after the paths; '--name=value' also works):
   --size-array NAME       point array with the desired element sizes (default: size)
   --fixed-array NAME      point array marking pinned vertices (non-zero = fixed)
-  --sweep MODE            jacobi (default) or gauss-seidel
-  --max-sweeps N          sweep cap (filter default 1000)
+  --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
+                          (sequential) or jacobi (parallel, many more sweeps)
+  --max-sweeps N          sweep cap (filter default 5000)
   --tolerance T           stop when every move is below T times the local size
                           (filter default 1e-4)
   --threads N             worker threads, 0 = all cores (default)
@@ -393,6 +408,8 @@ Options (before or after the paths; '--name=value' also works):
                           (filter default 0.5)
   --diagonal-weight M     diagonal spring weight m_d (filter default 0.5)
   --no-diagonal-rescaling do not rescale ideal diagonals to the desired sizes
+  --distortion-bound B    no move may raise a quad's Oddy distortion above both the worst
+                          around the moving vertex and B (filter default 2; not in the paper)
   --metrics FILE.json     also write the before/after quality, sweeps, convergence and
                           smoothing time as JSON
   -q, --quiet             no progress or warning output

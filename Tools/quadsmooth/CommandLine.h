@@ -24,7 +24,8 @@ enum ExitCode
 enum class SweepMode
 {
   Jacobi,
-  GaussSeidel
+  GaussSeidel,
+  ColoredGaussSeidel
 };
 
 /**
@@ -43,6 +44,7 @@ struct Options
   std::optional<int> Threads;
   std::optional<double> Relaxation;
   std::optional<double> DiagonalWeight;
+  std::optional<double> DistortionBound;
   bool NoDiagonalRescaling = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;

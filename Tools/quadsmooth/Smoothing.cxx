@@ -64,9 +64,9 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   }
   if (options.Sweep)
   {
-    smoother->SetSweepMode(*options.Sweep == SweepMode::GaussSeidel
-        ? vtkElasticQuadSmoother::GAUSS_SEIDEL
-        : vtkElasticQuadSmoother::JACOBI);
+    smoother->SetSweepMode(*options.Sweep == SweepMode::GaussSeidel ? vtkElasticQuadSmoother::GAUSS_SEIDEL
+        : *options.Sweep == SweepMode::Jacobi ? vtkElasticQuadSmoother::JACOBI
+                                              : vtkElasticQuadSmoother::COLORED_GAUSS_SEIDEL);
   }
   if (options.MaxSweeps)
   {
@@ -88,6 +88,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->SetDiagonalWeight(*options.DiagonalWeight);
   }
+  if (options.DistortionBound)
+  {
+    smoother->SetDistortionBound(*options.DistortionBound);
+  }
   if (options.NoDiagonalRescaling)
   {
     smoother->DiagonalRescalingOff();
@@ -102,15 +106,16 @@ std::vector<std::pair<std::string, std::string>> EffectiveSettings(
   return {
     { "size_array", JsonString(options.SizeArray) },
     { "fixed_array", options.FixedArray ? JsonString(*options.FixedArray) : "null" },
-    { "sweep", JsonString(s->GetSweepMode() == vtkElasticQuadSmoother::GAUSS_SEIDEL
-          ? "gauss-seidel"
-          : "jacobi") },
+    { "sweep", JsonString(s->GetSweepMode() == vtkElasticQuadSmoother::GAUSS_SEIDEL ? "gauss-seidel"
+          : s->GetSweepMode() == vtkElasticQuadSmoother::JACOBI                 ? "jacobi"
+                                                                                : "colored-gauss-seidel") },
     { "max_sweeps", JsonNumber(s->GetMaximumNumberOfSweeps()) },
     { "tolerance", JsonNumber(s->GetConvergenceTolerance()) },
     { "threads", JsonNumber(s->GetNumberOfThreads()) },
     { "relaxation", JsonNumber(s->GetRelaxationFactor()) },
     { "diagonal_weight", JsonNumber(s->GetDiagonalWeight()) },
     { "diagonal_rescaling", JsonBool(s->GetDiagonalRescaling()) },
+    { "distortion_bound", JsonNumber(s->GetDistortionBound()) },
     { "diagonal_jacobian", JsonString(s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
           ? "paper-secant"
           : "active-corner") },
