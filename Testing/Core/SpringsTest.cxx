@@ -44,24 +44,6 @@ Vector2 ReferenceSideForce(const Vector2& w, double L, double c, double d)
   return (w / l) * ((l - L) / L) * stiffness;
 }
 
-// The four corner values of {P, J, Pi, K} from the Verdict form, with the cap for invalid
-// corners: [P, J, Pi, K].
-std::array<double, 4> ReferenceCorners(
-  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
-{
-  const std::array<Vector2, 4> q{ p, j, pi, k };
-  std::array<double, 4> values;
-  for (int i = 0; i < 4; ++i)
-  {
-    const Vector2 a = q[(i + 1) % 4] - q[i];
-    const Vector2 b = q[(i + 3) % 4] - q[i];
-    values[i] = CrossReference(a, b) > 0
-      ? std::min(VerdictCornerOddy(a, b), InvertedCornerDistortion)
-      : InvertedCornerDistortion;
-  }
-  return values;
-}
-
 double Largest(const std::array<double, 4>& v)
 {
   return std::max({ v[0], v[1], v[2], v[3] });

@@ -1,5 +1,7 @@
 #include "TestMeshes.h"
 
+#include "OddyDistortion.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -262,5 +264,21 @@ std::uint64_t TestSeed(std::uint64_t fallback)
 std::string CaseLabel(std::uint64_t seed, int sample)
 {
   return "seed=" + std::to_string(seed) + " case=" + std::to_string(sample);
+}
+
+std::array<double, 4> ReferenceCorners(
+  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
+{
+  const std::array<Vector2, 4> q{ p, j, pi, k };
+  std::array<double, 4> values;
+  for (int i = 0; i < 4; ++i)
+  {
+    const Vector2 a = q[(i + 1) % 4] - q[i];
+    const Vector2 b = q[(i + 3) % 4] - q[i];
+    values[i] = CrossReference(a, b) > 0
+      ? std::min(VerdictCornerOddy(a, b), ElasticQuad::InvertedCornerDistortion)
+      : ElasticQuad::InvertedCornerDistortion;
+  }
+  return values;
 }
 } // namespace ElasticQuadTest

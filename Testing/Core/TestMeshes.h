@@ -78,6 +78,11 @@ inline double CrossReference(const Vector2& a, const Vector2& b)
 /// No orientation check: the caller decides whether the corner is valid.
 double VerdictCornerOddy(const Vector2& a, const Vector2& b);
 
+/// The four corner values of {P, J, Pi, K} from the Verdict form, with the cap for invalid
+/// corners: [P, J, Pi, K].
+std::array<double, 4> ReferenceCorners(
+  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k);
+
 /// Number of corners (0-4) of the quad whose local parallelogram has area <= 0.
 int InvalidCornerCount(const std::array<Vector2, 4>& q);
 

@@ -14,22 +14,6 @@ using namespace ElasticQuadTest;
 
 namespace
 {
-// The corner values of {P, J, Pi, K} (Verdict form, capped), [P, J, Pi, K].
-std::array<double, 4> ReferenceCorners(
-  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
-{
-  const std::array<Vector2, 4> q{ p, j, pi, k };
-  std::array<double, 4> values;
-  for (int i = 0; i < 4; ++i)
-  {
-    const Vector2 a = q[(i + 1) % 4] - q[i];
-    const Vector2 b = q[(i + 3) % 4] - q[i];
-    values[i] = CrossReference(a, b) > 0
-      ? std::min(VerdictCornerOddy(a, b), InvertedCornerDistortion)
-      : InvertedCornerDistortion;
-  }
-  return values;
-}
 
 // f_P(t) of eq. (7) from the gathered springs, written independently of Springs.cxx.
 Vector2 ReferenceForce(const VertexSprings& springs, const SpringParameters& parameters,

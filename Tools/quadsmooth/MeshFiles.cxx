@@ -83,6 +83,24 @@ std::string Explain(ErrorCapture* observed, ErrorCapture* unobserved, const char
   return fallback;
 }
 
+// Runs a configured reader; its output, or nullptr with `error` set when the reader, its
+// parser or any other VTK object reported an error.
+template <typename Reader>
+vtkSmartPointer<OutputOf<Reader>> RunReader(Reader* reader, ErrorCapture* capture,
+  ErrorCapture* unobserved, const std::string& path, std::string& error)
+{
+  reader->Update();
+  auto* output = reader->GetOutput();
+  if (capture->HasError() || (unobserved && unobserved->HasError()) ||
+    reader->GetErrorCode() != vtkErrorCode::NoError || !output)
+  {
+    error = "cannot read input " + Quoted(path) + ": " +
+      Explain(capture, unobserved, "the reader failed without a message");
+    return nullptr;
+  }
+  return output;
+}
+
 // Runs an XML reader with its own errors and its XML parser's errors captured.
 template <typename Reader>
 vtkSmartPointer<OutputOf<Reader>> ReadXML(const std::string& path,
@@ -101,16 +119,7 @@ vtkSmartPointer<OutputOf<Reader>> ReadXML(const std::string& path,
   reader->SetParserErrorObserver(capture);
   reader->SetReaderErrorObserver(capture);
   reader->SetFileName(path.c_str());
-  reader->Update();
-  auto* output = reader->GetOutput();
-  if (capture->HasError() || (unobserved && unobserved->HasError()) ||
-    reader->GetErrorCode() != vtkErrorCode::NoError || !output)
-  {
-    error = "cannot read input " + Quoted(path) + ": " +
-      Explain(capture, unobserved, "the reader failed without a message");
-    return nullptr;
-  }
-  return output;
+  return RunReader(reader.GetPointer(), capture, unobserved, path, error);
 }
 
 template <typename Reader>
@@ -128,16 +137,7 @@ vtkSmartPointer<OutputOf<Reader>> ReadLegacy(
   reader->ReadAllColorScalarsOn();
   reader->ReadAllTCoordsOn();
   reader->ReadAllFieldsOn();
-  reader->Update();
-  auto* output = reader->GetOutput();
-  if (capture->HasError() || (unobserved && unobserved->HasError()) ||
-    reader->GetErrorCode() != vtkErrorCode::NoError || !output)
-  {
-    error = "cannot read input " + Quoted(path) + ": " +
-      Explain(capture, unobserved, "the reader failed without a message");
-    return nullptr;
-  }
-  return output;
+  return RunReader(reader.GetPointer(), capture, unobserved, path, error);
 }
 
 // The legacy format names its data set type in the header ("DATASET POLYDATA"); reading it
