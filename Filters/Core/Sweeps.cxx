@@ -11,7 +11,7 @@ namespace ElasticQuad
 namespace
 {
 // How many times a Jacobi sweep halves the moves around a quad that the simultaneous moves
-// would invert, before it puts those vertices back where they were.
+// would spoil (see BecomesUnacceptable), before it puts those vertices back where they were.
 constexpr int MaximumPullBacks = 8;
 
 std::array<Vector2, 4> Corners(const std::vector<Vector2>& positions, const Quad& quad)
@@ -97,8 +97,8 @@ double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions
     const VertexSolution solution =
       SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
     // The solve kept every quad around v acceptable with the neighbours where they are now,
-    // and they do not move while v does: no further check is needed. (A relaxed move lies on
-    // the segment the line search accepted only at its end, so it is not relaxed here.)
+    // and they do not move while v does: no further check is needed. The move is not relaxed:
+    // a fraction of the step is a point the safeguard never checked.
     positions[v] += solution.Displacement;
     largest = std::max(largest, RelativeMove(solution, state.Size[v]));
   }

@@ -351,20 +351,23 @@ int vtkElasticQuadSmoother::RequestData(
   const QualitySummary before = SummarizeQuality(mesh, positions, data.Size);
 
   // Progress: the larger of the share of the sweep cap used and how far the largest move
-  // has come down (on a log scale) from the first sweep towards the tolerance.
+  // has come down (on a log scale) from the first sweep towards the tolerance; never
+  // backwards, although the largest move itself does not fall monotonically.
   double firstMove = 0.0;
+  double progress = 0.0;
   const SweepObserver observer = [&](int sweep, double move) {
     if (sweep == 1)
     {
       firstMove = move;
     }
-    double progress = static_cast<double>(sweep) / std::max(1, settings.MaximumSweeps);
+    double estimate = static_cast<double>(sweep) / std::max(1, settings.MaximumSweeps);
     if (firstMove > settings.Tolerance && move > 0.0 && settings.Tolerance > 0.0)
     {
-      progress = std::max(progress,
+      estimate = std::max(estimate,
         std::log(firstMove / move) / std::log(firstMove / settings.Tolerance));
     }
-    this->UpdateProgress(std::clamp(progress, 0.0, 0.99));
+    progress = std::max(progress, std::clamp(estimate, 0.0, 0.99));
+    this->UpdateProgress(progress);
     return !this->CheckAbort();
   };
 

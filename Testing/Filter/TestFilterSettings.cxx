@@ -162,26 +162,31 @@ TEST(Settings, AbortStopsAfterTheCurrentSweep)
     << "runs normally once the abort is cleared";
 }
 
-TEST(Settings, ProgressReachesOne)
+TEST(Settings, ProgressNeverGoesBackAndReachesOne)
 {
-  auto input = MakeGrid(5, 5, 0.2);
+  auto input = ReadSampleMesh("holdout_channel.vtp");
   vtkNew<vtkElasticQuadSmoother> smoother;
   smoother->SetInputData(input);
-  double last = -1.0;
+  std::vector<double> reports;
   struct RecordProgress : vtkCommand
   {
     static RecordProgress* New() { return new RecordProgress; }
     void Execute(vtkObject*, unsigned long, void* progress) override
     {
-      *this->Last = *static_cast<double*>(progress);
+      this->Reports->push_back(*static_cast<double*>(progress));
     }
-    double* Last = nullptr;
+    std::vector<double>* Reports = nullptr;
   };
   vtkNew<RecordProgress> record;
-  record->Last = &last;
+  record->Reports = &reports;
   smoother->AddObserver(vtkCommand::ProgressEvent, record);
   smoother->Update();
-  EXPECT_EQ(last, 1.0);
+  ASSERT_GT(reports.size(), 10u);
+  for (std::size_t i = 1; i < reports.size(); ++i)
+  {
+    EXPECT_GE(reports[i], reports[i - 1]) << "report " << i;
+  }
+  EXPECT_EQ(reports.back(), 1.0);
 }
 
 TEST(Settings, PrintSelfShowsEverySetting)
