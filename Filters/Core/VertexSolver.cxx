@@ -117,15 +117,24 @@ double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2
   return QuadDistortion({ p, quad.J, quad.Pi, quad.K });
 }
 
-bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
-  double distortionBound)
+namespace
 {
-  double worstBefore = 0.0;
+// The largest distortion among the vertex's quads with the vertex at `p`.
+double WorstDistortionAround(const VertexSprings& springs, const Vector2& p)
+{
+  double worst = 0.0;
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
-    worstBefore = std::max(worstBefore, QuadDistortionWithVertexAt(quad, from));
+    worst = std::max(worst, QuadDistortionWithVertexAt(quad, p));
   }
-  const double allowed = std::max(worstBefore, distortionBound);
+  return worst;
+}
+
+// KeepsQuadsAcceptable with the allowed distortion already known (it is the same for every
+// trial of one line search).
+bool KeepsQuadsWithin(
+  const VertexSprings& springs, const Vector2& from, const Vector2& to, double allowed)
+{
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
     bool before[3];
@@ -145,6 +154,14 @@ bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, con
     }
   }
   return true;
+}
+} // namespace
+
+bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
+  double distortionBound)
+{
+  return KeepsQuadsWithin(
+    springs, from, to, std::max(WorstDistortionAround(springs, from), distortionBound));
 }
 
 VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters& parameters,
@@ -179,11 +196,12 @@ VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters&
     }
     bool accepted = false;
     double fraction = 1.0;
+    const double allowed = std::max(
+      WorstDistortionAround(springs, springs.Position + t), settings.DistortionBound);
     for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
     {
       const Vector2 trial = t + fraction * step;
-      if (!KeepsQuadsAcceptable(springs, springs.Position + t, springs.Position + trial,
-            settings.DistortionBound))
+      if (!KeepsQuadsWithin(springs, springs.Position + t, springs.Position + trial, allowed))
       {
         continue;
       }
