@@ -14,7 +14,7 @@ set -euo pipefail
 DATA_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 GMSH="${GMSH:-gmsh}"
 PVPYTHON="${PVPYTHON:-pvpython}"
-MESHES="rectangle_circle plate_with_hole l_shape holdout_channel"
+MESHES="rectangle_circle plate_with_hole l_shape holdout_channel two_holes"
 
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT

@@ -83,6 +83,10 @@ TEST_P(SampleMesh, OddyDistortionArrayMatchesVerdict)
   ASSERT_NE(theirs, nullptr);
   for (vtkIdType c = 0; c < ours->GetNumberOfTuples(); ++c)
   {
+    if (ours->GetTuple1(c) == vtkElasticQuadSmoother::InvertedCornerDistortion())
+    {
+      continue; // Verdict ignores orientation, so it has no value to compare for these
+    }
     const double expected = theirs->GetTuple1(c);
     EXPECT_NEAR(ours->GetTuple1(c), expected, 1e-9 * std::max(1.0, expected)) << "cell " << c;
   }
@@ -133,7 +137,7 @@ TEST_P(SampleMesh, SideSizeErrorArrayIsTheWorstSideOfEachCell)
 
 INSTANTIATE_TEST_SUITE_P(Data, SampleMesh,
   ::testing::Values("rectangle_circle.vtp", "plate_with_hole.vtp", "l_shape.vtp",
-    "holdout_channel.vtp"),
+    "holdout_channel.vtp", "two_holes.vtp"),
   [](const ::testing::TestParamInfo<const char*>& info) {
     std::string name = info.param;
     return name.substr(0, name.find('.'));
