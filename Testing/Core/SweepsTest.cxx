@@ -496,7 +496,9 @@ TEST(Sweeps, ConvergedWithTheDefaultGuardLeavesOnlyGuardHeldVerticesOffEquilibri
         }
       }
       std::cout << "[ info ] " << Name(mode) << ": " << held
-                << " guard-held vertices off equilibrium after " << result.Sweeps << " sweeps\n";
+                << " guard-held vertices off equilibrium after " << result.Sweeps
+                << " sweeps, p99 Oddy " << P99Oddy(*geometry, geometry->Positions) << " -> "
+                << P99Oddy(*geometry, positions) << "\n";
     }
   }
 }
