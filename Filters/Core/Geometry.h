@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 namespace ElasticQuad
 {
@@ -22,6 +23,12 @@ using Quad = std::array<Index, 4>;
 inline double Cross(const Vector2& a, const Vector2& b)
 {
   return a.x() * b.y() - a.y() * b.x();
+}
+
+/// The positions of a quad's four vertices, in its order.
+inline std::array<Vector2, 4> QuadCorners(const std::vector<Vector2>& positions, const Quad& quad)
+{
+  return { positions[quad[0]], positions[quad[1]], positions[quad[2]], positions[quad[3]] };
 }
 
 /// Twice the signed area of a quad (shoelace formula); positive when counter-clockwise.

@@ -87,8 +87,7 @@ OrientationResult OrientQuadsCounterClockwise(
     double area = 0.0;
     for (const Index q : piece)
     {
-      area += SignedDoubleArea({ positions[quads[q][0]], positions[quads[q][1]],
-        positions[quads[q][2]], positions[quads[q][3]] });
+      area += SignedDoubleArea(QuadCorners(positions, quads[q]));
     }
     if (area < 0.0)
     {

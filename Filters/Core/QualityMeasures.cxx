@@ -12,11 +12,6 @@ namespace
 {
 constexpr double DegreesPerRadian = 57.295779513082320876798154814105;
 
-std::array<Vector2, 4> Corners(const std::vector<Vector2>& positions, const Quad& quad)
-{
-  return { positions[quad[0]], positions[quad[1]], positions[quad[2]], positions[quad[3]] };
-}
-
 double Slope(double first, double second)
 {
   return (second - first) / (0.5 * (first + second));
@@ -103,7 +98,7 @@ CellQuality MeasureCells(
   for (std::size_t q = 0; q < numberOfQuads; ++q)
   {
     const Quad& quad = mesh.Quads[q];
-    quality.OddyDistortion[q] = QuadDistortion(Corners(positions, quad));
+    quality.OddyDistortion[q] = QuadDistortion(QuadCorners(positions, quad));
     double worst = 0.0;
     for (int i = 0; i < 4; ++i)
     {
@@ -142,7 +137,7 @@ QualitySummary SummarizeQuality(
   distortions.reserve(mesh.Quads.size());
   for (const Quad& quad : mesh.Quads)
   {
-    const std::array<Vector2, 4> corners = Corners(positions, quad);
+    const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
     distortions.push_back(QuadDistortion(corners));
     summary.InvertedCells += IsInvertedQuad(corners) ? 1 : 0;
   }

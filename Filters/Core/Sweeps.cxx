@@ -14,18 +14,13 @@ namespace
 // would spoil (see BecomesUnacceptable), before it puts those vertices back where they were.
 constexpr int MaximumPullBacks = 8;
 
-std::array<Vector2, 4> Corners(const std::vector<Vector2>& positions, const Quad& quad)
-{
-  return { positions[quad[0]], positions[quad[1]], positions[quad[2]], positions[quad[3]] };
-}
-
 // The mesh-wide form of KeepsQuadsAcceptable: true when the quad, going from `before` to
 // `after`, loses a valid corner or rises above `allowed`.
 bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<Vector2>& after,
   const Quad& quad, double allowed)
 {
-  const std::array<Vector2, 4> old = Corners(before, quad);
-  const std::array<Vector2, 4> now = Corners(after, quad);
+  const std::array<Vector2, 4> old = QuadCorners(before, quad);
+  const std::array<Vector2, 4> now = QuadCorners(after, quad);
   for (int i = 0; i < 4; ++i)
   {
     const int next = (i + 1) % 4;
@@ -56,6 +51,21 @@ struct SweepState
   const std::vector<std::vector<Index>>& ColorClasses;
 };
 
+// The Gauss-Seidel step of one vertex: solve against the positions as they are now and
+// move at once; returns |t| / size. The solve kept every quad around v acceptable with the
+// neighbours where they are, and they do not move while v does, so no further check is
+// needed. The move is not relaxed: a fraction of the step is a point the safeguard never
+// checked.
+double SolveAndMove(
+  const SweepState& state, Index v, VertexSprings& springs, std::vector<Vector2>& positions)
+{
+  GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
+  const VertexSolution solution =
+    SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
+  positions[v] += solution.Displacement;
+  return RelativeMove(solution, state.Size[v]);
+}
+
 double ColoredGaussSeidelSweep(
   const SweepState& state, const ParallelFor& parallelFor, std::vector<Vector2>& positions)
 {
@@ -71,12 +81,7 @@ double ColoredGaussSeidelSweep(
       VertexSprings springs;
       for (Index n = begin; n < end; ++n)
       {
-        const Index v = members[n];
-        GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
-        const VertexSolution solution =
-          SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
-        positions[v] += solution.Displacement;
-        relativeMoves[n] = RelativeMove(solution, state.Size[v]);
+        relativeMoves[n] = SolveAndMove(state, members[n], springs, positions);
       }
     });
     for (const double move : relativeMoves)
@@ -93,14 +98,7 @@ double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions
   double largest = 0.0;
   for (const Index v : state.MovableList)
   {
-    GatherVertexSprings(state.Mesh, positions, state.Size, state.Settings.Springs, v, springs);
-    const VertexSolution solution =
-      SolveVertex(springs, state.Settings.Springs, state.Settings.Newton);
-    // The solve kept every quad around v acceptable with the neighbours where they are now,
-    // and they do not move while v does: no further check is needed. The move is not relaxed:
-    // a fraction of the step is a point the safeguard never checked.
-    positions[v] += solution.Displacement;
-    largest = std::max(largest, RelativeMove(solution, state.Size[v]));
+    largest = std::max(largest, SolveAndMove(state, v, springs, positions));
   }
   return largest;
 }
@@ -137,7 +135,7 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
   parallelFor(numberOfQuads, [&](Index begin, Index end) {
     for (Index q = begin; q < end; ++q)
     {
-      oldDistortion[q] = QuadDistortion(Corners(positions, state.Mesh.Quads[q]));
+      oldDistortion[q] = QuadDistortion(QuadCorners(positions, state.Mesh.Quads[q]));
     }
   });
   std::vector<double> allowed(numberOfQuads);

@@ -72,6 +72,36 @@ std::string BadValue(const std::string& name, const std::string& value, const ch
   return "invalid value '" + value + "' for " + name + ": expected " + expected;
 }
 
+// An option whose value must be an integer in [minValue, maxValue], stored in `field`.
+OptionSpec IntegerOption(const char* name, long long minValue, long long maxValue,
+  const char* expected, std::optional<int> Options::*field)
+{
+  return { name, true, [=](Options& o, const std::string& v) -> std::string {
+            int n = 0;
+            if (!ParseInteger(v, minValue, maxValue, n))
+            {
+              return BadValue(name, v, expected);
+            }
+            o.*field = n;
+            return {};
+          } };
+}
+
+// An option whose value must be a real number in [minValue, maxValue], stored in `field`.
+OptionSpec RealOption(const char* name, double minValue, double maxValue, const char* expected,
+  std::optional<double> Options::*field)
+{
+  return { name, true, [=](Options& o, const std::string& v) -> std::string {
+            double x = 0;
+            if (!ParseReal(v, minValue, maxValue, x))
+            {
+              return BadValue(name, v, expected);
+            }
+            o.*field = x;
+            return {};
+          } };
+}
+
 const std::vector<OptionSpec>& OptionTable()
 {
   static const std::vector<OptionSpec> table = {
@@ -113,68 +143,16 @@ const std::vector<OptionSpec>& OptionTable()
         }
         return {};
       } },
-    { "--max-sweeps", true,
-      [](Options& o, const std::string& v) -> std::string {
-        int n = 0;
-        if (!ParseInteger(v, 0, INT_MAX, n))
-        {
-          return BadValue("--max-sweeps", v, "an integer >= 0");
-        }
-        o.MaxSweeps = n;
-        return {};
-      } },
-    { "--tolerance", true,
-      [](Options& o, const std::string& v) -> std::string {
-        double t = 0;
-        if (!ParseReal(v, 0.0, HUGE_VAL, t))
-        {
-          return BadValue("--tolerance", v, "a finite number >= 0");
-        }
-        o.Tolerance = t;
-        return {};
-      } },
-    { "--threads", true,
-      [](Options& o, const std::string& v) -> std::string {
-        int n = 0;
-        // The filter clamps to [0, 1024]; saying so beats silently using a different count.
-        if (!ParseInteger(v, 0, 1024, n))
-        {
-          return BadValue("--threads", v, "an integer from 0 (all cores) to 1024");
-        }
-        o.Threads = n;
-        return {};
-      } },
-    { "--relaxation", true,
-      [](Options& o, const std::string& v) -> std::string {
-        double w = 0;
-        // Same range as the filter's clamp, so what is printed in the metrics is what ran.
-        if (!ParseReal(v, 0.01, 1.0, w))
-        {
-          return BadValue("--relaxation", v, "a number from 0.01 to 1");
-        }
-        o.Relaxation = w;
-        return {};
-      } },
-    { "--diagonal-weight", true,
-      [](Options& o, const std::string& v) -> std::string {
-        double m = 0;
-        if (!ParseReal(v, 0.0, HUGE_VAL, m))
-        {
-          return BadValue("--diagonal-weight", v, "a finite number >= 0");
-        }
-        o.DiagonalWeight = m;
-        return {};
-      } },
-    { "--distortion-bound", true,
-      [](Options& o, const std::string& v) -> std::string {
-        double b = 0;
-        if (!ParseReal(v, 0.0, HUGE_VAL, b))
-        {
-          return BadValue("--distortion-bound", v, "a finite number >= 0");
-        }
-        o.DistortionBound = b;
-        return {};
-      } },
+    IntegerOption("--max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::MaxSweeps),
+    RealOption("--tolerance", 0.0, HUGE_VAL, "a finite number >= 0", &Options::Tolerance),
+    // The filter clamps to [0, 1024]; saying so beats silently using a different count.
+    IntegerOption("--threads", 0, 1024, "an integer from 0 (all cores) to 1024", &Options::Threads),
+    // Same range as the filter's clamp, so what is printed in the metrics is what ran.
+    RealOption("--relaxation", 0.01, 1.0, "a number from 0.01 to 1", &Options::Relaxation),
+    RealOption(
+      "--diagonal-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DiagonalWeight),
+    RealOption(
+      "--distortion-bound", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DistortionBound),
     { "--no-diagonal-rescaling", false,
       [](Options& o, const std::string&) -> std::string {
         o.NoDiagonalRescaling = true;
