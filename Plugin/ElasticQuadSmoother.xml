@@ -161,6 +161,20 @@
         as the paper does.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="OscillationDamping"
+                         label="Oscillation Damping"
+                         command="SetOscillationDamping"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Damp vertices that swing back and forth (not in the paper): a vertex
+        whose step reverses its previous move takes half the fraction of its step it took
+        before (down to 1/16), growing back by 10 % per sweep otherwise. Ends the limit
+        cycles the plain sweeps can fall into on graded unstructured meshes; convergence is
+        still tested on the full step. Off gives the paper's iteration.</Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="SideStiffnessC"
                             label="Side Stiffness C"
                             command="SetSideStiffnessC"

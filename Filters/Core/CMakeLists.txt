@@ -7,6 +7,7 @@ add_library(ElasticQuadCore STATIC
   IdealDiagonal.cxx
   LaplacianSmoothing.cxx
   OddyDistortion.cxx
+  OscillationDamping.cxx
   Orientation.cxx
   PlanarFrame.cxx
   PolynomialRoots.cxx

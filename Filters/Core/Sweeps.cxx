@@ -2,6 +2,7 @@
 
 #include "GlobalNewton.h"
 #include "OddyDistortion.h"
+#include "OscillationDamping.h"
 #include "StoppingRule.h"
 #include "VertexStep.h"
 
@@ -54,19 +55,31 @@ struct SweepState
   const std::vector<Index>& MovableList;
   /// For ColoredGaussSeidel: the movable vertices grouped by colour.
   const std::vector<std::vector<Index>>& ColorClasses;
+  /// Written only in each vertex's own slots.
+  OscillationDamping& Damping;
 };
 
 // The Gauss-Seidel step of one vertex: solve against the positions as they are now and
 // move at once; returns |t| / size. The solve kept every quad around v acceptable with the
-// neighbours where they are, and they do not move while v does, so no further check is
-// needed. The move is not relaxed: a fraction of the step is a point the safeguard never
-// checked.
+// neighbours where they are, and they do not move while v does, so the full step needs no
+// further check. A damped step (OscillationDamping.h) is a point on the segment to it: every
+// corner area is affine in v's position, so no valid corner is lost, but the distortion
+// guard was checked at the full step only; where the damped point breaks it the full step
+// is taken.
 double SolveAndMove(
   const SweepState& state, Index v, VertexSprings& springs, std::vector<Vector2>& positions)
 {
   const VertexSolution solution =
     ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
-  positions[v] += solution.Displacement;
+  Vector2 move = state.Damping.DampedStep(v, solution.Displacement);
+  if (move != solution.Displacement &&
+    !KeepsQuadsAcceptable(springs, positions[v], positions[v] + move,
+      state.Settings.Newton.DistortionBound))
+  {
+    move = solution.Displacement;
+  }
+  positions[v] += move;
+  state.Damping.RecordMove(v, move);
   return RelativeMove(solution, state.Size[v]);
 }
 
@@ -121,7 +134,8 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
       const Index v = state.MovableList[n];
       const VertexSolution solution =
         ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
-      next[v] = positions[v] + state.Settings.RelaxationFactor * solution.Displacement;
+      next[v] = positions[v] +
+        state.Settings.RelaxationFactor * state.Damping.DampedStep(v, solution.Displacement);
       relativeMoves[n] = RelativeMove(solution, state.Size[v]);
     }
   });
@@ -135,6 +149,7 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
     for (Index n = begin; n < end; ++n)
     {
       const Index v = state.MovableList[n];
+      state.Damping.RecordMove(v, next[v] - positions[v]);
       positions[v] = next[v];
     }
   });
@@ -314,7 +329,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       colorClasses[color[v]].push_back(v);
     }
   }
-  const SweepState state{ mesh, size, settings, movableList, colorClasses };
+  OscillationDamping damping(mesh, settings.Damping);
+  const SweepState state{ mesh, size, settings, movableList, colorClasses, damping };
   std::vector<Vector2> next;
   if (settings.Mode == SweepMode::Jacobi)
   {
@@ -347,6 +363,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       case SweepMode::GlobalNewton: // handled above
         break;
     }
+    damping.EndSweep();
     result.Sweeps = sweep;
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;

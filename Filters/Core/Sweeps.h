@@ -11,6 +11,7 @@
 #ifndef ElasticQuad_Sweeps_h
 #define ElasticQuad_Sweeps_h
 
+#include "OscillationDamping.h"
 #include "SmoothingMethod.h"
 #include "VertexSolver.h"
 
@@ -55,6 +56,9 @@ struct SmoothingSettings
   /// this many sweeps have passed without improvement; the positions returned are the best
   /// iterate's. 0: sweep until Tolerance, as the paper does.
   int QualityPatience = 0;
+  /// Under-relaxation of vertices that swing back and forth (OscillationDamping.h; not in the
+  /// paper, on by default).
+  DampingSettings Damping;
   SpringParameters Springs;
   NewtonSettings Newton;
 };

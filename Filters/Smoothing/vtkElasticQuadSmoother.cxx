@@ -344,6 +344,7 @@ int vtkElasticQuadSmoother::RequestData(
   settings.MaximumSweeps = this->MaximumNumberOfSweeps;
   settings.Tolerance = this->ConvergenceTolerance;
   settings.QualityPatience = this->QualityPatience;
+  settings.Damping.Enabled = this->OscillationDamping;
   settings.Springs.SideStiffnessC = this->SideStiffnessC;
   settings.Springs.SideStiffnessD = this->SideStiffnessD;
   settings.Springs.DiagonalWeight = this->DiagonalWeight;
@@ -492,6 +493,7 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfSweeps: " << this->MaximumNumberOfSweeps << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "QualityPatience: " << this->QualityPatience << "\n";
+  os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
   os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
   os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";
   os << indent << "DiagonalWeight: " << this->DiagonalWeight << "\n";

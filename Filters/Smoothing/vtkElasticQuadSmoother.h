@@ -191,6 +191,21 @@ public:
   vtkSetClampMacro(QualityPatience, int, 0, VTK_INT_MAX);
   vtkGetMacro(QualityPatience, int);
   ///@}
+
+  ///@{
+  /**
+   * Damping of vertices that swing back and forth (not in the paper): a vertex whose step
+   * points against its previous move takes half the fraction of its step it took before
+   * (down to 1/16), growing back by 10 % per sweep otherwise. On graded unstructured meshes
+   * the plain sweeps can end in a limit cycle (the ideal diagonals of Prop. 3.1 react to a
+   * neighbour's move up to ~20 times over); damping ends it there. Convergence is still
+   * tested on the full Newton step, so the equilibrium is the same. Default on; off gives
+   * the paper's iteration.
+   */
+  vtkSetMacro(OscillationDamping, bool);
+  vtkGetMacro(OscillationDamping, bool);
+  vtkBooleanMacro(OscillationDamping, bool);
+  ///@}
   ///@{
   /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
   vtkSetMacro(SideStiffnessC, double);
@@ -285,6 +300,7 @@ protected:
   int MaximumNumberOfSweeps = 5000;
   double ConvergenceTolerance = 1e-4;
   int QualityPatience = 20;
+  bool OscillationDamping = true;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;

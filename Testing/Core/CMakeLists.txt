@@ -12,6 +12,7 @@ add_executable(ElasticQuadCoreTests
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   OddyDistortionTest.cxx
+  OscillationDampingTest.cxx
   OrientationTest.cxx
   PlanarFrameTest.cxx
   PolynomialRootsTest.cxx

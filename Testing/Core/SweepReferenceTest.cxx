@@ -3,7 +3,9 @@
 // recorded with the code before the optimisation; the optimised code must reproduce them.
 // The tolerance, 1e-12 of the mesh's extent on every fingerprint, allows for a change in the
 // last bits of floating-point rounding and nothing else (the levers kept so far are
-// bit-for-bit: the fingerprints agree exactly at the time of writing).
+// bit-for-bit: the fingerprints agree exactly at the time of writing). The oscillation damping
+// came later and changes the trajectory by design, so these runs leave it off; its own tests
+// are in OscillationDampingTest.cxx.
 #include "GradedQuadMesh.h"
 #include "Sweeps.h"
 
@@ -39,6 +41,7 @@ Fingerprint Run(SweepMode mode, int sweeps, int threads)
   SmoothingSettings settings;
   settings.Mode = mode;
   settings.MaximumSweeps = sweeps;
+  settings.Damping.Enabled = false;
   std::vector<Vector2> positions = mesh.Positions;
   const SmoothingResult result = SmoothMesh(topology, mesh.Size, MovableVertices(topology, {}),
     settings, threads == 1 ? ParallelFor(SerialFor) : ThreadedFor(threads), nullptr, positions);

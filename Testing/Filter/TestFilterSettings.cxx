@@ -223,7 +223,7 @@ TEST(Settings, PrintSelfShowsEverySetting)
   std::ostringstream printed;
   smoother->Print(printed);
   for (const char* name : { "Method", "SweepMode", "RelaxationFactor", "MaximumNumberOfSweeps",
-         "ConvergenceTolerance", "QualityPatience", "SideStiffnessC", "SideStiffnessD",
+         "ConvergenceTolerance", "QualityPatience", "OscillationDamping", "SideStiffnessC", "SideStiffnessD",
          "DiagonalWeight",
          "DiagonalRescaling", "DiagonalJacobian", "MaximumNewtonIterations",
          "NewtonResidualTolerance", "NewtonStepTolerance", "DistortionBound", "NumberOfThreads" })

@@ -59,6 +59,7 @@ if smoother is not None:
         "MaximumNumberOfSweeps": (200, "GetMaximumNumberOfSweeps", 200),
         "ConvergenceTolerance": (1e-5, "GetConvergenceTolerance", 1e-5),
         "QualityPatience": (7, "GetQualityPatience", 7),
+        "OscillationDamping": (0, "GetOscillationDamping", False),
         "SideStiffnessC": (1.5, "GetSideStiffnessC", 1.5),
         "SideStiffnessD": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),

@@ -31,6 +31,8 @@ if cls is not None:
     f.SetDiagonalWeight(0.5)
     f.DiagonalRescalingOff()
     f.DiagonalRescalingOn()
+    f.OscillationDampingOn()
+    f.OscillationDampingOff()
     f.SetDiagonalJacobianToPaperSecant()
     f.SetDiagonalJacobianToActiveCorner()
     f.SetMaximumNewtonIterations(30)
@@ -42,9 +44,10 @@ if cls is not None:
            f.GetConvergenceTolerance(), f.GetSideStiffnessC(), f.GetSideStiffnessD(),
            f.GetDiagonalWeight(), f.GetDiagonalRescaling(), f.GetDiagonalJacobian(),
            f.GetMaximumNewtonIterations(), f.GetNewtonResidualTolerance(),
-           f.GetNewtonStepTolerance(), f.GetDistortionBound(), f.GetNumberOfThreads())
+           f.GetNewtonStepTolerance(), f.GetDistortionBound(), f.GetNumberOfThreads(),
+           f.GetOscillationDamping())
     want = (cls.JACOBI, 0.6, 300, 1e-5, 1.2, 0.05, 0.5, True, cls.ACTIVE_CORNER,
-            30, 1e-10, 1e-8, 3.0, 2)
+            30, 1e-10, 1e-8, 3.0, 2, False)
     checks.check("setters/getters round-trip", got == want, "%r != %r" % (got, want))
     names = [cls.GetMethodName(m) for m in (cls.ELASTIC, cls.LAPLACIAN, cls.GIULIANI,
                                             cls.GIULIANI_SARRATE_HUERTA, cls.PRODUCT)]

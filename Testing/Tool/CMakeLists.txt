@@ -154,12 +154,12 @@ quadsmooth_case(options_before_paths EXPECT success
   ARGS --sweep gauss-seidel --max-sweeps 200 --tolerance 1e-3 --threads 1
        --metrics @CASE@/metrics.json @FIX@/grid.vtp @CASE@/out.vtp
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-  JSON_CHECK "d['settings']['sweep'] == 'gauss-seidel' and d['settings']['max_sweeps'] == 200 and d['settings']['tolerance'] == 0.001 and d['settings']['threads'] == 1")
+  JSON_CHECK "d['settings']['oscillation_damping'] is True and d['settings']['sweep'] == 'gauss-seidel' and d['settings']['max_sweeps'] == 200 and d['settings']['tolerance'] == 0.001 and d['settings']['threads'] == 1")
 quadsmooth_case(options_after_paths EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --sweep jacobi --relaxation 0.7 --diagonal-weight 0.25
-       --no-diagonal-rescaling --threads=2 --metrics=@CASE@/metrics.json
+       --no-diagonal-rescaling --no-oscillation-damping --threads=2 --metrics=@CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-  JSON_CHECK "d['settings']['relaxation'] == 0.7 and d['settings']['diagonal_weight'] == 0.25 and d['settings']['diagonal_rescaling'] is False and d['settings']['threads'] == 2")
+  JSON_CHECK "d['settings']['relaxation'] == 0.7 and d['settings']['diagonal_weight'] == 0.25 and d['settings']['diagonal_rescaling'] is False and d['settings']['oscillation_damping'] is False and d['settings']['threads'] == 2")
 quadsmooth_case(options_between_paths EXPECT success
   ARGS @FIX@/grid.vtp --size-array size @CASE@/out.vtp --max-sweeps 50
   OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")

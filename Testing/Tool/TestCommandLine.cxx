@@ -43,6 +43,7 @@ TEST(CommandLine, DefaultsLeaveFilterSettingsUnset)
   EXPECT_FALSE(r.Opts.Relaxation);
   EXPECT_FALSE(r.Opts.DiagonalWeight);
   EXPECT_FALSE(r.Opts.NoDiagonalRescaling);
+  EXPECT_FALSE(r.Opts.NoOscillationDamping);
   EXPECT_FALSE(r.Opts.MetricsPath);
   EXPECT_FALSE(r.Opts.Quiet);
 }
@@ -52,8 +53,8 @@ TEST(CommandLine, AllOptionsBeforePaths)
   const auto r = Parse({ "--size-array", "h", "--fixed-array", "pin", "--sweep", "gauss-seidel",
     "--max-sweeps", "25", "--tolerance", "1e-6", "--quality-patience", "0", "--threads", "2",
     "--relaxation", "0.75",
-    "--diagonal-weight", "0.3", "--no-diagonal-rescaling", "--metrics", "m.json", "--quiet",
-    "a.vtu", "b.vtk" });
+    "--diagonal-weight", "0.3", "--no-diagonal-rescaling", "--no-oscillation-damping",
+    "--metrics", "m.json", "--quiet", "a.vtu", "b.vtk" });
   ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
   EXPECT_EQ(r.Opts.SizeArray, "h");
   EXPECT_EQ(r.Opts.FixedArray.value_or(""), "pin");
@@ -65,6 +66,7 @@ TEST(CommandLine, AllOptionsBeforePaths)
   EXPECT_DOUBLE_EQ(r.Opts.Relaxation.value_or(-1), 0.75);
   EXPECT_DOUBLE_EQ(r.Opts.DiagonalWeight.value_or(-1), 0.3);
   EXPECT_TRUE(r.Opts.NoDiagonalRescaling);
+  EXPECT_TRUE(r.Opts.NoOscillationDamping);
   EXPECT_EQ(r.Opts.MetricsPath.value_or(""), "m.json");
   EXPECT_TRUE(r.Opts.Quiet);
   EXPECT_EQ(r.Opts.InputPath, "a.vtu");

@@ -218,6 +218,11 @@ const std::vector<OptionSpec>& OptionTable()
         o.NoDiagonalRescaling = true;
         return {};
       } },
+    { "--no-oscillation-damping", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.NoOscillationDamping = true;
+        return {};
+      } },
     { "--metrics", true,
       [](Options& o, const std::string& v) -> std::string {
         if (v.empty())
@@ -582,6 +587,9 @@ Options (before or after the paths; '--name=value' also works):
                           (filter default 0.5)
   --diagonal-weight M     diagonal spring weight m_d (filter default 0.5)
   --no-diagonal-rescaling do not rescale ideal diagonals to the desired sizes
+  --no-oscillation-damping
+                          every vertex takes its full step, as in the paper (default:
+                          damp vertices that swing back and forth; not in the paper)
   --distortion-bound B    no move may raise a quad's Oddy distortion above both the worst
                           around the moving vertex and B (filter default 2; not in the paper)
   --metrics FILE.json     also write the before/after quality, sweeps, convergence and

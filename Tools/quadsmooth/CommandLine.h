@@ -65,6 +65,7 @@ struct Options
   std::optional<double> DiagonalWeight;
   std::optional<double> DistortionBound;
   bool NoDiagonalRescaling = false;
+  bool NoOscillationDamping = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;
 

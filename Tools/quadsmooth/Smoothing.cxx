@@ -104,6 +104,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->DiagonalRescalingOff();
   }
+  if (options.NoOscillationDamping)
+  {
+    smoother->OscillationDampingOff();
+  }
 }
 
 // The --sweep names, indexed by vtkElasticQuadSmoother::SweepModes.
@@ -123,6 +127,7 @@ std::vector<std::pair<std::string, std::string>> EffectiveSettings(
     { "max_sweeps", JsonNumber(s->GetMaximumNumberOfSweeps()) },
     { "tolerance", JsonNumber(s->GetConvergenceTolerance()) },
     { "quality_patience", JsonNumber(s->GetQualityPatience()) },
+    { "oscillation_damping", JsonBool(s->GetOscillationDamping()) },
     { "threads", JsonNumber(s->GetNumberOfThreads()) },
     { "relaxation", JsonNumber(s->GetRelaxationFactor()) },
     { "diagonal_weight", JsonNumber(s->GetDiagonalWeight()) },
