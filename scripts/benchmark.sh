@@ -33,7 +33,8 @@ mkdir -p "$out"
 # The machine, once per result set.
 if [[ ! -s $out/machine.txt ]]; then
   { echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"; echo "nproc: $(nproc)";
-    echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')";
+    # The results folder itself does not count: FORCE=1 has just deleted its committed files.
+    echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ":(exclude)$out" 2>/dev/null || echo ' (with uncommitted changes)')";
     echo "command: bash scripts/benchmark.sh"; lscpu; free -m; } > "$out/machine.txt"
 fi
 
