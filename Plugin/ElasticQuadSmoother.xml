@@ -169,8 +169,9 @@
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Damp vertices that swing back and forth (not in the paper): a vertex
-        whose step reverses its previous move takes half the fraction of its step it took
-        before (down to 1/16), growing back by 10 % per sweep otherwise. Ends the limit
+        whose step reverses its previous move halves its factor (down to 1/16), which
+        otherwise grows back by 10 % per sweep up to 1; each vertex moves by the smallest
+        factor among the vertices of its quads times its step. Ends the limit
         cycles the plain sweeps can fall into on graded unstructured meshes; convergence is
         still tested on the full step. Off gives the paper's iteration.</Documentation>
       </IntVectorProperty>

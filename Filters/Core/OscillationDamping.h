@@ -78,7 +78,6 @@ public:
   }
   /// v's own factor (before taking its neighbours' into account).
   double Factor(Index v) const { return this->Settings.Enabled ? this->OwnFactors[v] : 1.0; }
-  bool Enabled() const { return this->Settings.Enabled; }
 
 private:
   const QuadMesh& Mesh;

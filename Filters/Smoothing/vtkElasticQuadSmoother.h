@@ -195,8 +195,9 @@ public:
   ///@{
   /**
    * Damping of vertices that swing back and forth (not in the paper): a vertex whose step
-   * points against its previous move takes half the fraction of its step it took before
-   * (down to 1/16), growing back by 10 % per sweep otherwise. On graded unstructured meshes
+   * points against its previous move halves its factor (down to 1/16), which otherwise grows
+   * back by 10 % per sweep up to 1; each vertex moves by the smallest factor among the
+   * vertices of its quads times its step. On graded unstructured meshes
    * the plain sweeps can end in a limit cycle (the ideal diagonals of Prop. 3.1 react to a
    * neighbour's move up to ~20 times over); damping ends it there. Convergence is still
    * tested on the full Newton step, so the equilibrium is the same. Default on; off gives
