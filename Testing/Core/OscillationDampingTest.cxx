@@ -86,7 +86,8 @@ const CycleCase& Cycling()
   return mesh;
 }
 
-SmoothingResult RunColored(bool damped, int sweeps, int threads, std::vector<Vector2>& positions)
+// Colored Gauss-Seidel on 2 threads (thread independence is tested on its own below).
+SmoothingResult RunColored(bool damped, int sweeps, std::vector<Vector2>& positions)
 {
   const CycleCase& mesh = Cycling();
   SmoothingSettings settings;
@@ -95,7 +96,7 @@ SmoothingResult RunColored(bool damped, int sweeps, int threads, std::vector<Vec
   settings.Damping.Enabled = damped;
   positions = mesh.Geometry.Positions;
   return SmoothMesh(mesh.Topology, mesh.Geometry.Size, mesh.Movable, settings,
-    threads == 1 ? ParallelFor(SerialFor) : ThreadedFor(threads), nullptr, positions);
+    ThreadedFor(2), nullptr, positions);
 }
 } // namespace
 
@@ -106,12 +107,12 @@ TEST(OscillationDamping, EndsTheLimitCycleAtATrueEquilibrium)
   constexpr int undampedSweeps = 600;
   constexpr int budget = 1400;
   std::vector<Vector2> undamped;
-  const SmoothingResult plain = RunColored(false, undampedSweeps, 2, undamped);
+  const SmoothingResult plain = RunColored(false, undampedSweeps, undamped);
   EXPECT_FALSE(plain.Converged) << "the mesh no longer shows the cycle this test is about";
   EXPECT_GT(plain.LargestRelativeMove, 1e-3);
 
   std::vector<Vector2> damped;
-  const SmoothingResult result = RunColored(true, budget, 2, damped);
+  const SmoothingResult result = RunColored(true, budget, damped);
   ASSERT_TRUE(result.Converged) << "largest move " << result.LargestRelativeMove;
   GTEST_LOG_(INFO) << "limit cycle mesh: undamped largest move " << plain.LargestRelativeMove
                    << " after " << undampedSweeps << " sweeps; damped converged in "
