@@ -4,8 +4,17 @@
 //
 // The peak is the process's resident high-water mark (VmHWM) while the filter runs; it is
 // reset (/proc/self/clear_refs, "5") once the input exists, so the generator's temporary
-// arrays do not count. The filter runs 1 sweep on every core (default Colored Gauss-Seidel):
-// what a run allocates is allocated before or during the first sweep and reused after it.
+// arrays do not count. Before that reset the free heap is handed back to the system
+// (malloc_trim): glibc otherwise keeps the pages the generator freed resident (14 MiB at 10^6
+// vertices), which would count as memory the filter needs whether or not it used them. The
+// filter runs 1 sweep on every core (default Colored Gauss-Seidel): what a run allocates is
+// allocated before or during the first sweep and reused after it.
+//
+// Two baselines: the resident size with the libraries loaded ("cold"), and after the filter
+// has run once on a 2,000-vertex mesh ("warm": its code pages, the thread pool's stacks and
+// the worker threads' malloc arenas, about 2 MiB that a process pays once, not per mesh).
+// The ratio against the warm one is the filter's memory per mesh; the cold one is what the
+// first run in a fresh process costs.
 #include "BenchmarkCases.h"
 
 #include "vtkElasticQuadSmoother.h"
@@ -13,6 +22,8 @@
 #include <vtkDataObject.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
+
+#include <malloc.h>
 
 #include <cstdio>
 #include <cstring>
@@ -65,6 +76,17 @@ int main(int argc, char** argv)
     return 2;
   }
   vtkObject::GlobalWarningDisplayOff();
+  const long cold = StatusKiB("VmRSS:");
+  {
+    GradedQuadMeshOptions options;
+    options.TargetVertices = 2000;
+    vtkNew<vtkElasticQuadSmoother> warmUp;
+    warmUp->SetInputData(ToPolyData(MakeGradedQuadMesh(options)));
+    warmUp->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+    warmUp->SetMaximumNumberOfSweeps(1);
+    warmUp->Update();
+  }
+  malloc_trim(0);
   const long baseline = StatusKiB("VmRSS:");
   vtkSmartPointer<vtkPolyData> input;
   {
@@ -72,6 +94,7 @@ int main(int argc, char** argv)
     options.TargetVertices = chosen->Vertices;
     input = ToPolyData(MakeGradedQuadMesh(options)); // the generator's arrays die here
   }
+  malloc_trim(0);
   const long withInput = StatusKiB("VmRSS:");
   const bool reset = ResetPeak();
   long peak = 0;
@@ -84,10 +107,10 @@ int main(int argc, char** argv)
     peak = StatusKiB("VmHWM:");
   }
   std::printf("{\"size\": \"%s\", \"vertices\": %lld, \"quads\": %lld, \"input_bytes\": %zu, "
-              "\"rss_baseline_kib\": %ld, \"rss_with_input_kib\": %ld, \"peak_kib\": %ld, "
-              "\"peak_reset\": %s}\n",
+              "\"rss_cold_kib\": %ld, \"rss_baseline_kib\": %ld, \"rss_with_input_kib\": %ld, "
+              "\"peak_kib\": %ld, \"peak_reset\": %s}\n",
     chosen->Name, static_cast<long long>(input->GetNumberOfPoints()),
-    static_cast<long long>(input->GetNumberOfCells()), InputMeshBytes(input), baseline, withInput,
-    peak, reset ? "true" : "false");
+    static_cast<long long>(input->GetNumberOfCells()), InputMeshBytes(input), cold, baseline,
+    withInput, peak, reset ? "true" : "false");
   return 0;
 }

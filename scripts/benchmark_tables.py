@@ -212,21 +212,28 @@ def tables(results_dir, res, memory, wall):
     out.append("")
 
     out.append("### Peak memory (vtkElasticQuadSmoother, 1 sweep, all cores)\n")
-    out.append("Peak = resident high-water mark while the filter runs (reset once the input exists), "
-               "minus the process's resident size before the mesh was made (libraries). "
+    out.append("Peak = resident high-water mark while the filter runs (reset once the input exists, "
+               "after the free heap is handed back with `malloc_trim`). Cold = the process's resident "
+               "size with the libraries loaded; warm = after one filter run on a 2,000-vertex mesh "
+               "(code pages, thread stacks and arenas: paid once per process). "
+               "(peak − warm) / input is the filter's memory per mesh, the goal's measure; "
+               "(peak − cold) / input is that of a first run in a fresh process. "
                "`/usr/bin/time -v` max RSS is of the whole process, mesh generation included.\n")
-    out.append("| size | input mesh | RSS before mesh | RSS with input | peak during filter | "
-               "(peak − before) / input | /usr/bin/time max RSS |")
-    out.append("|---|---|---|---|---|---|---|")
+    out.append("| size | input mesh | RSS cold | RSS warm | RSS with input | peak during filter | "
+               "(peak − warm) / input | (peak − cold) / input | /usr/bin/time max RSS |")
+    out.append("|---|---|---|---|---|---|---|---|---|")
     for s in SIZES:
         m = memory.get(s)
         if not m:
             continue
         inp = m["input_bytes"] / 2**20
-        used = (m["peak_kib"] - m["rss_baseline_kib"]) / 1024
-        out.append(f"| {s} | {inp:,.1f} MiB | {m['rss_baseline_kib'] / 1024:,.0f} MiB | "
+        cold = m.get("rss_cold_kib", m["rss_baseline_kib"])
+        warm = (m["peak_kib"] - m["rss_baseline_kib"]) / 1024
+        first = (m["peak_kib"] - cold) / 1024
+        out.append(f"| {s} | {inp:,.1f} MiB | {cold / 1024:,.0f} MiB | "
+                   f"{m['rss_baseline_kib'] / 1024:,.0f} MiB | "
                    f"{m['rss_with_input_kib'] / 1024:,.0f} MiB | {m['peak_kib'] / 1024:,.0f} MiB | "
-                   f"{used / inp:.2f}× | {wall.get(s, 0) / 1024:,.0f} MiB |")
+                   f"{warm / inp:.2f}× | {first / inp:.2f}× | {wall.get(s, 0) / 1024:,.0f} MiB |")
     out.append("")
 
     out.append("### Goals\n")
@@ -280,7 +287,9 @@ def tables(results_dir, res, memory, wall):
         mm = memory.get(s)
         if mm:
             used = (mm["peak_kib"] - mm["rss_baseline_kib"]) * 1024 / mm["input_bytes"]
-            out.append(f"| {s}: peak memory ≤ 3 × input mesh | {used:.2f}× | {'yes' if used <= 3 else 'no'} |")
+            first = (mm["peak_kib"] - mm.get("rss_cold_kib", mm["rss_baseline_kib"])) * 1024 / mm["input_bytes"]
+            out.append(f"| {s}: peak memory ≤ 3 × input mesh | {used:.2f}× ({first:.2f}× in a fresh "
+                       f"process) | {'yes' if used <= 3 else 'no'} |")
     out.append("")
     return "\n".join(out)
 

@@ -13,8 +13,11 @@ namespace ElasticQuad
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
 
-/// Vertex and cell indices: 64-bit so meshes of any size that fit in memory work.
-using Index = std::int64_t;
+/// Vertex and cell indices. 32-bit: the topology arrays are most of what smoothing keeps
+/// beside the input (BENCHMARKS.md, memory), and 2^31 - 1 vertices is a 2D mesh of over
+/// 100 GB; larger inputs are refused with a message (MaximumIndex).
+using Index = std::int32_t;
+inline constexpr Index MaximumIndex = 2147483647;
 
 /// A quad as four vertex indices, counter-clockwise.
 using Quad = std::array<Index, 4>;

@@ -1,86 +1,67 @@
 #include "Orientation.h"
 
-#include <algorithm>
-#include <array>
 #include <string>
-#include <tuple>
 
 namespace ElasticQuad
 {
-OrientationResult OrientQuadsCounterClockwise(
-  std::vector<Quad>& quads, const std::vector<Vector2>& positions)
+namespace
 {
-  OrientationResult result;
-  const Index numberOfQuads = static_cast<Index>(quads.size());
-  // Quad adjacency through shared edges: up to 4 neighbours per quad, each with the shared
-  // edge, in one flat array. This runs on the whole input before smoothing and set the
-  // filter's peak memory while it kept a vector per quad and the sorted edge list alive
-  // (BENCHMARKS.md, massif): the edge list is freed as soon as the adjacency is known.
-  struct Neighbour
+bool WalksForward(const Quad& quad, Index from, Index to)
+{
+  for (int i = 0; i < 4; ++i)
   {
-    Index Other;
-    std::pair<Index, Index> Edge;
-  };
-  std::vector<std::array<Neighbour, 4>> adjacent(numberOfQuads);
-  std::vector<std::uint8_t> numberOfAdjacent(numberOfQuads, 0);
-  {
-    // Undirected edge -> the quads using it, found by sorting (smaller, larger, quad).
-    std::vector<std::tuple<Index, Index, Index>> edgeQuads;
-    edgeQuads.reserve(4 * numberOfQuads);
-    for (Index q = 0; q < numberOfQuads; ++q)
+    if (quad[i] == from && quad[(i + 1) % 4] == to)
     {
-      for (int i = 0; i < 4; ++i)
-      {
-        const Index a = quads[q][i];
-        const Index b = quads[q][(i + 1) % 4];
-        edgeQuads.emplace_back(std::min(a, b), std::max(a, b), q);
-      }
-    }
-    std::sort(edgeQuads.begin(), edgeQuads.end());
-    // A quad has 4 sides, each shared with at most one other quad in a valid quad mesh.
-    Index overfull = -1;
-    auto link = [&](Index q, Index other, Index a, Index b) {
-      if (numberOfAdjacent[q] < 4)
-      {
-        adjacent[q][numberOfAdjacent[q]++] = { other, { a, b } };
-      }
-      else
-      {
-        overfull = q;
-      }
-    };
-    for (std::size_t n = 0; n + 1 < edgeQuads.size(); ++n)
-    {
-      const auto& [a, b, q] = edgeQuads[n];
-      const auto& [a2, b2, q2] = edgeQuads[n + 1];
-      if (a == a2 && b == b2 && q != q2)
-      {
-        link(q, q2, a, b);
-        link(q2, q, a, b);
-      }
-    }
-    if (overfull >= 0)
-    {
-      result.Error = "cell " + std::to_string(overfull) +
-        " shares its edges with more than 4 cells (an edge is used by more than two cells)";
-      return result;
+      return true;
     }
   }
-  auto walksForward = [&](Index q, Index from, Index to) {
-    for (int i = 0; i < 4; ++i)
+  return false;
+}
+
+// The other quad with the side a-b of quad q (either direction), or -1 on the boundary: the
+// quads around `a` are few (its valence), and BuildQuadMesh allows at most two per edge. A
+// quad with a and b as opposite corners does not share the side.
+Index QuadAcross(const QuadMesh& mesh, Index q, Index a, Index b)
+{
+  for (Index n = mesh.VertexQuadOffsets[a]; n < mesh.VertexQuadOffsets[a + 1]; ++n)
+  {
+    const Index other = mesh.VertexQuads[n];
+    const Quad& quad = mesh.Quads[other];
+    if (other != q && (WalksForward(quad, a, b) || WalksForward(quad, b, a)))
     {
-      if (quads[q][i] == from && quads[q][(i + 1) % 4] == to)
+      return other;
+    }
+  }
+  return -1;
+}
+
+// Swaps corners 1 and 3 of quad q, and the corner numbers its vertices 1 and 3 are listed
+// with in the vertex -> quad lists.
+void Flip(QuadMesh& mesh, Index q)
+{
+  Quad& quad = mesh.Quads[q];
+  for (const int corner : { 1, 3 })
+  {
+    const Index v = quad[corner];
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      if (mesh.VertexQuads[n] == q)
       {
-        return true;
+        mesh.VertexQuadCorners[n] = static_cast<std::uint8_t>(4 - corner);
       }
     }
-    return false;
-  };
-  auto flip = [&](Index q) { std::swap(quads[q][1], quads[q][3]); };
+  }
+  std::swap(quad[1], quad[3]);
+}
+} // namespace
 
+OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<Vector2>& positions)
+{
+  OrientationResult result;
+  const Index numberOfQuads = static_cast<Index>(mesh.Quads.size());
   std::vector<std::uint8_t> visited(numberOfQuads, 0);
-  std::vector<Index> piece;
   std::vector<std::uint8_t> flipped(numberOfQuads, 0);
+  std::vector<Index> piece;
   for (Index seed = 0; seed < numberOfQuads; ++seed)
   {
     if (visited[seed])
@@ -93,17 +74,22 @@ OrientationResult OrientQuadsCounterClockwise(
     for (std::size_t head = 0; head < piece.size(); ++head)
     {
       const Index q = piece[head];
-      for (int slot = 0; slot < numberOfAdjacent[q]; ++slot)
+      for (int i = 0; i < 4; ++i)
       {
-        const Index other = adjacent[q][slot].Other;
-        const std::pair<Index, Index>& edge = adjacent[q][slot].Edge;
-        const bool sameDirection = walksForward(q, edge.first, edge.second) ==
-          walksForward(other, edge.first, edge.second);
+        const Index a = mesh.Quads[q][i];
+        const Index b = mesh.Quads[q][(i + 1) % 4];
+        const Index other = QuadAcross(mesh, q, a, b);
+        if (other < 0)
+        {
+          continue;
+        }
+        // q walks a -> b; a consistently oriented neighbour walks b -> a.
+        const bool sameDirection = WalksForward(mesh.Quads[other], a, b);
         if (!visited[other])
         {
           if (sameDirection)
           {
-            flip(other);
+            Flip(mesh, other);
             flipped[other] ^= 1;
           }
           visited[other] = 1;
@@ -120,13 +106,13 @@ OrientationResult OrientQuadsCounterClockwise(
     double area = 0.0;
     for (const Index q : piece)
     {
-      area += SignedDoubleArea(QuadCorners(positions, quads[q]));
+      area += SignedDoubleArea(QuadCorners(positions, mesh.Quads[q]));
     }
     if (area < 0.0)
     {
       for (const Index q : piece)
       {
-        flip(q);
+        Flip(mesh, q);
         flipped[q] ^= 1;
       }
     }

@@ -9,6 +9,7 @@
 #define ElasticQuad_Orientation_h
 
 #include "Geometry.h"
+#include "QuadMesh.h"
 
 #include <string>
 #include <vector>
@@ -21,11 +22,14 @@ struct OrientationResult
   std::string Error; ///< set when the quads cannot be oriented consistently
 };
 
-/// Reorders the vertices of quads in place ({a, b, c, d} -> {a, d, c, b}) where needed.
-/// Expects a mesh BuildQuadMesh accepts (no edge shared by more than two quads); a quad
-/// with more than 4 edge neighbours is reported as an error.
+/// Reorders the vertices of the mesh's quads in place ({a, b, c, d} -> {a, d, c, b}) where
+/// needed and keeps VertexQuadCorners in step, so the mesh stays what BuildQuadMesh would
+/// build from the reoriented quads (the other arrays do not depend on the order). Quads that
+/// share an edge are found through the mesh's vertex -> quad lists: no second edge list, which
+/// set the filter's peak memory when this step sorted one of its own (BENCHMARKS.md, memory).
+/// On error the mesh is left partly reoriented; callers discard it.
 OrientationResult OrientQuadsCounterClockwise(
-  std::vector<Quad>& quads, const std::vector<Vector2>& positions);
+  QuadMesh& mesh, const std::vector<Vector2>& positions);
 } // namespace ElasticQuad
 
 #endif

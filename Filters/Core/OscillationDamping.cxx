@@ -22,7 +22,7 @@ OscillationDamping::OscillationDamping(const QuadMesh& mesh, const DampingSettin
   {
     this->OwnFactors.assign(mesh.NumberOfPoints, 1.0);
     this->CommittedFactors.assign(mesh.NumberOfPoints, 1.0);
-    this->LastMove.assign(mesh.NumberOfPoints, Vector2::Zero());
+    this->LastMove.assign(mesh.NumberOfPoints, Eigen::Vector2f::Zero());
   }
 }
 
@@ -33,7 +33,7 @@ Vector2 OscillationDamping::DampedStep(Index v, const Vector2& step)
     return step;
   }
   double& own = this->OwnFactors[v];
-  own = UpdatedDampingFactor(own, step, this->LastMove[v], this->Settings);
+  own = UpdatedDampingFactor(own, step, this->LastMove[v].cast<double>(), this->Settings);
   double factor = own;
   for (Index n = this->Mesh.VertexQuadOffsets[v]; n < this->Mesh.VertexQuadOffsets[v + 1]; ++n)
   {

@@ -73,7 +73,7 @@ public:
   {
     if (this->Settings.Enabled)
     {
-      this->LastMove[v] = move;
+      this->LastMove[v] = move.cast<float>();
     }
   }
   /// v's own factor (before taking its neighbours' into account).
@@ -84,7 +84,9 @@ private:
   DampingSettings Settings;
   std::vector<double> OwnFactors;       ///< updated as each vertex is solved
   std::vector<double> CommittedFactors; ///< of the previous sweep, read for neighbours
-  std::vector<Vector2> LastMove;
+  /// Single precision: it serves only for the sign of a dot product, and the state is the
+  /// largest item the sweeps keep beside the mesh (BENCHMARKS.md, memory).
+  std::vector<Eigen::Vector2f> LastMove;
 };
 } // namespace ElasticQuad
 

@@ -4,35 +4,22 @@
 
 namespace ElasticQuad
 {
-namespace
+std::string MissingPointMessage(std::int64_t cell, std::int64_t point)
 {
-// Counting sort of (key, value) pairs into CSR offsets and values: O(n), deterministic.
-template <typename Value>
-void BuildCompressedRows(Index numberOfKeys, const std::vector<std::pair<Index, Value>>& pairs,
-  std::vector<Index>& offsets, std::vector<Value>& values)
-{
-  offsets.assign(numberOfKeys + 1, 0);
-  for (const auto& pair : pairs)
-  {
-    ++offsets[pair.first + 1];
-  }
-  for (Index key = 0; key < numberOfKeys; ++key)
-  {
-    offsets[key + 1] += offsets[key];
-  }
-  values.resize(pairs.size());
-  std::vector<Index> next(offsets.begin(), offsets.end() - 1);
-  for (const auto& pair : pairs)
-  {
-    values[next[pair.first]++] = pair.second;
-  }
+  return "cell " + std::to_string(cell) + " refers to point " + std::to_string(point) +
+    ", which does not exist";
 }
-} // namespace
 
 QuadMeshOrError BuildQuadMesh(Index numberOfPoints, std::vector<Quad> quads)
 {
   QuadMeshOrError result;
   QuadMesh& mesh = result.Mesh;
+  if (quads.size() > static_cast<std::size_t>(MaximumQuads))
+  {
+    result.Error = "the mesh has " + std::to_string(quads.size()) + " quads; at most " +
+      std::to_string(MaximumQuads) + " are supported (32-bit indices)";
+    return result;
+  }
   const Index numberOfQuads = static_cast<Index>(quads.size());
   for (Index q = 0; q < numberOfQuads; ++q)
   {
@@ -41,8 +28,7 @@ QuadMeshOrError BuildQuadMesh(Index numberOfPoints, std::vector<Quad> quads)
     {
       if (quad[i] < 0 || quad[i] >= numberOfPoints)
       {
-        result.Error = "cell " + std::to_string(q) + " refers to point " +
-          std::to_string(quad[i]) + ", which does not exist";
+        result.Error = MissingPointMessage(q, quad[i]);
         return result;
       }
       for (int k = 0; k < i; ++k)
@@ -59,79 +45,92 @@ QuadMeshOrError BuildQuadMesh(Index numberOfPoints, std::vector<Quad> quads)
   mesh.NumberOfPoints = numberOfPoints;
   mesh.Quads = std::move(quads);
 
-  // Vertex -> (quad, corner).
-  std::vector<std::pair<Index, Index>> vertexQuad;
-  vertexQuad.reserve(4 * numberOfQuads);
-  for (Index q = 0; q < numberOfQuads; ++q)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      vertexQuad.emplace_back(mesh.Quads[q][i], 4 * q + i);
-    }
-  }
-  std::vector<Index> quadCorners;
-  BuildCompressedRows(numberOfPoints, vertexQuad, mesh.VertexQuadOffsets, quadCorners);
-  mesh.VertexQuads.resize(quadCorners.size());
-  mesh.VertexQuadCorners.resize(quadCorners.size());
-  for (std::size_t n = 0; n < quadCorners.size(); ++n)
-  {
-    mesh.VertexQuads[n] = quadCorners[n] / 4;
-    mesh.VertexQuadCorners[n] = static_cast<std::uint8_t>(quadCorners[n] % 4);
-  }
-
-  // Edges, each as (smaller, larger), with the number of quads using it.
-  std::vector<std::pair<Index, Index>> halfEdges;
-  halfEdges.reserve(4 * numberOfQuads);
+  // Vertex -> (quad, corner) by counting sort, filled straight into the CSR arrays (ordered
+  // by quad, then corner). Nothing here needs a work list of its own: this runs beside the
+  // whole input, before smoothing, and sets the filter's peak memory if it allocates much.
+  mesh.VertexQuadOffsets.assign(numberOfPoints + 1, 0);
   for (const Quad& quad : mesh.Quads)
   {
-    for (int i = 0; i < 4; ++i)
+    for (const Index v : quad)
     {
-      const Index a = quad[i];
-      const Index b = quad[(i + 1) % 4];
-      halfEdges.emplace_back(std::min(a, b), std::max(a, b));
+      ++mesh.VertexQuadOffsets[v + 1];
     }
   }
-  std::sort(halfEdges.begin(), halfEdges.end());
-  for (std::size_t n = 0; n < halfEdges.size();)
-  {
-    std::size_t end = n;
-    while (end < halfEdges.size() && halfEdges[end] == halfEdges[n])
-    {
-      ++end;
-    }
-    const std::size_t count = end - n;
-    if (count > 2)
-    {
-      result.Error = "the edge between points " + std::to_string(halfEdges[n].first) + " and " +
-        std::to_string(halfEdges[n].second) + " is shared by " + std::to_string(count) +
-        " quads (at most 2 allowed)";
-      return result;
-    }
-    mesh.Edges.push_back(halfEdges[n]);
-    mesh.EdgeQuadCounts.push_back(static_cast<std::uint8_t>(count));
-    n = end;
-  }
-
-  // Vertex -> side neighbours (ascending, since the edges are sorted) and boundary flags.
-  std::vector<std::pair<Index, Index>> vertexNeighbour;
-  vertexNeighbour.reserve(2 * mesh.Edges.size());
-  mesh.OnBoundary.assign(numberOfPoints, 0);
-  for (std::size_t e = 0; e < mesh.Edges.size(); ++e)
-  {
-    const auto& edge = mesh.Edges[e];
-    vertexNeighbour.emplace_back(edge.first, edge.second);
-    vertexNeighbour.emplace_back(edge.second, edge.first);
-    if (mesh.EdgeQuadCounts[e] == 1)
-    {
-      mesh.OnBoundary[edge.first] = 1;
-      mesh.OnBoundary[edge.second] = 1;
-    }
-  }
-  BuildCompressedRows(numberOfPoints, vertexNeighbour, mesh.NeighbourOffsets, mesh.Neighbours);
   for (Index v = 0; v < numberOfPoints; ++v)
   {
-    std::sort(mesh.Neighbours.begin() + mesh.NeighbourOffsets[v],
-      mesh.Neighbours.begin() + mesh.NeighbourOffsets[v + 1]);
+    mesh.VertexQuadOffsets[v + 1] += mesh.VertexQuadOffsets[v];
+  }
+  mesh.VertexQuads.resize(4 * mesh.Quads.size());
+  mesh.VertexQuadCorners.resize(4 * mesh.Quads.size());
+  {
+    std::vector<Index> next(mesh.VertexQuadOffsets.begin(), mesh.VertexQuadOffsets.end() - 1);
+    for (Index q = 0; q < numberOfQuads; ++q)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const Index slot = next[mesh.Quads[q][i]]++;
+        mesh.VertexQuads[slot] = q;
+        mesh.VertexQuadCorners[slot] = static_cast<std::uint8_t>(i);
+      }
+    }
+  }
+
+  // Side neighbours, found per vertex from its quads, so no global edge list is built: each
+  // quad at v names two of them, once per quad that uses the edge (1 on the boundary).
+  // Two passes, counting then filling, give the arrays their exact size.
+  mesh.OnBoundary.assign(numberOfPoints, 0);
+  mesh.NeighbourOffsets.assign(numberOfPoints + 1, 0);
+  std::vector<Index> around;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (Index v = 0; v < numberOfPoints; ++v)
+    {
+      around.clear();
+      for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+      {
+        const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+        const int corner = mesh.VertexQuadCorners[n];
+        around.push_back(quad[(corner + 1) % 4]);
+        around.push_back(quad[(corner + 3) % 4]);
+      }
+      std::sort(around.begin(), around.end());
+      Index unique = 0;
+      for (std::size_t n = 0; n < around.size();)
+      {
+        std::size_t end = n;
+        while (end < around.size() && around[end] == around[n])
+        {
+          ++end;
+        }
+        const std::size_t count = end - n;
+        // Reported at its lower end, so the first edge reported is the smallest pair.
+        if (pass == 0 && count > 2 && v < around[n])
+        {
+          result.Error = "the edge between points " + std::to_string(v) + " and " +
+            std::to_string(around[n]) + " is shared by " + std::to_string(count) +
+            " quads (at most 2 allowed)";
+          return result;
+        }
+        if (pass == 0)
+        {
+          mesh.OnBoundary[v] |= count == 1 ? 1 : 0;
+        }
+        else
+        {
+          mesh.Neighbours[mesh.NeighbourOffsets[v] + unique] = around[n];
+        }
+        ++unique;
+        n = end;
+      }
+      if (pass == 0)
+      {
+        mesh.NeighbourOffsets[v + 1] = mesh.NeighbourOffsets[v] + unique;
+      }
+    }
+    if (pass == 0)
+    {
+      mesh.Neighbours.resize(mesh.NeighbourOffsets[numberOfPoints]);
+    }
   }
   return result;
 }

@@ -5,7 +5,6 @@
 #include "Geometry.h"
 
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace ElasticQuad
@@ -21,13 +20,10 @@ struct QuadMesh
   std::vector<Index> VertexQuads;
   std::vector<std::uint8_t> VertexQuadCorners;
 
-  /// Vertex v's side neighbours (unique, ascending) in the same CSR form.
+  /// Vertex v's side neighbours (unique, ascending) in the same CSR form. Each edge is listed
+  /// at both its ends; there is no separate edge list (ForEachEdge walks this one).
   std::vector<Index> NeighbourOffsets;
   std::vector<Index> Neighbours;
-
-  /// Unique edges (first < second) and how many quads use each (1 = boundary).
-  std::vector<std::pair<Index, Index>> Edges;
-  std::vector<std::uint8_t> EdgeQuadCounts;
 
   /// 1 for a vertex on an edge used by exactly one quad.
   std::vector<std::uint8_t> OnBoundary;
@@ -36,7 +32,24 @@ struct QuadMesh
   Index NumberOfNeighboursOf(Index v) const { return NeighbourOffsets[v + 1] - NeighbourOffsets[v]; }
   /// True when some quad uses the vertex.
   bool IsUsed(Index v) const { return NumberOfQuadsAt(v) > 0; }
+  std::size_t NumberOfEdges() const { return this->Neighbours.size() / 2; }
 };
+
+/// Calls edge(a, b) once for each unique edge, a < b, in ascending (a, b) order.
+template <typename EdgeFunction>
+void ForEachEdge(const QuadMesh& mesh, EdgeFunction&& edge)
+{
+  for (Index a = 0; a < mesh.NumberOfPoints; ++a)
+  {
+    for (Index n = mesh.NeighbourOffsets[a]; n < mesh.NeighbourOffsets[a + 1]; ++n)
+    {
+      if (mesh.Neighbours[n] > a)
+      {
+        edge(a, mesh.Neighbours[n]);
+      }
+    }
+  }
+}
 
 /// The mesh, or a message saying why the quads do not form a valid quad mesh (an index out
 /// of range, a quad naming a vertex twice, an edge shared by more than two quads).
@@ -46,6 +59,14 @@ struct QuadMeshOrError
   std::string Error;
 };
 QuadMeshOrError BuildQuadMesh(Index numberOfPoints, std::vector<Quad> quads);
+
+/// The most quads BuildQuadMesh accepts: each adds up to 8 entries to Neighbours (4 sides,
+/// each listed at both ends), which must stay within an Index.
+inline constexpr Index MaximumQuads = MaximumIndex / 8;
+
+/// BuildQuadMesh's message for a cell naming a point that does not exist; 64-bit so a caller
+/// can report an id that an Index cannot hold.
+std::string MissingPointMessage(std::int64_t cell, std::int64_t point);
 } // namespace ElasticQuad
 
 #endif

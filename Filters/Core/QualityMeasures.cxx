@@ -94,7 +94,17 @@ CellQuality MeasureCells(
   CellQuality quality;
   quality.OddyDistortion.resize(numberOfQuads);
   quality.SideSizeError.resize(numberOfQuads);
-  quality.GrowthError.assign(numberOfQuads, std::numeric_limits<double>::quiet_NaN());
+  quality.GrowthError.resize(numberOfQuads);
+  MeasureCellsInto(mesh, positions, size,
+    { quality.OddyDistortion.data(), quality.SideSizeError.data(), quality.GrowthError.data() });
+  return quality;
+}
+
+void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const CellQualityArrays& quality)
+{
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  std::fill_n(quality.GrowthError, numberOfQuads, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t q = 0; q < numberOfQuads; ++q)
   {
     const Quad& quad = mesh.Quads[q];
@@ -126,7 +136,6 @@ CellQuality MeasureCells(
       cell = std::isnan(cell) ? largest : std::max(cell, largest);
     }
   }
-  return quality;
 }
 
 QualitySummary SummarizeQuality(
@@ -149,21 +158,20 @@ QualitySummary SummarizeQuality(
       total += d;
     }
     summary.MeanOddyDistortion = total / static_cast<double>(distortions.size());
-    summary.P99OddyDistortion = Percentile(distortions, 99.0);
+    summary.P99OddyDistortion = Percentile(std::move(distortions), 99.0); // last use: no copy
   }
-  if (!mesh.Edges.empty())
+  if (mesh.NumberOfEdges() > 0)
   {
     double total = 0.0;
     Index within = 0;
-    for (const auto& [a, b] : mesh.Edges)
-    {
+    ForEachEdge(mesh, [&](Index a, Index b) {
       const double error = SideSizeError(positions[a], positions[b], size[a], size[b]);
       total += error;
       within += error <= 0.1 ? 1 : 0;
-    }
-    summary.MeanSideSizeError = total / static_cast<double>(mesh.Edges.size());
-    summary.SidesWithin10Percent =
-      static_cast<double>(within) / static_cast<double>(mesh.Edges.size());
+    });
+    const double edges = static_cast<double>(mesh.NumberOfEdges());
+    summary.MeanSideSizeError = total / edges;
+    summary.SidesWithin10Percent = static_cast<double>(within) / edges;
   }
   double totalGrowth = 0.0;
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)

@@ -55,6 +55,18 @@ double Percentile(std::vector<double> values, double p);
 CellQuality MeasureCells(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size);
 
+/// Where MeasureCellsInto writes CellQuality's three measures: caller-owned arrays of
+/// mesh.Quads.size() values each, so the filter fills its output arrays in place instead of
+/// copying from vectors (which, beside the whole mesh, set the filter's peak memory).
+struct CellQualityArrays
+{
+  double* OddyDistortion;
+  double* SideSizeError;
+  double* GrowthError;
+};
+void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const CellQualityArrays& quality);
+
 QualitySummary SummarizeQuality(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size);
 

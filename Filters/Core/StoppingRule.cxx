@@ -21,11 +21,17 @@ QualityObjective::QualityObjective(const QuadMesh& mesh, const std::vector<doubl
   : Mesh(mesh)
   , Size(size)
 {
+  this->OppositeOfFirst.assign(mesh.NumberOfPoints, 0);
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
-    for (const auto& [a, c] : OppositeNeighbourPairs(mesh, v))
+    const auto pairs = OppositeNeighbourPairs(mesh, v);
+    if (!pairs.empty())
     {
-      this->GrowthTriples.push_back({ a, v, c });
+      // The first pair holds the first neighbour (OppositeNeighbourPairs scans in order).
+      const Index* around = mesh.Neighbours.data() + mesh.NeighbourOffsets[v];
+      this->OppositeOfFirst[v] =
+        static_cast<std::uint8_t>(std::find(around, around + 4, pairs[0].second) - around);
+      this->NumberOfGrowthPairs += 2;
     }
   }
 }
@@ -41,15 +47,27 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
   anyInverted = false;
   const std::vector<double>& size = this->Size;
   double sizeError = 0.0;
-  for (const auto& [a, b] : this->Mesh.Edges)
-  {
+  ForEachEdge(this->Mesh, [&](Index a, Index b) {
     sizeError += SideSizeError(positions[a], positions[b], size[a], size[b]);
-  }
+  });
   double growthError = 0.0;
-  for (const auto& [a, v, c] : this->GrowthTriples)
-  {
+  auto addGrowth = [&](Index a, Index v, Index c) {
     growthError += std::abs(
       GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
+  };
+  for (Index v = 0; v < this->Mesh.NumberOfPoints; ++v)
+  {
+    const int opposite = this->OppositeOfFirst[v];
+    if (opposite != 0)
+    {
+      // The pairs in OppositeNeighbourPairs' order: the first neighbour's, then the other
+      // two ascending, so the sum is the same as over its list.
+      const Index* around = this->Mesh.Neighbours.data() + this->Mesh.NeighbourOffsets[v];
+      const int first = opposite == 1 ? 2 : 1;
+      const int second = opposite == 3 ? 2 : 3;
+      addGrowth(around[0], v, around[opposite]);
+      addGrowth(around[first], v, around[second]);
+    }
   }
   double shapeError = 0.0;
   for (const Quad& quad : this->Mesh.Quads)
@@ -62,8 +80,8 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
   auto mean = [](double total, std::size_t count) {
     return count > 0 ? total / static_cast<double>(count) : 0.0;
   };
-  return mean(sizeError, this->Mesh.Edges.size()) +
-    mean(growthError, this->GrowthTriples.size()) * RadiansPerDegree +
+  return mean(sizeError, this->Mesh.NumberOfEdges()) +
+    mean(growthError, this->NumberOfGrowthPairs) * RadiansPerDegree +
     mean(shapeError, this->Mesh.Quads.size());
 }
 

@@ -22,7 +22,7 @@
 
 #include "QuadMesh.h"
 
-#include <array>
+#include <cstdint>
 #include <vector>
 
 namespace ElasticQuad
@@ -39,8 +39,11 @@ public:
 private:
   const QuadMesh& Mesh;
   const std::vector<double>& Size;
-  /// (before, center, after) of every pair of opposite edges at a four-edge interior vertex.
-  std::vector<std::array<Index, 3>> GrowthTriples;
+  /// Per vertex, which of its four neighbours (1-3, in Neighbours order) is opposite the
+  /// first one; 0 where the vertex is not a four-edge interior vertex. One byte instead of
+  /// the two (before, center, after) triples it stands for: this lives all run.
+  std::vector<std::uint8_t> OppositeOfFirst;
+  std::size_t NumberOfGrowthPairs = 0;
 };
 
 /// Keeps the best iterate by QualityObjective and says when to stop.

@@ -52,6 +52,7 @@ struct SweepState
   const QuadMesh& Mesh;
   const std::vector<double>& Size;
   const SmoothingSettings& Settings;
+  /// The movable vertices, ascending; empty for ColoredGaussSeidel, whose classes hold them.
   const std::vector<Index>& MovableList;
   /// For ColoredGaussSeidel: the movable vertices grouped by colour.
   const std::vector<std::vector<Index>>& ColorClasses;
@@ -83,30 +84,35 @@ double SolveAndMove(
   return RelativeMove(solution, state.Size[v]);
 }
 
+// Raises `largest` to `value` if that is larger, from any thread. The maximum does not depend
+// on the order the ranges finish in, so neither does the result.
+void RaiseTo(std::atomic<double>& largest, double value)
+{
+  double seen = largest.load();
+  while (value > seen && !largest.compare_exchange_weak(seen, value))
+  {
+  }
+}
+
 double ColoredGaussSeidelSweep(
   const SweepState& state, const ParallelFor& parallelFor, std::vector<Vector2>& positions)
 {
-  double largest = 0.0;
-  std::vector<double> relativeMoves;
+  std::atomic<double> largest{ 0.0 };
   for (const std::vector<Index>& members : state.ColorClasses)
   {
-    const Index count = static_cast<Index>(members.size());
-    relativeMoves.assign(count, 0.0);
     // No two members share a quad, so each reads only resting neighbours and writes only its
     // own position: no races, and the same result for any split of the range.
-    parallelFor(count, [&](Index begin, Index end) {
+    parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
       VertexSprings springs;
+      double largestHere = 0.0;
       for (Index n = begin; n < end; ++n)
       {
-        relativeMoves[n] = SolveAndMove(state, members[n], springs, positions);
+        largestHere = std::max(largestHere, SolveAndMove(state, members[n], springs, positions));
       }
+      RaiseTo(largest, largestHere);
     });
-    for (const double move : relativeMoves)
-    {
-      largest = std::max(largest, move);
-    }
   }
-  return largest;
+  return largest.load();
 }
 
 double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions)
@@ -308,7 +314,10 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     return SmoothMeshGlobalNewton(mesh, size, movable, settings, parallelFor, observer, positions);
   }
   SmoothingResult result;
+  // The lists get their exact sizes (counted first): growing by doubling would leave up to
+  // half of each unused for the whole run.
   std::vector<Index> movableList;
+  movableList.reserve(std::count(movable.begin(), movable.end(), 1));
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
     if (movable[v])
@@ -316,18 +325,27 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       movableList.push_back(v);
     }
   }
+  const bool anyMovable = !movableList.empty();
   std::vector<std::vector<Index>> colorClasses;
   if (settings.Mode == SweepMode::ColoredGaussSeidel)
   {
     const std::vector<int> color = ColorMovableVertices(mesh, movable);
+    std::vector<std::size_t> classSizes;
     for (const Index v : movableList)
     {
-      if (static_cast<std::size_t>(color[v]) >= colorClasses.size())
-      {
-        colorClasses.resize(color[v] + 1);
-      }
+      classSizes.resize(std::max<std::size_t>(classSizes.size(), color[v] + 1), 0);
+      ++classSizes[color[v]];
+    }
+    colorClasses.resize(classSizes.size());
+    for (std::size_t c = 0; c < classSizes.size(); ++c)
+    {
+      colorClasses[c].reserve(classSizes[c]);
+    }
+    for (const Index v : movableList)
+    {
       colorClasses[color[v]].push_back(v);
     }
+    std::vector<Index>().swap(movableList); // the classes hold the same vertices
   }
   OscillationDamping damping(mesh, settings.Damping);
   const SweepState state{ mesh, size, settings, movableList, colorClasses, damping };
@@ -336,7 +354,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   {
     next = positions;
   }
-  if (movableList.empty())
+  if (!anyMovable)
   {
     result.Converged = true;
     return result;

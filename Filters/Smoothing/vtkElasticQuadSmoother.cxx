@@ -45,8 +45,6 @@ constexpr int NumberOfSummaryComponents =
 // Everything the core needs, read from the input once.
 struct CoreInput
 {
-  std::vector<Quad> Quads;
-  std::vector<Vector3> Points;
   std::vector<double> Size;
   std::vector<std::uint8_t> Pinned;
 };
@@ -67,6 +65,14 @@ std::string DescribeCellSize(vtkIdType size)
 // The polys as quads; an error names the first cell that is not one.
 std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
 {
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (numberOfPoints > MaximumIndex || input->GetNumberOfPolys() > MaximumQuads)
+  {
+    return "the input has " + std::to_string(numberOfPoints) + " points and " +
+      std::to_string(input->GetNumberOfPolys()) + " cells; at most " +
+      std::to_string(MaximumIndex) + " points and " + std::to_string(MaximumQuads) +
+      " cells are supported (32-bit indices)";
+  }
   const struct
   {
     vtkIdType Count;
@@ -96,36 +102,28 @@ std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
       return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
         "; only quads are accepted";
     }
-    quads.push_back({ ids[0], ids[1], ids[2], ids[3] });
+    Quad quad;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (ids[i] < 0 || ids[i] >= numberOfPoints)
+      {
+        return MissingPointMessage(cellId, ids[i]); // before it is narrowed to an Index
+      }
+      quad[i] = static_cast<Index>(ids[i]);
+    }
+    quads.push_back(quad);
   }
   return {};
 }
 
-std::vector<std::uint8_t> UsedPoints(vtkIdType numberOfPoints, const std::vector<Quad>& quads)
-{
-  std::vector<std::uint8_t> used(numberOfPoints, 0);
-  for (const Quad& quad : quads)
-  {
-    for (const Index v : quad)
-    {
-      if (v >= 0 && v < numberOfPoints)
-      {
-        used[v] = 1;
-      }
-    }
-  }
-  return used;
-}
-
-std::string ReadPoints(vtkPolyData* input, const std::vector<std::uint8_t>& used,
-  std::vector<Vector3>& points)
+std::string ReadPoints(vtkPolyData* input, const QuadMesh& mesh, std::vector<Vector3>& points)
 {
   const vtkIdType count = input->GetNumberOfPoints();
   points.resize(count);
   for (vtkIdType v = 0; v < count; ++v)
   {
     input->GetPoint(v, points[v].data());
-    if (used[v] && !points[v].allFinite())
+    if (mesh.IsUsed(static_cast<Index>(v)) && !points[v].allFinite())
     {
       return "point " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)";
     }
@@ -134,7 +132,7 @@ std::string ReadPoints(vtkPolyData* input, const std::vector<std::uint8_t>& used
 }
 
 std::string ReadSizes(vtkDataArray* array, const std::string& name, vtkIdType numberOfPoints,
-  const std::vector<std::uint8_t>& used, std::vector<double>& size)
+  const QuadMesh& mesh, std::vector<double>& size)
 {
   if (!array)
   {
@@ -155,7 +153,7 @@ std::string ReadSizes(vtkDataArray* array, const std::string& name, vtkIdType nu
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     size[v] = array->GetComponent(v, 0);
-    if (used[v] && !(std::isfinite(size[v]) && size[v] > 0.0))
+    if (mesh.IsUsed(static_cast<Index>(v)) && !(std::isfinite(size[v]) && size[v] > 0.0))
     {
       std::ostringstream message;
       message << "the size array '" << name << "' has the value " << size[v] << " at point " << v
@@ -206,12 +204,11 @@ void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
   array->InsertNextTuple(values);
 }
 
-vtkNew<vtkDoubleArray> NewCellArray(const char* name, const std::vector<double>& values)
+vtkNew<vtkDoubleArray> NewCellArray(const char* name, vtkIdType numberOfCells)
 {
   vtkNew<vtkDoubleArray> array;
   array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  array->SetNumberOfTuples(numberOfCells);
   return array;
 }
 } // namespace
@@ -268,24 +265,32 @@ int vtkElasticQuadSmoother::RequestData(
     return fail(std::string("SweepMode GLOBAL_NEWTON solves the elastic springs only, not "
                             "Method ") + GetMethodName(this->Method));
   }
-  std::string error = ReadQuads(input, data.Quads);
-  if (!error.empty())
+  // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
+  // projected; the peak is what the sweeps keep beside the input (BENCHMARKS.md, memory).
+  QuadMeshOrError built;
   {
-    return fail(error);
+    std::vector<Quad> quads;
+    std::string error = ReadQuads(input, quads);
+    if (!error.empty())
+    {
+      return fail(error);
+    }
+    built = BuildQuadMesh(static_cast<Index>(numberOfPoints), std::move(quads));
   }
-  QuadMeshOrError built = BuildQuadMesh(numberOfPoints, data.Quads);
   if (!built.Error.empty())
   {
     return fail(built.Error);
   }
-  const std::vector<std::uint8_t> used = UsedPoints(numberOfPoints, data.Quads);
-  if (!(error = ReadPoints(input, used, data.Points)).empty())
+  QuadMesh& mesh = built.Mesh;
+  std::vector<Vector3> points;
+  std::string error = ReadPoints(input, mesh, points);
+  if (!error.empty())
   {
     return fail(error);
   }
   const std::string sizeName = SelectedArrayName(this, 0);
   if (!(error = ReadSizes(this->GetInputArrayToProcess(0, inputVector),
-          sizeName.empty() ? "size" : sizeName, numberOfPoints, used, data.Size))
+          sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, data.Size))
          .empty())
   {
     return fail(error);
@@ -308,7 +313,7 @@ int vtkElasticQuadSmoother::RequestData(
       data.Pinned[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
     }
   }
-  const PlanarFrameOrError frame = FitPlanarFrame(data.Points, data.Quads);
+  const PlanarFrameOrError frame = FitPlanarFrame(points, mesh.Quads);
   if (!frame.Error.empty())
   {
     return fail(frame.Error);
@@ -316,23 +321,22 @@ int vtkElasticQuadSmoother::RequestData(
   std::vector<Vector2> positions(numberOfPoints, Vector2::Zero());
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
-    if (used[v])
+    if (mesh.IsUsed(static_cast<Index>(v)))
     {
-      positions[v] = frame.Frame.ToPlane(data.Points[v]);
+      positions[v] = frame.Frame.ToPlane(points[v]);
     }
   }
-  const OrientationResult orientation = OrientQuadsCounterClockwise(data.Quads, positions);
+  std::vector<Vector3>().swap(points); // the output re-reads the input's points
+  const OrientationResult orientation = OrientQuadsCounterClockwise(mesh, positions);
   if (!orientation.Error.empty())
   {
     return fail(orientation.Error);
   }
   if (orientation.FlippedQuads > 0)
   {
-    vtkWarningMacro(<< orientation.FlippedQuads << " of " << data.Quads.size()
+    vtkWarningMacro(<< orientation.FlippedQuads << " of " << mesh.Quads.size()
                     << " quads were clockwise and have been re-oriented counter-clockwise");
-    built = BuildQuadMesh(numberOfPoints, data.Quads); // corners moved: rebuild the fans
   }
-  const QuadMesh& mesh = built.Mesh;
 
   SmoothingSettings settings;
   settings.Method = static_cast<SmoothingMethod>(this->Method);
@@ -409,42 +413,77 @@ int vtkElasticQuadSmoother::RequestData(
                     << " of the local size (tolerance " << settings.Tolerance << ")");
   }
 
+  // Measure what the user gets: each moved point as the output will store it (float points
+  // round), done before the output points exist so the mesh can be freed first (the output
+  // beside the whole mesh set the filter's peak memory; BENCHMARKS.md, memory).
+  const int pointType = input->GetPoints()->GetDataType();
+  vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
+  storage->SetDataType(pointType);
+  storage->SetNumberOfPoints(1);
+  auto smoothedPoint = [&](vtkIdType v) {
+    Vector3 original;
+    input->GetPoint(v, original.data());
+    return frame.Frame.FromPlane(positions[v], original);
+  };
+  const vtkIdType numberOfCells = static_cast<vtkIdType>(mesh.Quads.size());
+  vtkNew<vtkDoubleArray> oddy = NewCellArray("OddyDistortion", numberOfCells);
+  vtkNew<vtkDoubleArray> sideSize = NewCellArray("SideSizeError", numberOfCells);
+  vtkNew<vtkDoubleArray> growth = NewCellArray("GrowthError", numberOfCells);
+  QualitySummary after;
+  {
+    std::vector<Vector2> measured = positions;
+    for (vtkIdType v = 0; v < numberOfPoints; ++v)
+    {
+      if (movable[v])
+      {
+        storage->SetPoint(0, smoothedPoint(v).data());
+        Vector3 stored;
+        storage->GetPoint(0, stored.data());
+        measured[v] = frame.Frame.ToPlane(stored);
+      }
+    }
+    MeasureCellsInto(mesh, measured, data.Size,
+      { oddy->GetPointer(0), sideSize->GetPointer(0), growth->GetPointer(0) });
+    after = SummarizeQuality(mesh, measured, data.Size);
+  }
+  std::vector<Quad> quads;
+  if (orientation.FlippedQuads > 0)
+  {
+    quads = std::move(mesh.Quads);
+  }
+  mesh = QuadMesh(); // all the output needs now is the points and any re-oriented quads
+  std::vector<double>().swap(data.Size);
+
   // Output: the input with the moved points (same precision as the input's points; the
   // points that did not move are copied untouched) and re-oriented quads if any were flipped.
   output->ShallowCopy(input);
-  vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->DeepCopy(input->GetPoints());
+  vtkNew<vtkPoints> outputPoints;
+  outputPoints->SetDataType(pointType);
+  outputPoints->DeepCopy(input->GetPoints());
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     if (movable[v])
     {
-      points->SetPoint(v, frame.Frame.FromPlane(positions[v], data.Points[v]).data());
-      // Measure what the user gets: the point as stored (float points round).
-      Vector3 stored;
-      points->GetPoint(v, stored.data());
-      positions[v] = frame.Frame.ToPlane(stored);
+      outputPoints->SetPoint(v, smoothedPoint(v).data());
     }
   }
-  output->SetPoints(points);
-  if (orientation.FlippedQuads > 0)
+  output->SetPoints(outputPoints);
+  if (!quads.empty())
   {
     vtkNew<vtkCellArray> polys;
-    polys->AllocateExact(static_cast<vtkIdType>(data.Quads.size()),
-      4 * static_cast<vtkIdType>(data.Quads.size()));
-    for (const Quad& quad : data.Quads)
+    const vtkIdType numberOfQuads = static_cast<vtkIdType>(quads.size());
+    polys->AllocateExact(numberOfQuads, 4 * numberOfQuads);
+    for (const Quad& quad : quads)
     {
       const vtkIdType ids[4] = { quad[0], quad[1], quad[2], quad[3] };
       polys->InsertNextCell(4, ids);
     }
     output->SetPolys(polys);
   }
-
-  const CellQuality cells = MeasureCells(mesh, positions, data.Size);
   vtkCellData* cellData = output->GetCellData();
-  cellData->AddArray(NewCellArray("OddyDistortion", cells.OddyDistortion));
-  cellData->AddArray(NewCellArray("SideSizeError", cells.SideSizeError));
-  cellData->AddArray(NewCellArray("GrowthError", cells.GrowthError));
+  cellData->AddArray(oddy);
+  cellData->AddArray(sideSize);
+  cellData->AddArray(growth);
 
   vtkNew<vtkDoubleArray> summary;
   summary->SetName("QualitySummary");
@@ -454,7 +493,7 @@ int vtkElasticQuadSmoother::RequestData(
     summary->SetComponentName(c, SummaryComponentNames[c]);
   }
   AppendSummary(summary, before, nullptr, 0.0);
-  AppendSummary(summary, SummarizeQuality(mesh, positions, data.Size), &run, seconds);
+  AppendSummary(summary, after, &run, seconds);
   vtkNew<vtkFieldData> fieldData;
   fieldData->ShallowCopy(input->GetFieldData());
   fieldData->AddArray(summary);

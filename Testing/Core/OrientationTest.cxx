@@ -45,13 +45,33 @@ bool SameCycle(const Quad& a, const Quad& b)
   }
   return false;
 }
+// Orients the quads through a mesh built from them, checks the reoriented mesh is the one
+// BuildQuadMesh makes from the reoriented quads (the corner numbers kept in step), and hands
+// the quads back.
+OrientationResult Orient(std::vector<Quad>& quads, const std::vector<Vector2>& positions)
+{
+  QuadMeshOrError built = BuildQuadMesh(static_cast<Index>(positions.size()), quads);
+  EXPECT_EQ(built.Error, "");
+  const OrientationResult result = OrientQuadsCounterClockwise(built.Mesh, positions);
+  quads = built.Mesh.Quads;
+  if (result.Error.empty())
+  {
+    const QuadMeshOrError rebuilt = BuildQuadMesh(static_cast<Index>(positions.size()), quads);
+    EXPECT_EQ(built.Mesh.VertexQuadOffsets, rebuilt.Mesh.VertexQuadOffsets);
+    EXPECT_EQ(built.Mesh.VertexQuads, rebuilt.Mesh.VertexQuads);
+    EXPECT_EQ(built.Mesh.VertexQuadCorners, rebuilt.Mesh.VertexQuadCorners);
+    EXPECT_EQ(built.Mesh.Neighbours, rebuilt.Mesh.Neighbours);
+    EXPECT_EQ(built.Mesh.OnBoundary, rebuilt.Mesh.OnBoundary);
+  }
+  return result;
+}
 } // namespace
 
 TEST(Orientation, CounterClockwiseGridIsUntouched)
 {
   PlanarMesh grid = UniformGrid(4, 3, 1.0);
   const std::vector<Quad> original = grid.Quads;
-  const OrientationResult result = OrientQuadsCounterClockwise(grid.Quads, grid.Positions);
+  const OrientationResult result = Orient(grid.Quads, grid.Positions);
   EXPECT_EQ(result.Error, "");
   EXPECT_EQ(result.FlippedQuads, 0);
   EXPECT_EQ(grid.Quads, original);
@@ -59,14 +79,14 @@ TEST(Orientation, CounterClockwiseGridIsUntouched)
 
 TEST(Orientation, OneClockwiseCellIsFlipped)
 {
-  for (const int bad : { 0, 5, 11 })
+  for (const int bad : { 0, 5, 6, 11 })
   {
     SCOPED_TRACE("cell " + std::to_string(bad));
     PlanarMesh grid = UniformGrid(4, 3, 1.0);
     const std::vector<Quad> original = grid.Quads;
     grid.Quads[bad] = Reversed(grid.Quads[bad]);
     ASSERT_LT(Area(grid.Positions, grid.Quads[bad]), 0.0);
-    const OrientationResult result = OrientQuadsCounterClockwise(grid.Quads, grid.Positions);
+    const OrientationResult result = Orient(grid.Quads, grid.Positions);
     EXPECT_EQ(result.Error, "");
     EXPECT_EQ(result.FlippedQuads, 1);
     for (std::size_t q = 0; q < grid.Quads.size(); ++q)
@@ -85,7 +105,7 @@ TEST(Orientation, WhollyClockwiseGridIsFlippedEverywhere)
   {
     q = Reversed(q);
   }
-  const OrientationResult result = OrientQuadsCounterClockwise(grid.Quads, grid.Positions);
+  const OrientationResult result = Orient(grid.Quads, grid.Positions);
   EXPECT_EQ(result.Error, "");
   EXPECT_EQ(result.FlippedQuads, static_cast<Index>(grid.Quads.size()));
   for (std::size_t q = 0; q < grid.Quads.size(); ++q)
@@ -105,7 +125,7 @@ TEST(Orientation, GenuinelyInvertedCellStaysInverted)
   ASSERT_GE(CountInvertedCells(grid.Positions, grid.Quads), 1);
   const Quad inverted = grid.Quads[1 + 3 * 1];
   ASSERT_LT(Area(grid.Positions, inverted), 0.0) << "the dragged cell must be clockwise";
-  const OrientationResult result = OrientQuadsCounterClockwise(grid.Quads, grid.Positions);
+  const OrientationResult result = Orient(grid.Quads, grid.Positions);
   EXPECT_EQ(result.Error, "");
   EXPECT_EQ(result.FlippedQuads, 0);
   EXPECT_EQ(grid.Quads, original);
@@ -128,13 +148,28 @@ TEST(Orientation, EachConnectedPieceIsOrientedOnItsOwn)
     left.Quads.push_back(Reversed(q));
   }
   left.Positions.insert(left.Positions.end(), right.Positions.begin(), right.Positions.end());
-  const OrientationResult result = OrientQuadsCounterClockwise(left.Quads, left.Positions);
+  const OrientationResult result = Orient(left.Quads, left.Positions);
   EXPECT_EQ(result.Error, "");
   EXPECT_EQ(result.FlippedQuads, 4);
   for (std::size_t q = 0; q < expected.size(); ++q)
   {
     EXPECT_TRUE(SameCycle(left.Quads[q], expected[q])) << "cell " << q;
   }
+}
+
+TEST(Orientation, OppositeCornersAreNotASharedSide)
+{
+  // Quad 1 has points 0 and 1, a side of quad 0, as opposite corners: the two share no side,
+  // so each is a piece of its own, and the clockwise quad 1 is flipped by its own area.
+  std::vector<Quad> quads = { { 0, 1, 2, 3 }, { 0, 4, 1, 5 } };
+  const std::vector<Vector2> positions = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }, { 0.5, 0.3 },
+    { 0.5, -0.3 } };
+  ASSERT_LT(Area(positions, quads[1]), 0.0);
+  const OrientationResult result = Orient(quads, positions);
+  EXPECT_EQ(result.Error, "");
+  EXPECT_EQ(result.FlippedQuads, 1);
+  EXPECT_EQ(quads[0], Quad({ 0, 1, 2, 3 }));
+  EXPECT_GT(Area(positions, quads[1]), 0.0);
 }
 
 TEST(Orientation, MoebiusStripIsNotOrientable)
@@ -151,6 +186,6 @@ TEST(Orientation, MoebiusStripIsNotOrientable)
     positions.emplace_back(i, 1);
   }
   std::vector<Quad> quads{ { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 }, { 3, 4, 0, 7 } };
-  const OrientationResult result = OrientQuadsCounterClockwise(quads, positions);
+  const OrientationResult result = Orient(quads, positions);
   EXPECT_TRUE(ContainsText(result.Error, "cannot be oriented consistently"));
 }

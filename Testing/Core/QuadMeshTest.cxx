@@ -24,27 +24,21 @@ TEST(QuadMesh, GridTopology)
     ASSERT_EQ(mesh.NumberOfPoints, (nx + 1) * (ny + 1));
     ASSERT_EQ(mesh.Quads.size(), static_cast<std::size_t>(nx * ny));
 
-    // Edges: nx (ny + 1) horizontal + ny (nx + 1) vertical; 2 (nx + ny) on the boundary.
-    EXPECT_EQ(mesh.Edges.size(), static_cast<std::size_t>(nx * (ny + 1) + ny * (nx + 1)));
-    ASSERT_EQ(mesh.EdgeQuadCounts.size(), mesh.Edges.size());
-    int boundaryEdges = 0;
-    std::set<std::pair<Index, Index>> unique;
-    for (std::size_t e = 0; e < mesh.Edges.size(); ++e)
+    // Edges: nx (ny + 1) horizontal + ny (nx + 1) vertical, each once, in ascending order.
+    std::vector<std::pair<Index, Index>> edges;
+    ForEachEdge(mesh, [&](Index a, Index b) { edges.emplace_back(a, b); });
+    EXPECT_EQ(edges.size(), static_cast<std::size_t>(nx * (ny + 1) + ny * (nx + 1)));
+    EXPECT_EQ(mesh.NumberOfEdges(), edges.size());
+    EXPECT_TRUE(std::is_sorted(edges.begin(), edges.end()));
+    EXPECT_EQ(std::adjacent_find(edges.begin(), edges.end()), edges.end());
+    for (const auto& [a, b] : edges)
     {
-      const auto [a, b] = mesh.Edges[e];
       EXPECT_LT(a, b);
-      unique.insert({ a, b });
       // (i, j) of the ends: a grid edge joins neighbours along x or y.
       const int ia = static_cast<int>(a % (nx + 1)), ja = static_cast<int>(a / (nx + 1));
       const int ib = static_cast<int>(b % (nx + 1)), jb = static_cast<int>(b / (nx + 1));
       EXPECT_EQ(std::abs(ia - ib) + std::abs(ja - jb), 1) << a << "-" << b;
-      // A horizontal edge is on the boundary iff j = 0 or ny; a vertical one iff i = 0 or nx.
-      const bool boundary = (ja == jb) ? (ja == 0 || ja == ny) : (ia == 0 || ia == nx);
-      EXPECT_EQ(mesh.EdgeQuadCounts[e], boundary ? 1 : 2) << a << "-" << b;
-      boundaryEdges += boundary ? 1 : 0;
     }
-    EXPECT_EQ(unique.size(), mesh.Edges.size());
-    EXPECT_EQ(boundaryEdges, 2 * (nx + ny));
 
     for (int j = 0; j <= ny; ++j)
     {
@@ -89,7 +83,6 @@ TEST(QuadMesh, GridTopology)
       }
     }
     EXPECT_EQ(mesh.NeighbourOffsets.back(), static_cast<Index>(mesh.Neighbours.size()));
-    EXPECT_EQ(mesh.Neighbours.size(), 2 * mesh.Edges.size());
     EXPECT_EQ(mesh.VertexQuadOffsets.back(), static_cast<Index>(4 * mesh.Quads.size()));
   }
 }
@@ -104,15 +97,15 @@ TEST(QuadMesh, UnusedPointsAreNeitherUsedNorBoundary)
   EXPECT_FALSE(mesh.IsUsed(7));
   EXPECT_EQ(mesh.OnBoundary[6], 0);
   EXPECT_EQ(mesh.NumberOfNeighboursOf(7), 0);
-  EXPECT_EQ(mesh.Edges.size(), 7u);
+  EXPECT_EQ(mesh.NumberOfEdges(), 7u);
   for (Index v = 0; v < 6; ++v)
   {
     EXPECT_EQ(mesh.OnBoundary[v], 1);
   }
-  // The shared edge 1-4.
-  const auto shared = std::find(mesh.Edges.begin(), mesh.Edges.end(), std::pair<Index, Index>(1, 4));
-  ASSERT_NE(shared, mesh.Edges.end());
-  EXPECT_EQ(mesh.EdgeQuadCounts[shared - mesh.Edges.begin()], 2);
+  // The shared edge 1-4 is listed once, at both its ends.
+  int shared = 0;
+  ForEachEdge(mesh, [&](Index a, Index b) { shared += (a == 1 && b == 4) ? 1 : 0; });
+  EXPECT_EQ(shared, 1);
 }
 
 TEST(QuadMesh, IndexOutOfRangeIsAnError)

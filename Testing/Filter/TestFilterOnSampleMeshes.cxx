@@ -10,6 +10,7 @@
 #include "vtkMeshQuality.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,22 @@ namespace
 class SampleMesh : public ::testing::TestWithParam<const char*>
 {
 };
+
+// The worst |l - L| / L over the sides of cell `ids`, from the mesh's points as stored.
+double WorstSideSizeError(vtkPolyData* mesh, vtkDataArray* size, const vtkIdType* ids)
+{
+  double worst = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    double a[3], b[3];
+    mesh->GetPoint(ids[i], a);
+    mesh->GetPoint(ids[(i + 1) % 4], b);
+    const double length = std::hypot(a[0] - b[0], a[1] - b[1]);
+    const double desired = 0.5 * (size->GetTuple1(ids[i]) + size->GetTuple1(ids[(i + 1) % 4]));
+    worst = std::max(worst, std::abs(length - desired) / desired);
+  }
+  return worst;
+}
 
 // Smooths to the default tolerance and checks what a user is promised.
 void ExpectSmoothedWell(vtkPolyData* input, int sweepMode = -1, int qualityPatience = -1)
@@ -151,17 +168,8 @@ TEST_P(SampleMesh, SideSizeErrorArrayIsTheWorstSideOfEachCell)
   int cellsWithGrowth = 0;
   for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
   {
-    double worst = 0.0;
-    for (int i = 0; i < 4; ++i)
-    {
-      double a[3], b[3];
-      output->GetPoint(ids[i], a);
-      output->GetPoint(ids[(i + 1) % 4], b);
-      const double length = std::hypot(a[0] - b[0], a[1] - b[1]);
-      const double desired = 0.5 * (size->GetTuple1(ids[i]) + size->GetTuple1(ids[(i + 1) % 4]));
-      worst = std::max(worst, std::abs(length - desired) / desired);
-    }
-    EXPECT_NEAR(error->GetTuple1(cell), worst, 1e-12) << "cell " << cell;
+    EXPECT_NEAR(error->GetTuple1(cell), WorstSideSizeError(output, size, ids), 1e-12)
+      << "cell " << cell;
     const double g = growth->GetTuple1(cell);
     if (!std::isnan(g))
     {
@@ -171,6 +179,39 @@ TEST_P(SampleMesh, SideSizeErrorArrayIsTheWorstSideOfEachCell)
     }
   }
   EXPECT_GT(cellsWithGrowth, output->GetNumberOfCells() / 2) << "the meshes are mostly valence 4";
+}
+
+// The quality arrays are measured before the output points are written (so the mesh can be
+// freed first), from the points as the output stores them: with float points, what they
+// describe is the rounded output, not the double-precision result of the sweeps.
+TEST(QualityArrays, DescribeFloatPointsAsStored)
+{
+  vtkSmartPointer<vtkPolyData> input = ReadSampleMesh("plate_with_hole.vtp");
+  vtkNew<vtkPoints> floatPoints;
+  floatPoints->SetDataTypeToFloat();
+  floatPoints->DeepCopy(input->GetPoints());
+  input->SetPoints(floatPoints);
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  smoother->SetMaximumNumberOfSweeps(5);
+  smoother->Update();
+  vtkPolyData* output = smoother->GetOutput();
+  ASSERT_EQ(output->GetPoints()->GetDataType(), VTK_FLOAT);
+  vtkDataArray* error = output->GetCellData()->GetArray("SideSizeError");
+  vtkDataArray* size = output->GetPointData()->GetArray("size");
+  ASSERT_NE(error, nullptr);
+  vtkIdType count;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  double total = 0.0;
+  for (output->GetPolys()->InitTraversal(); output->GetPolys()->GetNextCell(count, ids); ++cell)
+  {
+    // Float rounding of coordinates near 1 moves a side by ~1e-7 of its length.
+    EXPECT_NEAR(error->GetTuple1(cell), WorstSideSizeError(output, size, ids), 1e-12)
+      << "cell " << cell;
+    total += error->GetTuple1(cell);
+  }
+  EXPECT_GT(total, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, SampleMesh,

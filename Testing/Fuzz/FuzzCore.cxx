@@ -82,17 +82,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       positions[v] = frame.Frame.ToPlane(decoded.Points[v]);
     }
   }
-  const OrientationResult orientation = OrientQuadsCounterClockwise(quads, positions);
+  const OrientationResult orientation = OrientQuadsCounterClockwise(built.Mesh, positions);
   if (!orientation.Error.empty())
   {
     return 0;
   }
-  built = BuildQuadMesh(numberOfPoints, quads);
-  if (!built.Error.empty())
-  {
-    Finding("re-orienting made the topology invalid");
-  }
   const QuadMesh& mesh = built.Mesh;
+  const QuadMeshOrError rebuilt = BuildQuadMesh(numberOfPoints, mesh.Quads);
+  if (!rebuilt.Error.empty() || rebuilt.Mesh.VertexQuads != mesh.VertexQuads ||
+    rebuilt.Mesh.VertexQuadCorners != mesh.VertexQuadCorners)
+  {
+    Finding("re-orienting left a mesh that BuildQuadMesh would not build from its quads");
+  }
 
   SmoothingSettings settings;
   settings.Method = decoded.Method;
