@@ -56,6 +56,25 @@ bool ResetPeak()
   clear << "5";
   return static_cast<bool>(clear);
 }
+
+// A benchmark mesh as vtkPolyData; the generator's own arrays are gone on return.
+vtkSmartPointer<vtkPolyData> MakeInput(ElasticQuad::Index vertices)
+{
+  GradedQuadMeshOptions options;
+  options.TargetVertices = vertices;
+  return ToPolyData(MakeGradedQuadMesh(options));
+}
+
+// Runs the filter with 1 sweep on `input` and returns VmHWM read while its output is alive.
+long SmoothOnce(vtkPolyData* input)
+{
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+  smoother->SetMaximumNumberOfSweeps(1);
+  smoother->Update();
+  return StatusKiB("VmHWM:");
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -77,35 +96,14 @@ int main(int argc, char** argv)
   }
   vtkObject::GlobalWarningDisplayOff();
   const long cold = StatusKiB("VmRSS:");
-  {
-    GradedQuadMeshOptions options;
-    options.TargetVertices = 2000;
-    vtkNew<vtkElasticQuadSmoother> warmUp;
-    warmUp->SetInputData(ToPolyData(MakeGradedQuadMesh(options)));
-    warmUp->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
-    warmUp->SetMaximumNumberOfSweeps(1);
-    warmUp->Update();
-  }
+  SmoothOnce(MakeInput(2000)); // the warm-up run
   malloc_trim(0);
   const long baseline = StatusKiB("VmRSS:");
-  vtkSmartPointer<vtkPolyData> input;
-  {
-    GradedQuadMeshOptions options;
-    options.TargetVertices = chosen->Vertices;
-    input = ToPolyData(MakeGradedQuadMesh(options)); // the generator's arrays die here
-  }
+  const vtkSmartPointer<vtkPolyData> input = MakeInput(chosen->Vertices);
   malloc_trim(0);
   const long withInput = StatusKiB("VmRSS:");
   const bool reset = ResetPeak();
-  long peak = 0;
-  {
-    vtkNew<vtkElasticQuadSmoother> smoother;
-    smoother->SetInputData(input);
-    smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
-    smoother->SetMaximumNumberOfSweeps(1);
-    smoother->Update();
-    peak = StatusKiB("VmHWM:");
-  }
+  const long peak = SmoothOnce(input);
   std::printf("{\"size\": \"%s\", \"vertices\": %lld, \"quads\": %lld, \"input_bytes\": %zu, "
               "\"rss_cold_kib\": %ld, \"rss_baseline_kib\": %ld, \"rss_with_input_kib\": %ld, "
               "\"peak_kib\": %ld, \"peak_reset\": %s}\n",

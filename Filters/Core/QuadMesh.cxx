@@ -4,6 +4,36 @@
 
 namespace ElasticQuad
 {
+namespace
+{
+// Calls visit(w, count) for each side neighbour w of v, ascending, with the number of v's
+// quads that use the side v-w (1 on the boundary): each quad at v names its two sides at v.
+// `around` is scratch space, kept by the caller so it is allocated once.
+template <typename Visit>
+void ForEachSideNeighbour(const QuadMesh& mesh, Index v, std::vector<Index>& around, Visit&& visit)
+{
+  around.clear();
+  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+    const int corner = mesh.VertexQuadCorners[n];
+    around.push_back(quad[(corner + 1) % 4]);
+    around.push_back(quad[(corner + 3) % 4]);
+  }
+  std::sort(around.begin(), around.end());
+  for (std::size_t n = 0; n < around.size();)
+  {
+    std::size_t end = n;
+    while (end < around.size() && around[end] == around[n])
+    {
+      ++end;
+    }
+    visit(around[n], end - n);
+    n = end;
+  }
+}
+} // namespace
+
 std::string MissingPointMessage(std::int64_t cell, std::int64_t point)
 {
   return "cell " + std::to_string(cell) + " refers to point " + std::to_string(point) +
@@ -75,62 +105,38 @@ QuadMeshOrError BuildQuadMesh(Index numberOfPoints, std::vector<Quad> quads)
     }
   }
 
-  // Side neighbours, found per vertex from its quads, so no global edge list is built: each
-  // quad at v names two of them, once per quad that uses the edge (1 on the boundary).
-  // Two passes, counting then filling, give the arrays their exact size.
+  // Side neighbours, found per vertex from its quads, so no global edge list is built. Two
+  // passes, counting (with the checks and boundary flags) then filling, give the arrays
+  // their exact size.
   mesh.OnBoundary.assign(numberOfPoints, 0);
   mesh.NeighbourOffsets.assign(numberOfPoints + 1, 0);
   std::vector<Index> around;
-  for (int pass = 0; pass < 2; ++pass)
+  for (Index v = 0; v < numberOfPoints; ++v)
   {
-    for (Index v = 0; v < numberOfPoints; ++v)
+    Index unique = 0;
+    ForEachSideNeighbour(mesh, v, around, [&](Index w, std::size_t count) {
+      // Reported at its lower end, so the first edge reported is the smallest pair.
+      if (count > 2 && v < w && result.Error.empty())
+      {
+        result.Error = "the edge between points " + std::to_string(v) + " and " +
+          std::to_string(w) + " is shared by " + std::to_string(count) +
+          " quads (at most 2 allowed)";
+      }
+      mesh.OnBoundary[v] |= count == 1 ? 1 : 0;
+      ++unique;
+    });
+    if (!result.Error.empty())
     {
-      around.clear();
-      for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
-      {
-        const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
-        const int corner = mesh.VertexQuadCorners[n];
-        around.push_back(quad[(corner + 1) % 4]);
-        around.push_back(quad[(corner + 3) % 4]);
-      }
-      std::sort(around.begin(), around.end());
-      Index unique = 0;
-      for (std::size_t n = 0; n < around.size();)
-      {
-        std::size_t end = n;
-        while (end < around.size() && around[end] == around[n])
-        {
-          ++end;
-        }
-        const std::size_t count = end - n;
-        // Reported at its lower end, so the first edge reported is the smallest pair.
-        if (pass == 0 && count > 2 && v < around[n])
-        {
-          result.Error = "the edge between points " + std::to_string(v) + " and " +
-            std::to_string(around[n]) + " is shared by " + std::to_string(count) +
-            " quads (at most 2 allowed)";
-          return result;
-        }
-        if (pass == 0)
-        {
-          mesh.OnBoundary[v] |= count == 1 ? 1 : 0;
-        }
-        else
-        {
-          mesh.Neighbours[mesh.NeighbourOffsets[v] + unique] = around[n];
-        }
-        ++unique;
-        n = end;
-      }
-      if (pass == 0)
-      {
-        mesh.NeighbourOffsets[v + 1] = mesh.NeighbourOffsets[v] + unique;
-      }
+      return result;
     }
-    if (pass == 0)
-    {
-      mesh.Neighbours.resize(mesh.NeighbourOffsets[numberOfPoints]);
-    }
+    mesh.NeighbourOffsets[v + 1] = mesh.NeighbourOffsets[v] + unique;
+  }
+  mesh.Neighbours.resize(mesh.NeighbourOffsets[numberOfPoints]);
+  for (Index v = 0; v < numberOfPoints; ++v)
+  {
+    Index slot = mesh.NeighbourOffsets[v];
+    ForEachSideNeighbour(
+      mesh, v, around, [&](Index w, std::size_t) { mesh.Neighbours[slot++] = w; });
   }
   return result;
 }

@@ -334,8 +334,12 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     std::vector<std::size_t> classSizes;
     for (const Index v : movableList)
     {
-      classSizes.resize(std::max<std::size_t>(classSizes.size(), color[v] + 1), 0);
-      ++classSizes[color[v]];
+      const std::size_t c = static_cast<std::size_t>(color[v]);
+      if (c >= classSizes.size())
+      {
+        classSizes.resize(c + 1, 0);
+      }
+      ++classSizes[c];
     }
     colorClasses.resize(classSizes.size());
     for (std::size_t c = 0; c < classSizes.size(); ++c)
