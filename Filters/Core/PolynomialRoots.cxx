@@ -25,6 +25,13 @@ struct Cubic
 // The root in [lo, hi] where p changes sign: Newton steps, falling back to bisection whenever
 // a step leaves the bracket or stalls (rtsafe, Numerical Recipes 9.4). Converges for any
 // scaling of the coefficients, which the closed forms do not.
+//
+// It stops as soon as |p(x)| is within the rounding error of evaluating p at x (Horner's
+// error bound is about 3 eps Scale(x) for a cubic; eps Scale(x) is inside it): there the sign
+// of p(x), and so every further step, is noise. Without that test a root the steps could not
+// pin to 4 ulp (one near 0, or an ill-conditioned one) was bisected down to the resolution,
+// 50-60 iterations instead of 1-3: a fifth of the brackets of a sweep, and most of the time of
+// the ideal diagonals (BENCHMARKS.md, "Cost per sweep").
 double RootInBracket(const Cubic& p, double lo, double hi, double guess)
 {
   double valueLo = p.Value(lo);
@@ -41,7 +48,7 @@ double RootInBracket(const Cubic& p, double lo, double hi, double guess)
   for (int iteration = 0; iteration < 200; ++iteration)
   {
     const double value = p.Value(x);
-    if (value == 0.0)
+    if (std::abs(value) <= std::numeric_limits<double>::epsilon() * p.Scale(x))
     {
       return x;
     }

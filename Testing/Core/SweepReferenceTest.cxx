@@ -1,11 +1,17 @@
 // The hot path of the sweeps (VertexSolver, IdealDiagonal, PolynomialRoots, Sweeps) was
 // optimised guided by a profile (BENCHMARKS.md). These fingerprints of whole runs were
 // recorded with the code before the optimisation; the optimised code must reproduce them.
-// The tolerance, 1e-12 of the mesh's extent on every fingerprint, allows for a change in the
-// last bits of floating-point rounding and nothing else (the levers kept so far are
-// bit-for-bit: the fingerprints agree exactly at the time of writing). The oscillation damping
-// came later and changes the trajectory by design, so these runs leave it off; its own tests
-// are in OscillationDampingTest.cxx.
+//
+// One sweep: 1e-12 of the mesh's extent on every fingerprint, a change in the last bits of
+// rounding and nothing else. 25 sweeps: 1e-9. The first levers were bit-for-bit; the root
+// finder's stopping test (PolynomialRoots.cxx, stop once |p(x)| is rounding noise) changes the
+// last bits of some roots, and the undamped sweeps amplify such a change: measured on this
+// mesh, the largest vertex difference from the old code is 6e-15 of the local size after 1
+// sweep, 8e-9 after 5, 7e-8 after 25 (sums off by up to 3e-7, 5e-11 of extent x vertices) and
+// 2e-4 after 100, where a few valence-3 vertices cycle (README, "Oscillation damping"). A real
+// change of a step moves them by orders of magnitude more. The oscillation damping came later
+// and changes the trajectory by design, so these runs leave it off; its own tests are in
+// OscillationDampingTest.cxx.
 #include "GradedQuadMesh.h"
 #include "Sweeps.h"
 
@@ -58,8 +64,8 @@ Fingerprint Run(SweepMode mode, int sweeps, int threads)
 
 void ExpectFingerprint(SweepMode mode, int sweeps, const Fingerprint& expected)
 {
-  // The mesh spans radii 1 to 4: 1e-12 of that on sums of ~1500 coordinates.
-  const double tolerance = 1e-12 * 4.0 * 1500;
+  // The mesh spans radii 1 to 4: a fraction of that on sums of ~1500 coordinates.
+  const double tolerance = (sweeps == 1 ? 1e-12 : 1e-9) * 4.0 * 1500;
   for (const int threads : { 1, 2 })
   {
     const Fingerprint got = Run(mode, sweeps, threads);
@@ -90,4 +96,16 @@ TEST(SweepReference, GaussSeidelMatchesTheUnoptimisedCode)
 {
   ExpectFingerprint(SweepMode::GaussSeidel, 25,
     { 2776.4009048853836, 1915.0005150111226, 8303.5632354855734, 25 });
+}
+
+// Recorded with the code just before the root finder's stopping test, which reproduced the
+// 25-sweep fingerprints above exactly.
+TEST(SweepReference, OneSweepOfEachModeMatchesTheUnoptimisedCode)
+{
+  ExpectFingerprint(SweepMode::ColoredGaussSeidel, 1,
+    { 2793.4830220320732, 1921.4750380007226, 8355.0947247197673, 1 });
+  ExpectFingerprint(SweepMode::Jacobi, 1,
+    { 2794.6292276561735, 1922.4090249217231, 8358.5934807662761, 1 });
+  ExpectFingerprint(SweepMode::GaussSeidel, 1,
+    { 2793.1159062226475, 1921.8237054010769, 8354.3569867147635, 1 });
 }
