@@ -41,6 +41,12 @@ double CornerDistortion(const Vector2& a, const Vector2& b)
   return ComputeCornerTerms(a, b).Value;
 }
 
+CornerAreaAndDistortion CornerDistortionAndArea(const Vector2& a, const Vector2& b)
+{
+  const CornerTerms terms = ComputeCornerTerms(a, b);
+  return { terms.Area, terms.Value };
+}
+
 CornerDistortionGradient CornerDistortionWithGradient(const Vector2& a, const Vector2& b)
 {
   CornerDistortionGradient result;

@@ -23,6 +23,15 @@ constexpr double InvertedCornerDistortion = 1.0e6;
 /// D_i of eq. (12) for edges a (to the next vertex) and b (to the previous vertex).
 double CornerDistortion(const Vector2& a, const Vector2& b);
 
+/// D_i together with Cross(a, b), the corner's doubled signed area that IsValidCorner tests,
+/// from one evaluation: the distortion guard needs both for every corner of every trial.
+struct CornerAreaAndDistortion
+{
+  double Area;
+  double Distortion;
+};
+CornerAreaAndDistortion CornerDistortionAndArea(const Vector2& a, const Vector2& b);
+
 /// D_i and its gradient with respect to a and b; the gradient is zero where D_i is clamped.
 struct CornerDistortionGradient
 {

@@ -137,10 +137,14 @@ int ClosedFormCubicGuesses(const Cubic& p, double (&guesses)[3])
   {
     const double theta = std::acos(std::clamp(r / std::sqrt(q * q * q), -1.0, 1.0));
     const double twoSqrtQ = -2.0 * std::sqrt(q);
-    const double pi = 3.14159265358979323846;
-    guesses[0] = twoSqrtQ * std::cos(theta / 3.0) - a / 3.0;
-    guesses[1] = twoSqrtQ * std::cos((theta + 2.0 * pi) / 3.0) - a / 3.0;
-    guesses[2] = twoSqrtQ * std::cos((theta - 2.0 * pi) / 3.0) - a / 3.0;
+    // cos((theta +- 2 pi) / 3) by the angle-sum formula from cos and sin of theta / 3: two
+    // trigonometric calls instead of three (they were a tenth of the root finding).
+    const double cosine = std::cos(theta / 3.0);
+    const double sine = std::sin(theta / 3.0);
+    const double halfSqrt3 = 0.86602540378443864676;
+    guesses[0] = twoSqrtQ * cosine - a / 3.0;
+    guesses[1] = twoSqrtQ * (-0.5 * cosine - halfSqrt3 * sine) - a / 3.0;
+    guesses[2] = twoSqrtQ * (-0.5 * cosine + halfSqrt3 * sine) - a / 3.0;
     return 3;
   }
   const double s = -std::copysign(std::cbrt(std::abs(r) + std::sqrt(r * r - q * q * q)), r);

@@ -152,17 +152,20 @@ bool KeepsQuadsWithin(const VertexSprings& springs, const Vector2& from, const V
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
     bool before[3];
-    bool after[3];
     CornersValid(quad, from, before);
-    CornersValid(quad, to, after);
-    for (int i = 0; i < 3; ++i)
+    // The corners at `to` as QuadDistortionWithVertexAt and CornersValid take them (same
+    // edges, so the same bits), each area and distortion from one evaluation: this runs for
+    // every quad of every line-search trial.
+    const CornerAreaAndDistortion atP = CornerDistortionAndArea(quad.J - to, quad.K - to);
+    const CornerAreaAndDistortion atJ = CornerDistortionAndArea(quad.Pi - quad.J, to - quad.J);
+    const CornerAreaAndDistortion atK = CornerDistortionAndArea(to - quad.K, quad.Pi - quad.K);
+    if ((before[0] && !(atP.Area > 0.0)) || (before[1] && !(atJ.Area > 0.0)) ||
+      (before[2] && !(atK.Area > 0.0)))
     {
-      if (before[i] && !after[i])
-      {
-        return false;
-      }
+      return false;
     }
-    const double distortion = QuadDistortionWithVertexAt(quad, to);
+    const double distortion = std::max({ atP.Distortion, atJ.Distortion,
+      CornerDistortion(quad.K - quad.Pi, quad.J - quad.Pi), atK.Distortion });
     if (distortion > allowed)
     {
       return false;
