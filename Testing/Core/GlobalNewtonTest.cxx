@@ -196,9 +196,10 @@ TEST(GlobalNewton, ReachesTheGaussSeidelEquilibrium)
 // The default guard on graded meshes of three sizes: converged, valid, boundary untouched,
 // in fewer counted iterations (outer iterations plus any fallback sweeps) than 100. The count
 // is sensitive to the last bits of the ideal diagonals: on the largest mesh it was 42 before
-// the root finder's stopping test (PolynomialRoots.cxx) and is 74 with it (Newton stalls
-// and 20 sweeps finish), and 41-66 with that test's threshold scaled by 0.5-4; the coloured
-// sweeps (damped, the default) need 67, 141 and 177.
+// the root finder's stopping test (PolynomialRoots.cxx), 74 with that test alone (Newton
+// stalled and 20 sweeps finished), 41-66 with its threshold scaled by 0.5-4, and is 43 with
+// the cubic guesses from one cosine and one sine as well; the coloured sweeps (damped, the
+// default) need 67, 141 and 177.
 TEST(GlobalNewton, SettlesGradedMeshesWithTheDefaultGuard)
 {
   for (const int n : { 4, 6, 8 })

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -155,6 +156,31 @@ TEST(OddyDistortion, InvertedCornersGetTheCap)
   {
     EXPECT_EQ(value, InvertedCornerDistortion);
   }
+}
+
+// The guard takes validity and distortion from CornerDistortionAndArea in one evaluation; it
+// must give exactly the bits of Cross (what IsValidCorner tests) and CornerDistortion, for
+// valid, flat and inverted corners alike.
+TEST(OddyDistortion, AreaAndDistortionTogetherAreTheSameBits)
+{
+  const std::uint64_t seed = TestSeed(103);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+  int inverted = 0;
+  for (int sample = 0; sample < 4000; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const Vector2 a(coordinate(random), coordinate(random));
+    // Every fourth sample a flat corner (b parallel to a, area exactly 0).
+    const Vector2 b = sample % 4 == 0 ? Vector2(-0.5 * a) :
+                                        Vector2(coordinate(random), coordinate(random));
+    const CornerAreaAndDistortion both = CornerDistortionAndArea(a, b);
+    EXPECT_EQ(both.Area, Cross(a, b));
+    EXPECT_EQ(both.Area > 0.0, IsValidCorner(a, b));
+    EXPECT_EQ(both.Distortion, CornerDistortion(a, b));
+    inverted += both.Distortion == InvertedCornerDistortion ? 1 : 0;
+  }
+  EXPECT_GT(inverted, 1000); // a flat quarter and about half of the rest
 }
 
 TEST(OddyDistortion, NearlyFlatCornersAreClampedToTheCap)
