@@ -18,13 +18,25 @@ constexpr int MaximumStepHalvings = 30;
 // neighbourhood, and the cap keeps a nearly singular Jacobian from throwing it far away.
 constexpr double MaximumStepInSizes = 0.5;
 
-// The corners at P, J and K of quad {P, J, Pi, K} are the ones that move with P.
-bool CornersValid(const DiagonalSpringInput& quad, const Vector2& p, bool (&valid)[3])
+// The corners at P, J and K of quad {P, J, Pi, K} with P at p, the ones that move with P, as
+// the (next, previous) edge pairs of eq. (12). Every check of a move takes them from here, so
+// the validity test, the guard and QuadDistortionWithVertexAt agree to the bit.
+struct MovingCorners
 {
-  valid[0] = IsValidCorner(quad.J - p, quad.K - p);
-  valid[1] = IsValidCorner(quad.Pi - quad.J, p - quad.J);
-  valid[2] = IsValidCorner(p - quad.K, quad.Pi - quad.K);
-  return valid[0] && valid[1] && valid[2];
+  Vector2 Next[3];
+  Vector2 Previous[3];
+};
+
+MovingCorners MovingCornersAt(const DiagonalSpringInput& quad, const Vector2& p)
+{
+  return { { quad.J - p, quad.Pi - quad.J, p - quad.K },
+    { quad.K - p, p - quad.J, quad.Pi - quad.K } };
+}
+
+// The corner at Pi, which does not move with P.
+double FixedCornerDistortion(const DiagonalSpringInput& quad)
+{
+  return CornerDistortion(quad.K - quad.Pi, quad.J - quad.Pi);
 }
 } // namespace
 
@@ -121,11 +133,12 @@ SpringForce VertexForce(const VertexSprings& springs, const SpringParameters& pa
 double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2& p)
 {
   // QuadDistortion({P, J, Pi, K}) written out (eq. 13, the corners of QuadCornerDistortions
-  // in the same order and with the same edges): the guard calls this for every quad of every
-  // line-search trial, and the generic loop over a copied array cost a tenth of a sweep.
-  return std::max({ CornerDistortion(quad.J - p, quad.K - p),
-    CornerDistortion(quad.Pi - quad.J, p - quad.J), CornerDistortion(quad.K - quad.Pi, quad.J - quad.Pi),
-    CornerDistortion(p - quad.K, quad.Pi - quad.K) });
+  // with the same edges): called for every quad of every vertex solve, and the generic loop
+  // over a copied array cost a tenth of a sweep.
+  const MovingCorners corners = MovingCornersAt(quad, p);
+  return std::max({ CornerDistortion(corners.Next[0], corners.Previous[0]),
+    CornerDistortion(corners.Next[1], corners.Previous[1]), FixedCornerDistortion(quad),
+    CornerDistortion(corners.Next[2], corners.Previous[2]) });
 }
 
 namespace
@@ -151,21 +164,24 @@ bool KeepsQuadsWithin(const VertexSprings& springs, const Vector2& from, const V
   double worst = 0.0;
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
-    bool before[3];
-    CornersValid(quad, from, before);
-    // The corners at `to` as QuadDistortionWithVertexAt and CornersValid take them (same
-    // edges, so the same bits), each area and distortion from one evaluation: this runs for
-    // every quad of every line-search trial.
-    const CornerAreaAndDistortion atP = CornerDistortionAndArea(quad.J - to, quad.K - to);
-    const CornerAreaAndDistortion atJ = CornerDistortionAndArea(quad.Pi - quad.J, to - quad.J);
-    const CornerAreaAndDistortion atK = CornerDistortionAndArea(to - quad.K, quad.Pi - quad.K);
-    if ((before[0] && !(atP.Area > 0.0)) || (before[1] && !(atJ.Area > 0.0)) ||
-      (before[2] && !(atK.Area > 0.0)))
+    // A corner valid before the move must stay valid. Each moving corner's area and
+    // distortion at `to` come from one evaluation, and the first corner lost ends the check
+    // (written out for the three corners: this runs for every quad of every line-search
+    // trial, and a loop over the corners measured 4 % slower).
+    const MovingCorners before = MovingCornersAt(quad, from);
+    const MovingCorners after = MovingCornersAt(quad, to);
+    double distortion = 0.0;
+    const auto keepsCorner = [&](int i) {
+      const CornerAreaAndDistortion corner =
+        CornerDistortionAndArea(after.Next[i], after.Previous[i]);
+      distortion = std::max(distortion, corner.Distortion);
+      return corner.Area > 0.0 || !IsValidCorner(before.Next[i], before.Previous[i]);
+    };
+    if (!keepsCorner(0) || !keepsCorner(1) || !keepsCorner(2))
     {
       return false;
     }
-    const double distortion = std::max({ atP.Distortion, atJ.Distortion,
-      CornerDistortion(quad.K - quad.Pi, quad.J - quad.Pi), atK.Distortion });
+    distortion = std::max(distortion, FixedCornerDistortion(quad));
     if (distortion > allowed)
     {
       return false;
