@@ -54,27 +54,39 @@ MovingQuadDistortion DistortionOfMovedQuad(
   const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
 {
   // The corners of {P, J, Pi, K} in the order of the paper's list in 3.2.3 (with J and Pi
-  // as in Appendix B): edges to the next and to the previous vertex.
-  const CornerDistortionGradient atP = CornerDistortionWithGradient(j - p, k - p);
-  const CornerDistortionGradient atJ = CornerDistortionWithGradient(pi - j, p - j);
-  const double atPi = CornerDistortion(k - pi, j - pi);
-  const CornerDistortionGradient atK = CornerDistortionWithGradient(p - k, pi - k);
+  // as in Appendix B): edges to the next and to the previous vertex. The values first, the
+  // gradient of the active corner alone after (every spring force of every line-search trial
+  // comes here; the two unused gradients were a sixth of the spring forces' instructions).
+  enum Corner { AtPi, AtP, AtJ, AtK };
   MovingQuadDistortion result;
-  result.Value = atPi;
-  if (atP.Value > result.Value)
+  result.Value = CornerDistortion(k - pi, j - pi);
+  Corner active = AtPi;
+  const auto consider = [&](Corner corner, double value) {
+    if (value > result.Value)
+    {
+      result.Value = value;
+      active = corner;
+    }
+  };
+  consider(AtP, CornerDistortion(j - p, k - p));
+  consider(AtJ, CornerDistortion(pi - j, p - j));
+  consider(AtK, CornerDistortion(p - k, pi - k));
+  switch (active)
   {
-    result.Value = atP.Value;
-    result.Gradient = -(atP.WithRespectToA + atP.WithRespectToB);
-  }
-  if (atJ.Value > result.Value)
-  {
-    result.Value = atJ.Value;
-    result.Gradient = atJ.WithRespectToB;
-  }
-  if (atK.Value > result.Value)
-  {
-    result.Value = atK.Value;
-    result.Gradient = atK.WithRespectToA;
+    case AtP:
+    {
+      const CornerDistortionGradient atP = CornerDistortionWithGradient(j - p, k - p);
+      result.Gradient = -(atP.WithRespectToA + atP.WithRespectToB);
+      break;
+    }
+    case AtJ:
+      result.Gradient = CornerDistortionWithGradient(pi - j, p - j).WithRespectToB;
+      break;
+    case AtK:
+      result.Gradient = CornerDistortionWithGradient(p - k, pi - k).WithRespectToA;
+      break;
+    case AtPi:
+      break; // the corner at Pi does not move with P
   }
   return result;
 }

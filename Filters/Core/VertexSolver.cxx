@@ -158,49 +158,72 @@ double WorstDistortionAround(const VertexSprings& springs, const Vector2& p)
 // trial of one line search). When the move is acceptable, *worstAtTo is the largest quad
 // distortion with the vertex at `to`: the next Newton iteration's WorstDistortionAround,
 // which it therefore need not compute again.
-bool KeepsQuadsWithin(const VertexSprings& springs, const Vector2& from, const Vector2& to,
-  double allowed, double* worstAtTo)
+//
+// Most trials are rejected (in the first sweep from a raw mesh, 88 % of all trials, nearly
+// all for the distortion bound), so a rejection is made cheap without changing any decision:
+// - a trial is rejected at the first moving corner that is lost or above `allowed`: the
+//   verdict is an "or" over the corners, whichever is found first;
+// - the check starts at the quad that rejected the previous trial of this solve
+//   (*firstQuad, updated), as a step halved keeps mostly the same quad above the bound; the
+//   verdict is an "and" over the quads and *worstAtTo a maximum, neither depends on order;
+// - the corner at Pi, which P does not move, never decides: `allowed` is at least the worst
+//   quad where the vertex stands, that corner's value included, so it enters only
+//   *worstAtTo of an accepted move, as the largest of them (worstFixedCorner).
+bool KeepsQuadsWithin(const VertexSprings& springs, double worstFixedCorner, const Vector2& from,
+  const Vector2& to, double allowed, std::size_t* firstQuad, double* worstAtTo)
+{
+  const std::size_t count = springs.Diagonals.size();
+  double worst = 0.0;
+  for (std::size_t n = 0, q = *firstQuad; n < count; ++n, q = q + 1 == count ? 0 : q + 1)
+  {
+    const DiagonalSpringInput& quad = springs.Diagonals[q];
+    // A corner valid before the move must stay valid. Each moving corner's area and
+    // distortion at `to` come from one evaluation (written out for the three corners: this
+    // runs for every quad of every line-search trial, and a loop over the corners measured
+    // 4 % slower).
+    const MovingCorners after = MovingCornersAt(quad, to);
+    const auto keepsCorner = [&](int i) {
+      const CornerAreaAndDistortion corner =
+        CornerDistortionAndArea(after.Next[i], after.Previous[i]);
+      worst = std::max(worst, corner.Distortion);
+      if (corner.Area > 0.0)
+      {
+        return !(corner.Distortion > allowed);
+      }
+      const MovingCorners before = MovingCornersAt(quad, from);
+      return !IsValidCorner(before.Next[i], before.Previous[i]) && !(corner.Distortion > allowed);
+    };
+    if (!keepsCorner(0) || !keepsCorner(1) || !keepsCorner(2))
+    {
+      *firstQuad = q;
+      return false;
+    }
+  }
+  if (worstAtTo != nullptr)
+  {
+    *worstAtTo = std::max(worst, worstFixedCorner);
+  }
+  return true;
+}
+
+// The largest distortion of the quads' corners at Pi, which no move of P changes.
+double WorstFixedCorner(const VertexSprings& springs)
 {
   double worst = 0.0;
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
-    // A corner valid before the move must stay valid. Each moving corner's area and
-    // distortion at `to` come from one evaluation, and the first corner lost ends the check
-    // (written out for the three corners: this runs for every quad of every line-search
-    // trial, and a loop over the corners measured 4 % slower).
-    const MovingCorners before = MovingCornersAt(quad, from);
-    const MovingCorners after = MovingCornersAt(quad, to);
-    double distortion = 0.0;
-    const auto keepsCorner = [&](int i) {
-      const CornerAreaAndDistortion corner =
-        CornerDistortionAndArea(after.Next[i], after.Previous[i]);
-      distortion = std::max(distortion, corner.Distortion);
-      return corner.Area > 0.0 || !IsValidCorner(before.Next[i], before.Previous[i]);
-    };
-    if (!keepsCorner(0) || !keepsCorner(1) || !keepsCorner(2))
-    {
-      return false;
-    }
-    distortion = std::max(distortion, FixedCornerDistortion(quad));
-    if (distortion > allowed)
-    {
-      return false;
-    }
-    worst = std::max(worst, distortion);
+    worst = std::max(worst, FixedCornerDistortion(quad));
   }
-  if (worstAtTo != nullptr)
-  {
-    *worstAtTo = worst;
-  }
-  return true;
+  return worst;
 }
 } // namespace
 
 bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, const Vector2& to,
   double distortionBound)
 {
-  return KeepsQuadsWithin(
-    springs, from, to, std::max(WorstDistortionAround(springs, from), distortionBound), nullptr);
+  std::size_t firstQuad = 0;
+  return KeepsQuadsWithin(springs, 0.0, from, to,
+    std::max(WorstDistortionAround(springs, from), distortionBound), &firstQuad, nullptr);
 }
 
 VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters& parameters,
@@ -214,6 +237,8 @@ VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters&
   // The worst quad around the vertex where it stands (at t), carried from one accepted step
   // to the next instead of recomputed.
   double worstHere = WorstDistortionAround(springs, springs.Position);
+  const double worstFixedCorner = WorstFixedCorner(springs);
+  std::size_t firstQuad = 0; // the quad that rejected the last trial
   for (int iteration = 0; iteration < settings.MaximumIterations; ++iteration)
   {
     if (!(residual > settings.ResidualTolerance))
@@ -243,8 +268,8 @@ VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters&
     for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
     {
       const Vector2 trial = t + fraction * step;
-      if (!KeepsQuadsWithin(
-            springs, springs.Position + t, springs.Position + trial, allowed, &worstAtTrial))
+      if (!KeepsQuadsWithin(springs, worstFixedCorner, springs.Position + t,
+            springs.Position + trial, allowed, &firstQuad, &worstAtTrial))
       {
         continue;
       }
