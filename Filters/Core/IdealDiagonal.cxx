@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ElasticQuad
 {
@@ -134,8 +135,14 @@ std::vector<double> StationaryPointsP(const AppendixBTerms& x)
   return StationaryPointsOfP(x).ToVector();
 }
 
-double DiagonalSlideDistortion(
-  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k, double m)
+namespace
+{
+// DiagonalSlideDistortion where that is below `below`, else some corner's value that is not:
+// the candidate scan keeps a candidate only when it beats the best so far, so the first
+// corner at or above the best ends its evaluation (the same choice; this scan is most of the
+// ideal diagonal's cost).
+double SlideDistortionBelow(const Vector2& p, const Vector2& j, const Vector2& pi,
+  const Vector2& k, double m, double below)
 {
   const Vector2 slid = p + m * (pi - p);
   if (!IsValidCorner(k - pi, j - pi))
@@ -143,16 +150,27 @@ double DiagonalSlideDistortion(
     return InvertedCornerDistortion;
   }
   const double atP = CornerDistortion(j - slid, k - slid);
-  if (atP >= InvertedCornerDistortion)
+  if (atP >= InvertedCornerDistortion || !(atP < below))
   {
-    // Every corner value is clamped to InvertedCornerDistortion, so the largest is this one:
-    // the same result without the two other corners. About 45 % of the candidates (the roots
-    // and stationary points beyond the line JK) end here.
+    // A clamped value is the largest any corner can have, so with it the result is known
+    // without the two other corners. About 45 % of the candidates (the roots and stationary
+    // points beyond the line JK) end here.
     return atP;
   }
   const double atJ = CornerDistortion(pi - j, slid - j);
+  if (!(atJ < below))
+  {
+    return atJ;
+  }
   const double atK = CornerDistortion(slid - k, pi - k);
   return std::max({ atP, atJ, atK });
+}
+} // namespace
+
+double DiagonalSlideDistortion(
+  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k, double m)
+{
+  return SlideDistortionBelow(p, j, pi, k, m, std::numeric_limits<double>::infinity());
 }
 
 IdealDiagonal ComputeIdealDiagonal(
@@ -193,7 +211,7 @@ IdealDiagonal ComputeIdealDiagonal(
     {
       continue;
     }
-    const double distortion = DiagonalSlideDistortion(p, j, pi, k, m);
+    const double distortion = SlideDistortionBelow(p, j, pi, k, m, best.Distortion);
     if (distortion < best.Distortion)
     {
       best.Feasible = true;
