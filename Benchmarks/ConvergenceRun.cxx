@@ -61,8 +61,11 @@ ConvergenceReport RunToEquilibrium(
   };
   const ElasticQuad::SmoothingResult result = ElasticQuad::SmoothMesh(mesh.Topology,
     mesh.Geometry.Size, mesh.Movable, settings, SMPParallelFor(),
-    [&](int, double move) {
-      moves.push_back(move);
+    [&](int sweep, double move) {
+      if (sweep > static_cast<int>(moves.size())) // GlobalNewton repeats a count mid-iteration
+      {
+        moves.push_back(move);
+      }
       return elapsed() < budgetSeconds;
     },
     positions);

@@ -110,8 +110,10 @@
         solves against the previous sweep's positions (the paper's parallel procedure, relaxed
         by Relaxation Factor); keeps symmetric meshes symmetric but needs many more
         sweeps. Global Newton: all vertices at once by Newton's method with a sparse linear
-        solve per iteration, under the same guard; tens of iterations where the sweeps need
-        hundreds, coloured Gauss-Seidel finishing if Newton stalls.</Documentation>
+        solve per iteration, under the same guard, coloured Gauss-Seidel finishing if Newton
+        stalls; tens of iterations where the sweeps need hundreds only where the guard is
+        inactive, slower than the default on guarded and large meshes (its preconditioner's
+        cost grows faster than the mesh: README.md).</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="RelaxationFactor"

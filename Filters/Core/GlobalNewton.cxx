@@ -509,6 +509,17 @@ SmoothingResult SmoothMeshGlobalNewton(const QuadMesh& mesh, const std::vector<d
     result.PulledBackMoves += sweeps.PulledBackMoves;
     return result.Converged || result.Aborted || result.Sweeps >= settings.MaximumSweeps;
   };
+  // Asked between the stages of an outer iteration too (assembly, factorisation, Krylov solve,
+  // each line-search trial), so an abort does not wait for a whole iteration: at 10^6
+  // vertices one iteration took minutes. The positions are still those of the last accepted
+  // iterate.
+  const auto keepGoing = [&]() {
+    if (observer && !observer(result.Sweeps, result.LargestRelativeMove))
+    {
+      result.Aborted = true;
+    }
+    return !result.Aborted;
+  };
   int stalls = 0;
   for (int iteration = 1; iteration <= MaximumNewtonIterations &&
        result.Sweeps < settings.MaximumSweeps;
@@ -539,9 +550,21 @@ SmoothingResult SmoothMeshGlobalNewton(const QuadMesh& mesh, const std::vector<d
     // J dx = -F to the relative residual `forcing`.
     linear.setTolerance(forcing);
     linear.setMaxIterations(MaximumLinearIterations);
+    if (!keepGoing())
+    {
+      return result;
+    }
     linear.compute(solver.Matrix());
+    if (!keepGoing())
+    {
+      return result;
+    }
     step = linear.solve(-evaluation.Residual);
     result.LinearIterations += linear.iterations();
+    if (!keepGoing())
+    {
+      return result;
+    }
     if (!step.allFinite())
     {
       break;
@@ -576,6 +599,10 @@ SmoothingResult SmoothMeshGlobalNewton(const QuadMesh& mesh, const std::vector<d
       {
         accepted = true;
         result.PulledBackMoves += pulledBack;
+      }
+      else if (!keepGoing())
+      {
+        return result;
       }
     }
     if (!accepted)

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <string>
+#include <vector>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -259,4 +261,51 @@ TEST(GlobalNewton, UniformGridIsAFixedPointAndNothingMovableConvergesAtOnce)
   const SmoothingResult none = Smooth(square, SweepMode::GlobalNewton, 1e-4, 2.0, SerialFor, positions);
   EXPECT_TRUE(none.Converged);
   EXPECT_EQ(none.Sweeps, 0);
+}
+
+// The observer is asked between the stages of an outer iteration as well (Sweeps.h): an abort
+// at the k-th question stops the run there, with the positions of the last accepted iterate.
+TEST(GlobalNewton, AbortsBetweenTheStagesOfAnOuterIteration)
+{
+  const Case c = MakeCase(GradedUnstructuredMesh(4, 0.2, 701));
+  SmoothingSettings settings;
+  settings.Mode = SweepMode::GlobalNewton;
+  // The count each question of the first two iterations carries, in order.
+  std::vector<int> asked;
+  std::vector<Vector2> positions = c.Geometry.Positions;
+  SmoothMesh(c.Mesh, c.Geometry.Size, c.Movable, settings, SerialFor,
+    [&](int sweep, double) {
+      asked.push_back(sweep);
+      return sweep < 3;
+    },
+    positions);
+  // Iteration 1: the count after its evaluation, then after the factorisation and the Krylov
+  // solve (and after each rejected line-search trial): more than one question per count.
+  ASSERT_GE(asked.size(), 7u);
+  EXPECT_EQ(asked[0], 1);
+  EXPECT_EQ(asked[1], 1);
+  EXPECT_EQ(asked[2], 1);
+  for (std::size_t question = 0; question < asked.size(); ++question)
+  {
+    std::vector<Vector2> stopped = c.Geometry.Positions;
+    int count = 0;
+    const SmoothingResult result = SmoothMesh(c.Mesh, c.Geometry.Size, c.Movable, settings,
+      SerialFor, [&](int, double) { return count++ < static_cast<int>(question); }, stopped);
+    SCOPED_TRACE("abort at question " + std::to_string(question));
+    EXPECT_TRUE(result.Aborted);
+    EXPECT_FALSE(result.Converged);
+    EXPECT_EQ(count, static_cast<int>(question) + 1); // nothing asked after the abort
+    EXPECT_EQ(result.Sweeps, asked[question]);
+    // Within the first iteration nothing is accepted yet: the input itself, bit for bit.
+    if (asked[question] == 1)
+    {
+      for (std::size_t v = 0; v < stopped.size(); ++v)
+      {
+        ASSERT_TRUE(stopped[v].x() == c.Geometry.Positions[v].x() &&
+          stopped[v].y() == c.Geometry.Positions[v].y())
+          << "vertex " << v;
+      }
+    }
+    EXPECT_EQ(CountInvertedCells(stopped, c.Geometry.Quads), 0);
+  }
 }

@@ -576,7 +576,8 @@ Options (before or after the paths; '--name=value' also works):
                           last three are reconstructions: README.md, "Smoothing methods")
   --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
                           (sequential), jacobi (parallel, many more sweeps) or
-                          global-newton (all vertices at once, few outer iterations)
+                          global-newton (all vertices at once; on guarded or large
+                          meshes slower than the default: README.md, "Global Newton")
   --max-sweeps N          sweep cap (filter default 5000)
   --tolerance T           stop when every move is below T times the local size
                           (filter default 1e-4)
