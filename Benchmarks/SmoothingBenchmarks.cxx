@@ -149,7 +149,7 @@ const char* ModeName(SweepMode mode)
 
 // Global Newton's time to equilibrium is measured up to 10^5 vertices. Beyond, one outer
 // iteration's incomplete-LU factorisation alone is longer than the time budget and grows
-// faster than the mesh (BENCHMARKS.md, "Global Newton at 10^6"), so the run would measure
+// faster than the mesh (README.md, "Global Newton"), so the run would measure
 // a single factorisation.
 constexpr ElasticQuad::Index MaximumGlobalNewtonVertices = 200000;
 
