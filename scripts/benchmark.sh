@@ -11,7 +11,7 @@
 # (time budget of each convergence run), BENCH_FILTER=REGEX (a subset of one size's
 # benchmarks, e.g. '(Sweep/ColoredGaussSeidel|VtkSmoothPolyData)/4e6'), BENCH_NO_BUILD=1,
 # BUILD_DIR, BENCH_OUT.
-# Takes about 20 minutes on 2 cores. Not part of ctest.
+# Takes about 36 minutes on 2 cores (all four sizes). Not part of ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}

@@ -168,6 +168,10 @@ def main(argv):
             check(f.read() in p.stdout, "stdout holds the table")
         check_metrics(out, methods, table)
         check_figures(out, methods)
+    elif os.path.exists(os.path.join(out, "figures.log")):
+        # The renderer's own log says why (a rare pvpython abort under ctest -j2 was seen).
+        with open(os.path.join(out, "figures.log")) as f:
+            print("--- figures.log\n" + f.read())
 
     # Figures impossible: one error line, exit 1, the other files written all the same.
     env = dict(os.environ, QUADSMOOTH_PVPYTHON="/nonexistent/pvpython")
