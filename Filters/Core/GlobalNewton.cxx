@@ -509,10 +509,10 @@ SmoothingResult SmoothMeshGlobalNewton(const QuadMesh& mesh, const std::vector<d
     result.PulledBackMoves += sweeps.PulledBackMoves;
     return result.Converged || result.Aborted || result.Sweeps >= settings.MaximumSweeps;
   };
-  // Asked between the stages of an outer iteration too (assembly, factorisation, Krylov solve,
-  // each line-search trial), so an abort does not wait for a whole iteration: at 10^6
-  // vertices one iteration took minutes. The positions are still those of the last accepted
-  // iterate.
+  // Asked after the stages of an outer iteration too (the assembly, as every iteration, then
+  // the factorisation, the Krylov solve and each rejected line-search trial), so an abort does
+  // not wait for a whole iteration: at 10^6 vertices one iteration took minutes. The
+  // positions are still those of the last accepted iterate.
   const auto keepGoing = [&]() {
     if (observer && !observer(result.Sweeps, result.LargestRelativeMove))
     {
@@ -550,10 +550,6 @@ SmoothingResult SmoothMeshGlobalNewton(const QuadMesh& mesh, const std::vector<d
     // J dx = -F to the relative residual `forcing`.
     linear.setTolerance(forcing);
     linear.setMaxIterations(MaximumLinearIterations);
-    if (!keepGoing())
-    {
-      return result;
-    }
     linear.compute(solver.Matrix());
     if (!keepGoing())
     {

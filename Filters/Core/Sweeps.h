@@ -72,7 +72,7 @@ void SerialFor(Index n, const std::function<void(Index begin, Index end)>& body)
 
 /// Told after every sweep (1-based) with the largest |t| / size of that sweep; returning false
 /// stops the run (abort) with the positions of the last completed sweep. GlobalNewton also
-/// asks it between the stages of an outer iteration, with the count and move of the last
+/// asks it after the stages of an outer iteration, with the count and move of the last
 /// completed one (the same arguments again), so an abort or a time budget takes effect
 /// within an iteration.
 using SweepObserver = std::function<bool(int sweep, double largestRelativeMove)>;
