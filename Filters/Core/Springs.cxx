@@ -54,39 +54,34 @@ MovingQuadDistortion DistortionOfMovedQuad(
   const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
 {
   // The corners of {P, J, Pi, K} in the order of the paper's list in 3.2.3 (with J and Pi
-  // as in Appendix B): edges to the next and to the previous vertex. The values first, the
-  // gradient of the active corner alone after (every spring force of every line-search trial
-  // comes here; the two unused gradients were a sixth of the spring forces' instructions).
-  enum Corner { AtPi, AtP, AtJ, AtK };
+  // as in Appendix B): Pi, then P, J and K. The values first, the gradient of the active
+  // corner alone after (every spring force of every line-search trial comes here; the two
+  // unused gradients were a sixth of the spring forces' instructions).
+  const MovingCorners corners = MovingCornersOf(p, j, pi, k);
   MovingQuadDistortion result;
   result.Value = CornerDistortion(k - pi, j - pi);
-  Corner active = AtPi;
-  const auto consider = [&](Corner corner, double value) {
+  int active = -1; // the corner at Pi, which does not move with P
+  const auto consider = [&](int i) {
+    const double value = CornerDistortion(corners.Next[i], corners.Previous[i]);
     if (value > result.Value)
     {
       result.Value = value;
-      active = corner;
+      active = i;
     }
   };
-  consider(AtP, CornerDistortion(j - p, k - p));
-  consider(AtJ, CornerDistortion(pi - j, p - j));
-  consider(AtK, CornerDistortion(p - k, pi - k));
-  switch (active)
+  // Written out, not a loop: the loop measured 2 % more instructions in the spring forces.
+  consider(0);
+  consider(1);
+  consider(2);
+  if (active >= 0)
   {
-    case AtP:
-    {
-      const CornerDistortionGradient atP = CornerDistortionWithGradient(j - p, k - p);
-      result.Gradient = -(atP.WithRespectToA + atP.WithRespectToB);
-      break;
-    }
-    case AtJ:
-      result.Gradient = CornerDistortionWithGradient(pi - j, p - j).WithRespectToB;
-      break;
-    case AtK:
-      result.Gradient = CornerDistortionWithGradient(p - k, pi - k).WithRespectToA;
-      break;
-    case AtPi:
-      break; // the corner at Pi does not move with P
+    // P is both edges' start at its own corner, the previous edge's end at J's and the next
+    // edge's end at K's.
+    const CornerDistortionGradient corner =
+      CornerDistortionWithGradient(corners.Next[active], corners.Previous[active]);
+    result.Gradient = active == 0 ? Vector2(-(corner.WithRespectToA + corner.WithRespectToB))
+      : active == 1              ? corner.WithRespectToB
+                                 : corner.WithRespectToA;
   }
   return result;
 }

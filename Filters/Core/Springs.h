@@ -39,6 +39,22 @@ SpringForce StrainDirection(const Vector2& w, double restLength);
 /// Eq. (8): side stiffness E = 1 + exp(c (|1 - L/l| - d)).
 double SideStiffness(double length, double restLength, double c, double d);
 
+/// The corners at P, J and K of quad {P, J, Pi, K} with P at p, the ones that move with P, as
+/// the (next, previous) edge pairs of eq. (12). Every evaluation of a moved quad takes them
+/// from here, so the spring forces, the validity test, the guard and
+/// QuadDistortionWithVertexAt agree to the bit. (Inline: it runs for every quad of every
+/// line-search trial.)
+struct MovingCorners
+{
+  Vector2 Next[3];
+  Vector2 Previous[3];
+};
+inline MovingCorners MovingCornersOf(
+  const Vector2& p, const Vector2& j, const Vector2& pi, const Vector2& k)
+{
+  return { { j - p, pi - j, p - k }, { k - p, p - j, pi - k } };
+}
+
 /// Eq. (7) with (8) for a side, Jacobian (9).
 SpringForce SideSpring(const Vector2& w, double restLength, double c, double d);
 

@@ -18,19 +18,10 @@ constexpr int MaximumStepHalvings = 30;
 // neighbourhood, and the cap keeps a nearly singular Jacobian from throwing it far away.
 constexpr double MaximumStepInSizes = 0.5;
 
-// The corners at P, J and K of quad {P, J, Pi, K} with P at p, the ones that move with P, as
-// the (next, previous) edge pairs of eq. (12). Every check of a move takes them from here, so
-// the validity test, the guard and QuadDistortionWithVertexAt agree to the bit.
-struct MovingCorners
-{
-  Vector2 Next[3];
-  Vector2 Previous[3];
-};
-
+// The quad's moving corners (Springs.h) with P at p.
 MovingCorners MovingCornersAt(const DiagonalSpringInput& quad, const Vector2& p)
 {
-  return { { quad.J - p, quad.Pi - quad.J, p - quad.K },
-    { quad.K - p, p - quad.J, quad.Pi - quad.K } };
+  return MovingCornersOf(p, quad.J, quad.Pi, quad.K);
 }
 
 // The corner at Pi, which does not move with P.
