@@ -169,7 +169,7 @@ def main(argv):
         check_metrics(out, methods, table)
         check_figures(out, methods)
     elif os.path.exists(os.path.join(out, "figures.log")):
-        # The renderer's own log says why (a rare pvpython abort under ctest -j2 was seen).
+        # The renderer's own log says why.
         with open(os.path.join(out, "figures.log")) as f:
             print("--- figures.log\n" + f.read())
 
@@ -185,6 +185,38 @@ def main(argv):
               and fragment in p.stderr, "%s: stderr %r" % (name, p.stderr))
         check(os.path.isfile(os.path.join(folder, "table.md")), "%s: table written" % name)
         check(not os.path.exists(os.path.join(folder, "contact_sheet.png")), "%s: no sheet" % name)
+
+    # A display lost to another xvfb-run ("bad X server connection", pvpython aborts) is tried
+    # again from another display, twice at most; any other renderer failure is not.
+    real_xvfb = shutil.which("xvfb-run")
+    if check(real_xvfb is not None, "xvfb-run on PATH"):
+        for name, failures_first, message, expected_calls, expected_exit in [
+                ("display_lost_twice", 2, "bad X server connection. DISPLAY=:1. Aborting.", 3, 0),
+                ("display_lost_always", 9, "bad X server connection. DISPLAY=:1. Aborting.", 3, 1),
+                ("other_failure", 9, "some other renderer error", 1, 1)]:
+            folder = os.path.join(case_dir, name)
+            fake_bin = os.path.join(folder + "-bin")
+            os.makedirs(fake_bin)
+            calls = os.path.join(fake_bin, "calls")
+            with open(os.path.join(fake_bin, "xvfb-run"), "w") as f:
+                f.write('#!/bin/bash\necho "$3" >> "%s"\n' % calls +
+                        'if [ "$(wc -l < "%s")" -le %d ]; then echo "%s"; exit 134; fi\n'
+                        % (calls, failures_first, message) +
+                        'exec "%s" "$@"\n' % real_xvfb)
+            os.chmod(os.path.join(fake_bin, "xvfb-run"), 0o755)
+            env = dict(os.environ, PATH=fake_bin + os.pathsep + os.environ["PATH"])
+            env.pop("DISPLAY", None)
+            p = run(quadsmooth, common + ["--out", folder, "--methods", methods[0]], env=env)
+            with open(calls) as f:
+                starts = f.read().split()
+            check(len(starts) == expected_calls, "%s: %d xvfb-run calls, expected %d"
+                  % (name, len(starts), expected_calls))
+            check(len(set(starts)) == len(starts), "%s: display searches start at %r"
+                  % (name, starts))
+            check(p.returncode == expected_exit, "%s: exit %d, expected %d"
+                  % (name, p.returncode, expected_exit))
+            check(os.path.isfile(os.path.join(folder, "contact_sheet.png")) == (expected_exit == 0),
+                  "%s: contact sheet written only on success" % name)
 
     folder = os.path.join(case_dir, "no_figures")
     p = run(quadsmooth, common + ["--out", folder, "--no-figures"], env=env)

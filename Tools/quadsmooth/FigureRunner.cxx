@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 #include <fcntl.h>
@@ -140,6 +141,15 @@ std::string LastLine(const std::string& path)
   return last;
 }
 
+// True when the file holds `text` (the renderer's log is a few kilobytes).
+bool FileContains(const std::string& path, const std::string& text)
+{
+  std::ifstream in(path);
+  const std::string contents(
+    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return contents.find(text) != std::string::npos;
+}
+
 // Runs argv with stdout and stderr appended to logPath; returns the exit status or -1.
 int Run(const std::vector<std::string>& argv, const std::string& logPath, std::string& error)
 {
@@ -201,29 +211,45 @@ bool RenderCompareFigures(const std::string& folder, std::string& error)
   {
     return false;
   }
-  std::vector<std::string> argv;
   const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
+  const bool ownDisplay = !display || !*display;
+  std::string xvfb;
+  if (ownDisplay)
   {
-    const std::string xvfb = FindInPath("xvfb-run");
+    xvfb = FindInPath("xvfb-run");
     if (xvfb.empty())
     {
       error = "no DISPLAY and xvfb-run not found, needed for the figures (apt-get install xvfb "
               "xauth, or pass --no-figures)";
       return false;
     }
-    // -a picks the first free display from -n on, but two xvfb-runs started together can pick
-    // the same one (and one pvpython then aborts): start each search at a number of its own.
-    // 24-bit colour: xvfb-run's default screen is 8 bits deep.
-    argv = { xvfb, "-a", "-n", std::to_string(100 + ::getpid() % 800), "-s",
-      "-screen 0 1280x1024x24" };
   }
-  argv.insert(argv.end(), { pvpython, script, folder });
   const std::string logPath = folder + "/" + LogName;
-  const int code = Run(argv, logPath, error);
-  if (code < 0)
+  // -a picks the first free display from -n on, but two xvfb-runs started together can pick
+  // the same one, and the loser's pvpython aborts with "bad X server connection" (seen under
+  // ctest -j2 even with a search start of each process's own): that failure, and only that,
+  // is tried again from another display, twice at most.
+  constexpr int DisplayAttempts = 3;
+  int code = 0;
+  for (int attempt = 0; attempt < DisplayAttempts; ++attempt)
   {
-    return false;
+    std::vector<std::string> argv;
+    if (ownDisplay)
+    {
+      // 24-bit colour: xvfb-run's default screen is 8 bits deep.
+      argv = { xvfb, "-a", "-n", std::to_string(100 + (::getpid() + 269 * attempt) % 800), "-s",
+        "-screen 0 1280x1024x24" };
+    }
+    argv.insert(argv.end(), { pvpython, script, folder });
+    code = Run(argv, logPath, error);
+    if (code < 0)
+    {
+      return false;
+    }
+    if (code == 0 || !ownDisplay || !FileContains(logPath, "bad X server connection"))
+    {
+      break;
+    }
   }
   if (code != 0)
   {
