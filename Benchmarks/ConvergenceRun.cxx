@@ -13,7 +13,6 @@ const std::vector<ConvergenceMode>& ConvergenceModes()
     { "Jacobi", ElasticQuad::SweepMode::Jacobi },
     { "GaussSeidel", ElasticQuad::SweepMode::GaussSeidel },
     { "ColoredGaussSeidel", ElasticQuad::SweepMode::ColoredGaussSeidel },
-    { "GlobalNewton", ElasticQuad::SweepMode::GlobalNewton },
   };
   return modes;
 }
@@ -62,10 +61,7 @@ ConvergenceReport RunToEquilibrium(
   const ElasticQuad::SmoothingResult result = ElasticQuad::SmoothMesh(mesh.Topology,
     mesh.Geometry.Size, mesh.Movable, settings, SMPParallelFor(),
     [&](int sweep, double move) {
-      if (sweep > static_cast<int>(moves.size())) // GlobalNewton repeats a count mid-iteration
-      {
-        moves.push_back(move);
-      }
+      moves.push_back(move);
       return elapsed() < budgetSeconds;
     },
     positions);

@@ -147,12 +147,6 @@ const char* ModeName(SweepMode mode)
   return "?";
 }
 
-// Global Newton's time to equilibrium is measured up to 10^5 vertices. Beyond, one outer
-// iteration's incomplete-LU factorisation alone is longer than the time budget and grows
-// faster than the mesh (README.md, "Global Newton"), so the run would measure
-// a single factorisation.
-constexpr ElasticQuad::Index MaximumGlobalNewtonVertices = 200000;
-
 void RegisterAll()
 {
   const int repetitions = Repetitions();
@@ -200,10 +194,6 @@ void RegisterAll()
     const int allCores = ThreadCounts().back();
     for (const ConvergenceMode& mode : ConvergenceModes())
     {
-      if (mode.Mode == SweepMode::GlobalNewton && size.Vertices > MaximumGlobalNewtonVertices)
-      {
-        continue;
-      }
       const std::string name = std::string("Converge/") + mode.Name + at + "/threads:" + std::to_string(allCores);
       once(benchmark::RegisterBenchmark(name.c_str(), Converge, size, mode, allCores), 1);
     }

@@ -3,7 +3,6 @@
 add_library(ElasticQuadCore STATIC
   CornerTriangles.cxx
   GiulianiSmoothing.cxx
-  GlobalNewton.cxx
   IdealDiagonal.cxx
   LaplacianSmoothing.cxx
   OddyDistortion.cxx

@@ -1,6 +1,5 @@
 #include "Sweeps.h"
 
-#include "GlobalNewton.h"
 #include "OddyDistortion.h"
 #include "OscillationDamping.h"
 #include "StoppingRule.h"
@@ -10,7 +9,6 @@
 #include <atomic>
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 
 namespace ElasticQuad
 {
@@ -305,14 +303,6 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
 {
-  if (settings.Mode == SweepMode::GlobalNewton)
-  {
-    if (settings.Method != SmoothingMethod::Elastic)
-    {
-      throw std::invalid_argument("GlobalNewton solves the elastic springs only");
-    }
-    return SmoothMeshGlobalNewton(mesh, size, movable, settings, parallelFor, observer, positions);
-  }
   SmoothingResult result;
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
@@ -382,8 +372,6 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
         break;
       case SweepMode::ColoredGaussSeidel:
         result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
-        break;
-      case SweepMode::GlobalNewton: // handled above
         break;
     }
     damping.EndSweep();

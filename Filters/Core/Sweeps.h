@@ -30,12 +30,7 @@ enum class SweepMode
   /// solved together in parallel, each against its (differently coloured, resting)
   /// neighbours. Converges like Gauss-Seidel, runs on every core like Jacobi, and is
   /// independent of the thread count because the colouring depends only on the mesh.
-  ColoredGaussSeidel,
-  /// All movable vertices at once: inexact semi-smooth Newton on the stacked per-vertex
-  /// residuals with a sparse Krylov solve and a guarded line search (GlobalNewton.h).
-  /// Elastic method only (SmoothMesh throws std::invalid_argument for another Method);
-  /// ignores QualityPatience and runs to Tolerance.
-  GlobalNewton
+  ColoredGaussSeidel
 };
 
 struct SmoothingSettings
@@ -71,10 +66,7 @@ using ParallelFor =
 void SerialFor(Index n, const std::function<void(Index begin, Index end)>& body);
 
 /// Told after every sweep (1-based) with the largest |t| / size of that sweep; returning false
-/// stops the run (abort) with the positions of the last completed sweep. GlobalNewton also
-/// asks it after the stages of an outer iteration, with the count and move of the last
-/// completed one (the same arguments again), so an abort or a time budget takes effect
-/// within an iteration.
+/// stops the run (abort) with the positions of the last completed sweep.
 using SweepObserver = std::function<bool(int sweep, double largestRelativeMove)>;
 
 struct SmoothingResult
@@ -91,11 +83,6 @@ struct SmoothingResult
   int BestSweep = 0;
   /// True when the quality stopping rule ended the run.
   bool StoppedOnQuality = false;
-  /// GlobalNewton only: outer Newton iterations, Krylov iterations summed over them, and the
-  /// coloured Gauss-Seidel sweeps run afterwards if Newton stalled (Sweeps counts both).
-  int NewtonIterations = 0;
-  Index LinearIterations = 0;
-  int PolishSweeps = 0;
 };
 
 /// Moves the Movable vertices of `positions` in place. The observer sees every sweep; with

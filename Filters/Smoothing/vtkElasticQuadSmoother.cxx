@@ -260,11 +260,6 @@ int vtkElasticQuadSmoother::RequestData(
     vtkErrorMacro(<< message);
     return 0;
   };
-  if (this->SweepMode == GLOBAL_NEWTON && this->Method != ELASTIC)
-  {
-    return fail(std::string("SweepMode GLOBAL_NEWTON solves the elastic springs only, not "
-                            "Method ") + GetMethodName(this->Method));
-  }
   // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
   // projected; the peak is what the sweeps keep beside the input (BENCHMARKS.md, memory).
   QuadMeshOrError built;
@@ -341,8 +336,8 @@ int vtkElasticQuadSmoother::RequestData(
   SmoothingSettings settings;
   settings.Method = static_cast<SmoothingMethod>(this->Method);
   using Mode = ElasticQuad::SweepMode;
-  const Mode modes[] = { Mode::Jacobi, Mode::GaussSeidel, Mode::ColoredGaussSeidel,
-    Mode::GlobalNewton }; // indexed by SweepModes
+  const Mode modes[] = { Mode::Jacobi, Mode::GaussSeidel,
+    Mode::ColoredGaussSeidel }; // indexed by SweepModes
   settings.Mode = modes[this->SweepMode];
   settings.RelaxationFactor = this->RelaxationFactor;
   settings.MaximumSweeps = this->MaximumNumberOfSweeps;
@@ -525,8 +520,7 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << GetMethodName(this->Method) << "\n";
-  const char* const modeNames[] = { "Jacobi", "GaussSeidel", "ColoredGaussSeidel",
-    "GlobalNewton" };
+  const char* const modeNames[] = { "Jacobi", "GaussSeidel", "ColoredGaussSeidel" };
   os << indent << "SweepMode: " << modeNames[this->SweepMode] << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "MaximumNumberOfSweeps: " << this->MaximumNumberOfSweeps << "\n";

@@ -121,15 +121,7 @@ public:
      * Gauss-Seidel in vertex-colour order: vertices sharing no quad are solved together in
      * parallel. Converges in about as few sweeps as GAUSS_SEIDEL and uses every core.
      */
-    COLORED_GAUSS_SEIDEL = 2,
-    /**
-     * All interior vertices at once: inexact semi-smooth Newton on the stacked vertex
-     * equilibria, a sparse BiCGSTAB solve per outer iteration and a line search under the
-     * same guard as the sweeps; coloured Gauss-Seidel finishes if Newton stalls. The number
-     * of sweeps reported counts outer iterations (each about two sweeps of work plus the
-     * linear solve) and the finishing sweeps.
-     */
-    GLOBAL_NEWTON = 3
+    COLORED_GAUSS_SEIDEL = 2
   };
 
   /** Which generalized Jacobian the per-vertex semi-smooth Newton uses for diagonals. */
@@ -143,17 +135,15 @@ public:
 
   ///@{
   /**
-   * Sweep mode: COLORED_GAUSS_SEIDEL (default: parallel, and 200-750 sweeps on the sample
-   * meshes), GAUSS_SEIDEL (sequential) or JACOBI (parallel, keeps symmetric meshes symmetric,
-   * but needs 700-2600 sweeps there) or GLOBAL_NEWTON (25-42 outer iterations on graded
-   * test meshes where the coloured sweeps need 54 or do not settle; see README).
+   * Sweep mode: COLORED_GAUSS_SEIDEL (default: parallel, converges like Gauss-Seidel),
+   * GAUSS_SEIDEL (sequential) or JACOBI (parallel, keeps symmetric meshes symmetric, but
+   * needs several times more sweeps).
    */
-  vtkSetClampMacro(SweepMode, int, JACOBI, GLOBAL_NEWTON);
+  vtkSetClampMacro(SweepMode, int, JACOBI, COLORED_GAUSS_SEIDEL);
   vtkGetMacro(SweepMode, int);
   void SetSweepModeToJacobi() { this->SetSweepMode(JACOBI); }
   void SetSweepModeToGaussSeidel() { this->SetSweepMode(GAUSS_SEIDEL); }
   void SetSweepModeToColoredGaussSeidel() { this->SetSweepMode(COLORED_GAUSS_SEIDEL); }
-  void SetSweepModeToGlobalNewton() { this->SetSweepMode(GLOBAL_NEWTON); }
   ///@}
 
   ///@{

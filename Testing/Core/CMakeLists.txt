@@ -8,7 +8,6 @@ add_executable(ElasticQuadCoreTests
   TestMeshes.cxx
   BaselineObjectivesTest.cxx
   BaselineSweepsTest.cxx
-  GlobalNewtonTest.cxx
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   OddyDistortionTest.cxx

@@ -51,7 +51,6 @@ const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
     { "colored-gauss-seidel/paper-secant", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; s.Springs.Jacobian = DiagonalJacobian::PaperSecant; } },
     { "colored-gauss-seidel/no-guard", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; s.Newton.DistortionBound = std::numeric_limits<double>::infinity(); } },
     { "colored-gauss-seidel/quality-stop", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; s.QualityPatience = 20; } },
-    { "global-newton", [](SmoothingSettings& s) { s.Mode = SweepMode::GlobalNewton; } },
     { "laplacian/jacobi", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Laplacian; s.Mode = SweepMode::Jacobi; } },
     { "laplacian/gauss-seidel", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Laplacian; s.Mode = SweepMode::GaussSeidel; } },
     { "laplacian/colored-gauss-seidel", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Laplacian; s.Mode = SweepMode::ColoredGaussSeidel; } },

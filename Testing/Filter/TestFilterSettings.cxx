@@ -49,10 +49,10 @@ TEST(Settings, ParallelSweepsAreIndependentOfThreadCount)
   }
 }
 
-TEST(Settings, GaussSeidelAndGlobalNewtonImproveAndKeepTheMeshValid)
+TEST(Settings, GaussSeidelImprovesAndKeepsTheMeshValid)
 {
   auto input = ReadSampleMesh("plate_with_hole.vtp");
-  for (const int mode : { vtkElasticQuadSmoother::GAUSS_SEIDEL, vtkElasticQuadSmoother::GLOBAL_NEWTON })
+  for (const int mode : { vtkElasticQuadSmoother::GAUSS_SEIDEL })
   {
     auto output = Smoothed(input, 0, mode, 1000);
     EXPECT_EQ(CountInvertedQuads(output), 0) << "mode " << mode;
@@ -60,34 +60,8 @@ TEST(Settings, GaussSeidelAndGlobalNewtonImproveAndKeepTheMeshValid)
     EXPECT_EQ(Summary(output, 1, "Converged"), 1.0) << "mode " << mode;
     EXPECT_LT(Summary(output, 1, "P99OddyDistortion"), Summary(output, 0, "P99OddyDistortion"));
     std::cout << "[ info ] plate_with_hole, mode " << mode << ": "
-              << Summary(output, 1, "Sweeps") << " sweeps (global Newton: outer iterations and "
-              << "sweeps)\n";
+              << Summary(output, 1, "Sweeps") << " sweeps\n";
   }
-}
-
-TEST(Settings, GlobalNewtonIsIndependentOfThreadCount)
-{
-  auto input = ReadSampleMesh("two_holes.vtp");
-  auto one = Smoothed(input, 1, vtkElasticQuadSmoother::GLOBAL_NEWTON, 8);
-  auto two = Smoothed(input, 2, vtkElasticQuadSmoother::GLOBAL_NEWTON, 8);
-  EXPECT_TRUE(SamePointsBitwise(one, two, AllPoints(one)));
-  EXPECT_FALSE(SamePointsBitwise(one, input, AllPoints(one))) << "the mesh must have moved";
-}
-
-TEST(Settings, GlobalNewtonWithABaselineMethodIsAnError)
-{
-  auto input = ReadSampleMesh("plate_with_hole.vtp");
-  vtkNew<MessageRecorder> messages;
-  vtkNew<vtkElasticQuadSmoother> smoother;
-  smoother->AddObserver(vtkCommand::ErrorEvent, messages);
-  smoother->SetInputData(input);
-  smoother->SetMethodToLaplacian();
-  smoother->SetSweepModeToGlobalNewton();
-  smoother->Update();
-  ASSERT_EQ(messages->Errors.size(), 1u);
-  EXPECT_NE(messages->Errors[0].find("elastic springs only"), std::string::npos)
-    << messages->Errors[0];
-  EXPECT_EQ(smoother->GetOutput()->GetNumberOfPoints(), 0);
 }
 
 TEST(Settings, FullStepJacobiStillNeverInverts)

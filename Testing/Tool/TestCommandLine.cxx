@@ -78,8 +78,7 @@ TEST(CommandLine, OptionsAfterAndBetweenPaths)
   const auto after = Parse({ "in.vtk", "out.vtp", "--sweep", "jacobi", "-q" });
   ASSERT_EQ(after.What, ParseResult::Run) << after.ErrorMessage;
   EXPECT_EQ(after.Opts.Sweep, SweepMode::Jacobi);
-  EXPECT_EQ(Parse({ "in.vtk", "out.vtp", "--sweep", "global-newton" }).Opts.Sweep,
-    SweepMode::GlobalNewton);
+  ExpectError(Parse({ "in.vtk", "out.vtp", "--sweep", "global-newton" }), "--sweep"); // removed
   EXPECT_TRUE(after.Opts.Quiet);
   EXPECT_EQ(after.Opts.InputPath, "in.vtk");
 
@@ -174,7 +173,7 @@ TEST(CommandLine, BadNumbers)
   ExpectError(Parse({ "--relaxation", "1.5", "a.vtp", "b.vtp" }), "--relaxation");
   ExpectError(Parse({ "--diagonal-weight", "inf", "a.vtp", "b.vtp" }), "--diagonal-weight");
   ExpectError(Parse({ "--sweep", "fast", "a.vtp", "b.vtp" }),
-    "'colored-gauss-seidel', 'gauss-seidel', 'jacobi' or 'global-newton'");
+    "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
 }
 
 TEST(CommandLine, FirstErrorIsReported)

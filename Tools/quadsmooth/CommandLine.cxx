@@ -190,14 +190,10 @@ const std::vector<OptionSpec>& OptionTable()
         {
           o.Sweep = SweepMode::ColoredGaussSeidel;
         }
-        else if (v == "global-newton")
-        {
-          o.Sweep = SweepMode::GlobalNewton;
-        }
         else
         {
           return BadValue("--sweep", v,
-            "'colored-gauss-seidel', 'gauss-seidel', 'jacobi' or 'global-newton'");
+            "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
         }
         return {};
       } },
@@ -575,9 +571,7 @@ Options (before or after the paths; '--name=value' also works):
                           laplacian, giuliani, giuliani-sarrate-huerta, product (the
                           last three are reconstructions: README.md, "Smoothing methods")
   --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
-                          (sequential), jacobi (parallel, many more sweeps) or
-                          global-newton (all vertices at once; on guarded or large
-                          meshes slower than the default: README.md, "Global Newton")
+                          (sequential) or jacobi (parallel, many more sweeps)
   --max-sweeps N          sweep cap (filter default 5000)
   --tolerance T           stop when every move is below T times the local size
                           (filter default 1e-4)

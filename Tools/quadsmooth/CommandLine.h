@@ -27,8 +27,7 @@ enum class SweepMode
 {
   Jacobi,
   GaussSeidel,
-  ColoredGaussSeidel,
-  GlobalNewton
+  ColoredGaussSeidel
 };
 
 /** Which job the command line asks for: smooth one mesh, or compare every method on one. */

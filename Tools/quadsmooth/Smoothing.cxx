@@ -111,8 +111,7 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
 }
 
 // The --sweep names, indexed by vtkElasticQuadSmoother::SweepModes.
-const char* const SweepNames[] = { "jacobi", "gauss-seidel", "colored-gauss-seidel",
-  "global-newton" };
+const char* const SweepNames[] = { "jacobi", "gauss-seidel", "colored-gauss-seidel" };
 
 // Read back from the filter, not from the options, so the metrics record what actually ran
 // (including defaults the user did not set).
