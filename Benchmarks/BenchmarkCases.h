@@ -5,8 +5,8 @@
 #define ElasticQuad_BenchmarkCases_h
 
 #include "GradedQuadMesh.h"
-#include "QuadMesh.h"
-#include "Sweeps.h"
+#include "Mesh/QuadMesh.h"
+#include "Solve/Sweeps.h"
 
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>

@@ -13,7 +13,7 @@
 #ifndef ElasticQuad_GradedQuadMesh_h
 #define ElasticQuad_GradedQuadMesh_h
 
-#include "Geometry.h"
+#include "Mesh/Geometry.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,26 +1,38 @@
 # The smoothing core: plain C++17 and Eigen, no VTK, so GoogleTest can test it alone and a
-# later distributed or GPU driver can reuse it.
+# later distributed or GPU driver can reuse it. One folder per role; includes name the folder
+# ("Mesh/QuadMesh.h"). Dependencies run one way, each folder using only those above it:
+#   Mesh/       topology (CSR adjacency), geometry, the plane of the mesh, orientation
+#   Quality/    Oddy distortion, the quality measures of Table 1, the quality stopping rule
+#   Elastic/    the paper's springs, ideal diagonals and per-vertex semi-smooth Newton solve
+#   Baselines/  the methods of Table 1 the paper compares against
+#   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping
+# (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
+# which reads only Elastic/VertexSprings.h.)
 add_library(ElasticQuadCore STATIC
-  CornerTriangles.cxx
-  GiulianiSmoothing.cxx
-  IdealDiagonal.cxx
-  LaplacianSmoothing.cxx
-  OddyDistortion.cxx
-  OscillationDamping.cxx
-  Orientation.cxx
-  PlanarFrame.cxx
-  PolynomialRoots.cxx
-  ProductSmoothing.cxx
-  QualityMeasures.cxx
-  QuadMesh.cxx
-  SarrateHuertaSmoothing.cxx
-  SmoothingMethod.cxx
-  Springs.cxx
-  StoppingRule.cxx
-  Sweeps.cxx
-  VertexSolver.cxx
-  VertexStar.cxx
-  VertexStep.cxx
+  Mesh/Orientation.cxx
+  Mesh/PlanarFrame.cxx
+  Mesh/QuadMesh.cxx
+  Quality/OddyDistortion.cxx
+  Quality/QualityMeasures.cxx
+  Quality/StoppingRule.cxx
+  Elastic/IdealDiagonal.cxx
+  Elastic/PolynomialRoots.cxx
+  Elastic/Springs.cxx
+  Elastic/VertexSolver.cxx
+  Elastic/VertexSprings.cxx
+  Baselines/CornerTriangles.cxx
+  Baselines/GiulianiSmoothing.cxx
+  Baselines/LaplacianSmoothing.cxx
+  Baselines/ProductSmoothing.cxx
+  Baselines/SarrateHuertaSmoothing.cxx
+  Baselines/VertexStar.cxx
+  Solve/Guard.cxx
+  Solve/OscillationDamping.cxx
+  Solve/ParallelFor.cxx
+  Solve/SmoothingMethod.cxx
+  Solve/Sweeps.cxx
+  Solve/SweepMode.cxx
+  Solve/VertexStep.cxx
 )
 target_include_directories(ElasticQuadCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ElasticQuadCore PUBLIC Eigen3::Eigen)

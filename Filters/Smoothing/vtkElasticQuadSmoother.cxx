@@ -3,11 +3,11 @@
 // Filters/Core (no VTK there).
 #include "vtkElasticQuadSmoother.h"
 
-#include "OddyDistortion.h"
-#include "Orientation.h"
-#include "PlanarFrame.h"
-#include "QualityMeasures.h"
-#include "Sweeps.h"
+#include "Mesh/Orientation.h"
+#include "Mesh/PlanarFrame.h"
+#include "Quality/OddyDistortion.h"
+#include "Quality/QualityMeasures.h"
+#include "Solve/Sweeps.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -27,8 +27,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
-#include <thread>
 
 vtkStandardNewMacro(vtkElasticQuadSmoother);
 
@@ -42,11 +42,16 @@ const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDist
 constexpr int NumberOfSummaryComponents =
   static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
 
-// Everything the core needs, read from the input once.
-struct CoreInput
+// Everything the core needs, read and checked from the input once, before the output is
+// touched.
+struct PreparedMesh
 {
+  QuadMesh Mesh;
+  std::vector<Vector2> Positions; ///< in the mesh's plane (Frame)
+  PlanarFrame Frame;
   std::vector<double> Size;
   std::vector<std::uint8_t> Pinned;
+  Index FlippedQuads = 0; ///< clockwise quads re-oriented in Mesh
 };
 
 std::string DescribeCellSize(vtkIdType size)
@@ -211,6 +216,260 @@ vtkNew<vtkDoubleArray> NewCellArray(const char* name, vtkIdType numberOfCells)
   array->SetNumberOfTuples(numberOfCells);
   return array;
 }
+
+std::string ReadFixedPoints(
+  vtkPolyData* input, const std::string& name, std::vector<std::uint8_t>& pinned)
+{
+  vtkDataArray* mask = input->GetPointData()->GetArray(name.c_str());
+  if (!mask)
+  {
+    return "no point array named '" + name + "' for the fixed points";
+  }
+  if (mask->GetNumberOfComponents() != 1)
+  {
+    return "the fixed-point array '" + name + "' must have 1 component";
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  pinned.resize(numberOfPoints);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    pinned[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
+  }
+  return {};
+}
+
+// Reads and checks the whole input into `prepared`: quads, points in their plane, sizes, the
+// fixed-point mask, and the orientation. An error names what is wrong; nothing is written.
+std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
+  vtkDataArray* sizeArray, PreparedMesh& prepared)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
+  // projected; the peak is what the sweeps keep beside the input (BENCHMARKS.md, memory).
+  QuadMeshOrError built;
+  {
+    std::vector<Quad> quads;
+    std::string error = ReadQuads(input, quads);
+    if (!error.empty())
+    {
+      return error;
+    }
+    built = BuildQuadMesh(static_cast<Index>(numberOfPoints), std::move(quads));
+  }
+  if (!built.Error.empty())
+  {
+    return built.Error;
+  }
+  prepared.Mesh = std::move(built.Mesh);
+  QuadMesh& mesh = prepared.Mesh;
+  std::vector<Vector3> points;
+  std::string error = ReadPoints(input, mesh, points);
+  if (!error.empty())
+  {
+    return error;
+  }
+  const std::string sizeName = SelectedArrayName(filter, 0);
+  error = ReadSizes(sizeArray,
+    sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, prepared.Size);
+  if (!error.empty())
+  {
+    return error;
+  }
+  const std::string pinnedName = SelectedArrayName(filter, 1);
+  if (!pinnedName.empty() &&
+    !(error = ReadFixedPoints(input, pinnedName, prepared.Pinned)).empty())
+  {
+    return error;
+  }
+  const PlanarFrameOrError frame = FitPlanarFrame(points, mesh.Quads);
+  if (!frame.Error.empty())
+  {
+    return frame.Error;
+  }
+  prepared.Frame = frame.Frame;
+  prepared.Positions.assign(numberOfPoints, Vector2::Zero());
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (mesh.IsUsed(static_cast<Index>(v)))
+    {
+      prepared.Positions[v] = frame.Frame.ToPlane(points[v]);
+    }
+  }
+  std::vector<Vector3>().swap(points); // the output re-reads the input's points
+  const OrientationResult orientation = OrientQuadsCounterClockwise(mesh, prepared.Positions);
+  if (!orientation.Error.empty())
+  {
+    return orientation.Error;
+  }
+  prepared.FlippedQuads = orientation.FlippedQuads;
+  return {};
+}
+
+SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
+{
+  SmoothingSettings settings;
+  settings.Method = static_cast<SmoothingMethod>(filter->GetMethod());
+  settings.Mode = static_cast<SweepMode>(filter->GetSweepMode()); // mirrored: see the end
+  settings.RelaxationFactor = filter->GetRelaxationFactor();
+  settings.MaximumSweeps = filter->GetMaximumNumberOfSweeps();
+  settings.Tolerance = filter->GetConvergenceTolerance();
+  settings.QualityPatience = filter->GetQualityPatience();
+  settings.Damping.Enabled = filter->GetOscillationDamping();
+  settings.Springs.SideStiffnessC = filter->GetSideStiffnessC();
+  settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
+  settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();
+  settings.Springs.DiagonalRescaling = filter->GetDiagonalRescaling();
+  settings.Springs.Jacobian =
+    filter->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
+    ? DiagonalJacobian::PaperSecant
+    : DiagonalJacobian::ActiveCorner;
+  settings.Newton.MaximumIterations = filter->GetMaximumNewtonIterations();
+  settings.Newton.ResidualTolerance = filter->GetNewtonResidualTolerance();
+  settings.Newton.StepTolerance = filter->GetNewtonStepTolerance();
+  settings.Newton.DistortionBound = filter->GetDistortionBound();
+  return settings;
+}
+
+// The SMP backend and thread count of a run. ParaView's VTK starts on the Sequential
+// backend, so the filter runs on STDThread unless the user chose a backend explicitly with
+// VTK_SMP_BACKEND_IN_USE (then that one, Sequential included, is respected). 0 threads is
+// the backend's default: every core.
+vtkSMPTools::Config SMPConfiguration(int requestedThreads)
+{
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  const std::string backend = (chosen && *chosen) ? chosen : "STDThread";
+  return vtkSMPTools::Config{ requestedThreads, backend, false };
+}
+
+// The output: the input with the moved points (same precision as the input's points; the
+// points that did not move are copied untouched), re-oriented quads if any were flipped, the
+// quality cell arrays and the QualitySummary field array. Frees the prepared mesh on the
+// way.
+void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
+  const QualitySummary& before, const SmoothingResult& run, double seconds,
+  PreparedMesh& prepared, vtkPolyData* output)
+{
+  QuadMesh& mesh = prepared.Mesh;
+  const std::vector<Vector2>& positions = prepared.Positions;
+  const PlanarFrame& frame = prepared.Frame;
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  // Measure what the user gets: each moved point as the output will store it (float points
+  // round), done before the output points exist so the mesh can be freed first (the output
+  // beside the whole mesh set the filter's peak memory; BENCHMARKS.md, memory).
+  const int pointType = input->GetPoints()->GetDataType();
+  vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
+  storage->SetDataType(pointType);
+  storage->SetNumberOfPoints(1);
+  auto smoothedPoint = [&](vtkIdType v) {
+    Vector3 original;
+    input->GetPoint(v, original.data());
+    return frame.FromPlane(positions[v], original);
+  };
+  const vtkIdType numberOfCells = static_cast<vtkIdType>(mesh.Quads.size());
+  vtkNew<vtkDoubleArray> oddy = NewCellArray("OddyDistortion", numberOfCells);
+  vtkNew<vtkDoubleArray> sideSize = NewCellArray("SideSizeError", numberOfCells);
+  vtkNew<vtkDoubleArray> growth = NewCellArray("GrowthError", numberOfCells);
+  QualitySummary after;
+  {
+    std::vector<Vector2> measured = positions;
+    for (vtkIdType v = 0; v < numberOfPoints; ++v)
+    {
+      if (movable[v])
+      {
+        storage->SetPoint(0, smoothedPoint(v).data());
+        Vector3 stored;
+        storage->GetPoint(0, stored.data());
+        measured[v] = frame.ToPlane(stored);
+      }
+    }
+    MeasureCellsInto(mesh, measured, prepared.Size,
+      { oddy->GetPointer(0), sideSize->GetPointer(0), growth->GetPointer(0) });
+    after = SummarizeQuality(mesh, measured, prepared.Size);
+  }
+  std::vector<Quad> quads;
+  if (prepared.FlippedQuads > 0)
+  {
+    quads = std::move(mesh.Quads);
+  }
+  mesh = QuadMesh(); // all the output needs now is the points and any re-oriented quads
+  std::vector<double>().swap(prepared.Size);
+
+  output->ShallowCopy(input);
+  vtkNew<vtkPoints> outputPoints;
+  outputPoints->SetDataType(pointType);
+  outputPoints->DeepCopy(input->GetPoints());
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    if (movable[v])
+    {
+      outputPoints->SetPoint(v, smoothedPoint(v).data());
+    }
+  }
+  output->SetPoints(outputPoints);
+  if (!quads.empty())
+  {
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType numberOfQuads = static_cast<vtkIdType>(quads.size());
+    polys->AllocateExact(numberOfQuads, 4 * numberOfQuads);
+    for (const Quad& quad : quads)
+    {
+      const vtkIdType ids[4] = { quad[0], quad[1], quad[2], quad[3] };
+      polys->InsertNextCell(4, ids);
+    }
+    output->SetPolys(polys);
+  }
+  vtkCellData* cellData = output->GetCellData();
+  cellData->AddArray(oddy);
+  cellData->AddArray(sideSize);
+  cellData->AddArray(growth);
+
+  vtkNew<vtkDoubleArray> summary;
+  summary->SetName("QualitySummary");
+  summary->SetNumberOfComponents(NumberOfSummaryComponents);
+  for (int c = 0; c < NumberOfSummaryComponents; ++c)
+  {
+    summary->SetComponentName(c, SummaryComponentNames[c]);
+  }
+  AppendSummary(summary, before, nullptr, 0.0);
+  AppendSummary(summary, after, &run, seconds);
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(input->GetFieldData());
+  fieldData->AddArray(summary);
+  output->SetFieldData(fieldData);
+}
+
+// Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort.
+SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, PreparedMesh& prepared,
+  const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings)
+{
+  // Progress: the larger of the share of the sweep cap used and how far the largest move
+  // has come down (on a log scale) from the first sweep towards the tolerance; never
+  // backwards, although the largest move itself does not fall monotonically.
+  double firstMove = 0.0;
+  double progress = 0.0;
+  const SweepObserver observer = [&](int sweep, double move) {
+    if (sweep == 1)
+    {
+      firstMove = move;
+    }
+    double estimate = static_cast<double>(sweep) / std::max(1, settings.MaximumSweeps);
+    if (firstMove > settings.Tolerance && move > 0.0 && settings.Tolerance > 0.0)
+    {
+      estimate = std::max(estimate,
+        std::log(firstMove / move) / std::log(firstMove / settings.Tolerance));
+    }
+    progress = std::max(progress, std::clamp(estimate, 0.0, 0.99));
+    filter->UpdateProgress(progress);
+    return !filter->CheckAbort();
+  };
+  SmoothingResult run;
+  vtkSMPTools::LocalScope(SMPConfiguration(filter->GetNumberOfThreads()), [&]() {
+    run = SmoothMesh(prepared.Mesh, prepared.Size, movable, settings, SMPFor, observer,
+      prepared.Positions);
+  });
+  return run;
+}
+
 } // namespace
 
 vtkElasticQuadSmoother::vtkElasticQuadSmoother()
@@ -254,146 +513,25 @@ int vtkElasticQuadSmoother::RequestData(
   }
 
   // Read and check everything before touching the output, so a bad input leaves it empty.
-  CoreInput data;
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  auto fail = [this](const std::string& message) {
-    vtkErrorMacro(<< message);
-    return 0;
-  };
-  // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
-  // projected; the peak is what the sweeps keep beside the input (BENCHMARKS.md, memory).
-  QuadMeshOrError built;
-  {
-    std::vector<Quad> quads;
-    std::string error = ReadQuads(input, quads);
-    if (!error.empty())
-    {
-      return fail(error);
-    }
-    built = BuildQuadMesh(static_cast<Index>(numberOfPoints), std::move(quads));
-  }
-  if (!built.Error.empty())
-  {
-    return fail(built.Error);
-  }
-  QuadMesh& mesh = built.Mesh;
-  std::vector<Vector3> points;
-  std::string error = ReadPoints(input, mesh, points);
+  PreparedMesh prepared;
+  const std::string error = PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), prepared);
   if (!error.empty())
   {
-    return fail(error);
+    vtkErrorMacro(<< error);
+    return 0;
   }
-  const std::string sizeName = SelectedArrayName(this, 0);
-  if (!(error = ReadSizes(this->GetInputArrayToProcess(0, inputVector),
-          sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, data.Size))
-         .empty())
+  if (prepared.FlippedQuads > 0)
   {
-    return fail(error);
-  }
-  const std::string pinnedName = SelectedArrayName(this, 1);
-  if (!pinnedName.empty())
-  {
-    vtkDataArray* mask = input->GetPointData()->GetArray(pinnedName.c_str());
-    if (!mask)
-    {
-      return fail("no point array named '" + pinnedName + "' for the fixed points");
-    }
-    if (mask->GetNumberOfComponents() != 1)
-    {
-      return fail("the fixed-point array '" + pinnedName + "' must have 1 component");
-    }
-    data.Pinned.resize(numberOfPoints);
-    for (vtkIdType v = 0; v < numberOfPoints; ++v)
-    {
-      data.Pinned[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
-    }
-  }
-  const PlanarFrameOrError frame = FitPlanarFrame(points, mesh.Quads);
-  if (!frame.Error.empty())
-  {
-    return fail(frame.Error);
-  }
-  std::vector<Vector2> positions(numberOfPoints, Vector2::Zero());
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    if (mesh.IsUsed(static_cast<Index>(v)))
-    {
-      positions[v] = frame.Frame.ToPlane(points[v]);
-    }
-  }
-  std::vector<Vector3>().swap(points); // the output re-reads the input's points
-  const OrientationResult orientation = OrientQuadsCounterClockwise(mesh, positions);
-  if (!orientation.Error.empty())
-  {
-    return fail(orientation.Error);
-  }
-  if (orientation.FlippedQuads > 0)
-  {
-    vtkWarningMacro(<< orientation.FlippedQuads << " of " << mesh.Quads.size()
+    vtkWarningMacro(<< prepared.FlippedQuads << " of " << prepared.Mesh.Quads.size()
                     << " quads were clockwise and have been re-oriented counter-clockwise");
   }
 
-  SmoothingSettings settings;
-  settings.Method = static_cast<SmoothingMethod>(this->Method);
-  using Mode = ElasticQuad::SweepMode;
-  const Mode modes[] = { Mode::Jacobi, Mode::GaussSeidel,
-    Mode::ColoredGaussSeidel }; // indexed by SweepModes
-  settings.Mode = modes[this->SweepMode];
-  settings.RelaxationFactor = this->RelaxationFactor;
-  settings.MaximumSweeps = this->MaximumNumberOfSweeps;
-  settings.Tolerance = this->ConvergenceTolerance;
-  settings.QualityPatience = this->QualityPatience;
-  settings.Damping.Enabled = this->OscillationDamping;
-  settings.Springs.SideStiffnessC = this->SideStiffnessC;
-  settings.Springs.SideStiffnessD = this->SideStiffnessD;
-  settings.Springs.DiagonalWeight = this->DiagonalWeight;
-  settings.Springs.DiagonalRescaling = this->DiagonalRescaling;
-  settings.Springs.Jacobian = this->DiagonalJacobian == PAPER_SECANT
-    ? ElasticQuad::DiagonalJacobian::PaperSecant
-    : ElasticQuad::DiagonalJacobian::ActiveCorner;
-  settings.Newton.MaximumIterations = this->MaximumNewtonIterations;
-  settings.Newton.ResidualTolerance = this->NewtonResidualTolerance;
-  settings.Newton.StepTolerance = this->NewtonStepTolerance;
-  settings.Newton.DistortionBound = this->DistortionBound;
-
-  const QualitySummary before = SummarizeQuality(mesh, positions, data.Size);
-
-  // Progress: the larger of the share of the sweep cap used and how far the largest move
-  // has come down (on a log scale) from the first sweep towards the tolerance; never
-  // backwards, although the largest move itself does not fall monotonically.
-  double firstMove = 0.0;
-  double progress = 0.0;
-  const SweepObserver observer = [&](int sweep, double move) {
-    if (sweep == 1)
-    {
-      firstMove = move;
-    }
-    double estimate = static_cast<double>(sweep) / std::max(1, settings.MaximumSweeps);
-    if (firstMove > settings.Tolerance && move > 0.0 && settings.Tolerance > 0.0)
-    {
-      estimate = std::max(estimate,
-        std::log(firstMove / move) / std::log(firstMove / settings.Tolerance));
-    }
-    progress = std::max(progress, std::clamp(estimate, 0.0, 0.99));
-    this->UpdateProgress(progress);
-    return !this->CheckAbort();
-  };
-
-  // ParaView's VTK defaults to the Sequential backend: run on STDThread unless the user
-  // chose a real backend, with the requested number of threads.
-  std::string backend = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "";
-  if (backend.empty() || backend == "Sequential")
-  {
-    backend = "STDThread";
-  }
-  const int threads = this->NumberOfThreads > 0
-    ? this->NumberOfThreads
-    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::vector<std::uint8_t> movable = MovableVertices(mesh, data.Pinned);
-  SmoothingResult run;
+  const SmoothingSettings settings = SettingsOf(this);
+  const QualitySummary before =
+    SummarizeQuality(prepared.Mesh, prepared.Positions, prepared.Size);
+  const std::vector<std::uint8_t> movable = MovableVertices(prepared.Mesh, prepared.Pinned);
   const auto start = std::chrono::steady_clock::now();
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, backend, false },
-    [&]() { run = SmoothMesh(mesh, data.Size, movable, settings, SMPFor, observer, positions); });
+  const SmoothingResult run = SmoothOnSMP(this, prepared, movable, settings);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (run.Aborted)
@@ -408,92 +546,7 @@ int vtkElasticQuadSmoother::RequestData(
                     << " of the local size (tolerance " << settings.Tolerance << ")");
   }
 
-  // Measure what the user gets: each moved point as the output will store it (float points
-  // round), done before the output points exist so the mesh can be freed first (the output
-  // beside the whole mesh set the filter's peak memory; BENCHMARKS.md, memory).
-  const int pointType = input->GetPoints()->GetDataType();
-  vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
-  storage->SetDataType(pointType);
-  storage->SetNumberOfPoints(1);
-  auto smoothedPoint = [&](vtkIdType v) {
-    Vector3 original;
-    input->GetPoint(v, original.data());
-    return frame.Frame.FromPlane(positions[v], original);
-  };
-  const vtkIdType numberOfCells = static_cast<vtkIdType>(mesh.Quads.size());
-  vtkNew<vtkDoubleArray> oddy = NewCellArray("OddyDistortion", numberOfCells);
-  vtkNew<vtkDoubleArray> sideSize = NewCellArray("SideSizeError", numberOfCells);
-  vtkNew<vtkDoubleArray> growth = NewCellArray("GrowthError", numberOfCells);
-  QualitySummary after;
-  {
-    std::vector<Vector2> measured = positions;
-    for (vtkIdType v = 0; v < numberOfPoints; ++v)
-    {
-      if (movable[v])
-      {
-        storage->SetPoint(0, smoothedPoint(v).data());
-        Vector3 stored;
-        storage->GetPoint(0, stored.data());
-        measured[v] = frame.Frame.ToPlane(stored);
-      }
-    }
-    MeasureCellsInto(mesh, measured, data.Size,
-      { oddy->GetPointer(0), sideSize->GetPointer(0), growth->GetPointer(0) });
-    after = SummarizeQuality(mesh, measured, data.Size);
-  }
-  std::vector<Quad> quads;
-  if (orientation.FlippedQuads > 0)
-  {
-    quads = std::move(mesh.Quads);
-  }
-  mesh = QuadMesh(); // all the output needs now is the points and any re-oriented quads
-  std::vector<double>().swap(data.Size);
-
-  // Output: the input with the moved points (same precision as the input's points; the
-  // points that did not move are copied untouched) and re-oriented quads if any were flipped.
-  output->ShallowCopy(input);
-  vtkNew<vtkPoints> outputPoints;
-  outputPoints->SetDataType(pointType);
-  outputPoints->DeepCopy(input->GetPoints());
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    if (movable[v])
-    {
-      outputPoints->SetPoint(v, smoothedPoint(v).data());
-    }
-  }
-  output->SetPoints(outputPoints);
-  if (!quads.empty())
-  {
-    vtkNew<vtkCellArray> polys;
-    const vtkIdType numberOfQuads = static_cast<vtkIdType>(quads.size());
-    polys->AllocateExact(numberOfQuads, 4 * numberOfQuads);
-    for (const Quad& quad : quads)
-    {
-      const vtkIdType ids[4] = { quad[0], quad[1], quad[2], quad[3] };
-      polys->InsertNextCell(4, ids);
-    }
-    output->SetPolys(polys);
-  }
-  vtkCellData* cellData = output->GetCellData();
-  cellData->AddArray(oddy);
-  cellData->AddArray(sideSize);
-  cellData->AddArray(growth);
-
-  vtkNew<vtkDoubleArray> summary;
-  summary->SetName("QualitySummary");
-  summary->SetNumberOfComponents(NumberOfSummaryComponents);
-  for (int c = 0; c < NumberOfSummaryComponents; ++c)
-  {
-    summary->SetComponentName(c, SummaryComponentNames[c]);
-  }
-  AppendSummary(summary, before, nullptr, 0.0);
-  AppendSummary(summary, after, &run, seconds);
-  vtkNew<vtkFieldData> fieldData;
-  fieldData->ShallowCopy(input->GetFieldData());
-  fieldData->AddArray(summary);
-  output->SetFieldData(fieldData);
-
+  WriteOutput(input, movable, before, run, seconds, prepared, output);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -506,6 +559,21 @@ static_assert(static_cast<int>(SmoothingMethod::Elastic) == vtkElasticQuadSmooth
       vtkElasticQuadSmoother::GIULIANI_SARRATE_HUERTA &&
     static_cast<int>(SmoothingMethod::Product) == vtkElasticQuadSmoother::PRODUCT,
   "vtkElasticQuadSmoother::Methods must match ElasticQuad::SmoothingMethod");
+
+// SweepModes mirrors ElasticQuad::SweepMode value for value.
+static_assert(static_cast<int>(SweepMode::Jacobi) == vtkElasticQuadSmoother::JACOBI &&
+    static_cast<int>(SweepMode::GaussSeidel) == vtkElasticQuadSmoother::GAUSS_SEIDEL &&
+    static_cast<int>(SweepMode::ColoredGaussSeidel) == vtkElasticQuadSmoother::COLORED_GAUSS_SEIDEL,
+  "vtkElasticQuadSmoother::SweepModes must match ElasticQuad::SweepMode");
+
+const char* vtkElasticQuadSmoother::GetSweepModeName(int mode)
+{
+  if (mode < JACOBI || mode > COLORED_GAUSS_SEIDEL)
+  {
+    return nullptr;
+  }
+  return SweepModeName(static_cast<ElasticQuad::SweepMode>(mode));
+}
 
 const char* vtkElasticQuadSmoother::GetMethodName(int method)
 {
@@ -520,8 +588,7 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << GetMethodName(this->Method) << "\n";
-  const char* const modeNames[] = { "Jacobi", "GaussSeidel", "ColoredGaussSeidel" };
-  os << indent << "SweepMode: " << modeNames[this->SweepMode] << "\n";
+  os << indent << "SweepMode: " << GetSweepModeName(this->SweepMode) << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "MaximumNumberOfSweeps: " << this->MaximumNumberOfSweeps << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";

@@ -144,6 +144,9 @@ public:
   void SetSweepModeToJacobi() { this->SetSweepMode(JACOBI); }
   void SetSweepModeToGaussSeidel() { this->SetSweepMode(GAUSS_SEIDEL); }
   void SetSweepModeToColoredGaussSeidel() { this->SetSweepMode(COLORED_GAUSS_SEIDEL); }
+  /** "jacobi", "gauss-seidel", "colored-gauss-seidel" (the quadsmooth --sweep names);
+   * nullptr outside JACOBI..COLORED_GAUSS_SEIDEL. */
+  static const char* GetSweepModeName(int mode);
   ///@}
 
   ///@{

@@ -2,12 +2,12 @@
 // SarrateHuertaSmoothing, ProductSmoothing) and their shared minimiser (VertexStar):
 // closed-form values, gradients against central finite differences, each method's defining
 // property, and the minimiser against a brute-force scan.
-#include "CornerTriangles.h"
-#include "GiulianiSmoothing.h"
-#include "LaplacianSmoothing.h"
-#include "ProductSmoothing.h"
-#include "SarrateHuertaSmoothing.h"
-#include "VertexStar.h"
+#include "Baselines/CornerTriangles.h"
+#include "Baselines/GiulianiSmoothing.h"
+#include "Baselines/LaplacianSmoothing.h"
+#include "Baselines/ProductSmoothing.h"
+#include "Baselines/SarrateHuertaSmoothing.h"
+#include "Baselines/VertexStar.h"
 
 #include "TestMeshes.h"
 

@@ -2,9 +2,9 @@
 // defining property at convergence and the guarantees every method shares with the elastic
 // one (fixed points, boundary and pinned vertices bit for bit, no inversion, the distortion
 // guard, thread-count independence).
-#include "Sweeps.h"
+#include "Solve/Sweeps.h"
 
-#include "QualityMeasures.h"
+#include "Quality/QualityMeasures.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // IdealDiagonal.h: Proposition 3.1 and Appendix B against the paper's own expressions, direct
 // geometric evaluation, finite differences and a dense brute-force scan of m.
-#include "IdealDiagonal.h"
+#include "Elastic/IdealDiagonal.h"
 
-#include "OddyDistortion.h"
-#include "PolynomialRoots.h"
+#include "Quality/OddyDistortion.h"
+#include "Elastic/PolynomialRoots.h"
 #include "TestMeshes.h"
 
 #include <Eigen/Eigenvalues>

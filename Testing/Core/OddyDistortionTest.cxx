@@ -1,5 +1,5 @@
 // OddyDistortion.h: eqs. (10)-(13) against closed forms and Verdict's form of the metric.
-#include "OddyDistortion.h"
+#include "Quality/OddyDistortion.h"
 
 #include "TestMeshes.h"
 

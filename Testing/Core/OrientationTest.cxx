@@ -1,5 +1,5 @@
 // Orientation.h: consistent orientation through shared edges, not per-cell flipping.
-#include "Orientation.h"
+#include "Mesh/Orientation.h"
 
 #include "TestMeshes.h"
 

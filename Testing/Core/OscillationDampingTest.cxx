@@ -2,9 +2,9 @@
 // own, and on a mesh where the undamped sweeps end in a limit cycle, that the damped sweeps
 // reach the tolerance at a true per-vertex equilibrium, identically on 1 and 2 threads.
 #include "GradedQuadMesh.h"
-#include "OscillationDamping.h"
-#include "Sweeps.h"
-#include "VertexStep.h"
+#include "Solve/OscillationDamping.h"
+#include "Solve/Sweeps.h"
+#include "Solve/VertexStep.h"
 
 #include "TestMeshes.h"
 

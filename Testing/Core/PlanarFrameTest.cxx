@@ -1,5 +1,5 @@
 // PlanarFrame.h: the exact (x, y) frame, tilted planes, and non-planar meshes.
-#include "PlanarFrame.h"
+#include "Mesh/PlanarFrame.h"
 
 #include "TestMeshes.h"
 

@@ -1,6 +1,6 @@
 // PolynomialRoots.h: tables of polynomials built from known roots, residuals, and a
 // sign-change scan that no real root may escape.
-#include "PolynomialRoots.h"
+#include "Elastic/PolynomialRoots.h"
 
 #include "TestMeshes.h"
 

@@ -14,8 +14,8 @@
 // its seed, the mesh family and the configuration.
 #include "RandomMeshes.h"
 
-#include "QualityMeasures.h"
-#include "Sweeps.h"
+#include "Quality/QualityMeasures.h"
+#include "Solve/Sweeps.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // QuadMesh.h: topology of grids checked against the grid's own index arithmetic, and the
 // errors for invalid input.
-#include "QuadMesh.h"
+#include "Mesh/QuadMesh.h"
 
 #include "TestMeshes.h"
 

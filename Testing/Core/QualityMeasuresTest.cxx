@@ -1,7 +1,7 @@
 // QualityMeasures.h: the quality figures of Table 1 against closed forms and hand cases.
-#include "QualityMeasures.h"
+#include "Quality/QualityMeasures.h"
 
-#include "OddyDistortion.h"
+#include "Quality/OddyDistortion.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Springs.h: forces of eqs. (7), (8), (14) written independently, Jacobians (Lemma 2.1,
 // eq. 9, eq. 15) against central finite differences, and the paper's secant matrix of
 // section 4 written out.
-#include "Springs.h"
+#include "Elastic/Springs.h"
 
-#include "OddyDistortion.h"
+#include "Quality/OddyDistortion.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // StoppingRule.h: the quality objective against a computation from first principles, the
 // best-iterate bookkeeping on a hand sequence, and SmoothMesh returning the best sweep.
-#include "StoppingRule.h"
+#include "Quality/StoppingRule.h"
 
-#include "OddyDistortion.h"
-#include "QualityMeasures.h"
+#include "Quality/OddyDistortion.h"
+#include "Quality/QualityMeasures.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

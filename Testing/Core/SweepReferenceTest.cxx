@@ -13,7 +13,7 @@
 // and changes the trajectory by design, so these runs leave it off; its own tests are in
 // OscillationDampingTest.cxx.
 #include "GradedQuadMesh.h"
-#include "Sweeps.h"
+#include "Solve/Sweeps.h"
 
 #include "TestMeshes.h"
 

@@ -1,7 +1,8 @@
 // Sweeps.h: the whole-mesh procedures (Jacobi = Listing 2 under-relaxed, Gauss-Seidel =
 // Listing 1): fixed points, return to the grid, validity, fixed vertices, thread-count
 // independence, settling on a graded unstructured mesh, abort, scale invariance.
-#include "Sweeps.h"
+#include "Solve/Guard.h"
+#include "Solve/Sweeps.h"
 
 #include "TestMeshes.h"
 
@@ -11,7 +12,7 @@
 #include <cmath>
 #include <iostream>
 
-#include "QualityMeasures.h"
+#include "Quality/QualityMeasures.h"
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;

@@ -1,6 +1,6 @@
 #include "TestMeshes.h"
 
-#include "OddyDistortion.h"
+#include "Quality/OddyDistortion.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #ifndef ElasticQuad_TestMeshes_h
 #define ElasticQuad_TestMeshes_h
 
-#include "Geometry.h"
-#include "QuadMesh.h"
-#include "Sweeps.h"
+#include "Mesh/Geometry.h"
+#include "Mesh/QuadMesh.h"
+#include "Solve/Sweeps.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,9 @@
 // VertexSolver.h: the ISP of one vertex: fixed points, Jacobian of f_P against finite
 // differences, the return of a displaced vertex, both generalized Jacobians, the safeguard.
-#include "VertexSolver.h"
+#include "Elastic/VertexSolver.h"
+#include "Solve/Guard.h"
 
-#include "OddyDistortion.h"
+#include "Quality/OddyDistortion.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

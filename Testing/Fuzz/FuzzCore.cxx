@@ -8,11 +8,11 @@
 // so one execution takes microseconds.
 #include "MeshBytes.h"
 
-#include "OddyDistortion.h"
-#include "Orientation.h"
-#include "QualityMeasures.h"
-#include "QuadMesh.h"
-#include "Sweeps.h"
+#include "Quality/OddyDistortion.h"
+#include "Mesh/Orientation.h"
+#include "Quality/QualityMeasures.h"
+#include "Mesh/QuadMesh.h"
+#include "Solve/Sweeps.h"
 
 #include <cmath>
 #include <cstdio>

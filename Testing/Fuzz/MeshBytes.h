@@ -9,8 +9,8 @@
 #ifndef ElasticQuad_MeshBytes_h
 #define ElasticQuad_MeshBytes_h
 
-#include "PlanarFrame.h"
-#include "Sweeps.h"
+#include "Mesh/PlanarFrame.h"
+#include "Solve/Sweeps.h"
 
 #include <cstddef>
 #include <cstdint>

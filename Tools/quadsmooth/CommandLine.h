@@ -5,7 +5,7 @@
 #ifndef quadsmooth_CommandLine_h
 #define quadsmooth_CommandLine_h
 
-#include "SmoothingMethod.h" // the core's method names, no VTK
+#include "Solve/SmoothingMethod.h" // the core's method names, no VTK
 
 #include <optional>
 #include <string>

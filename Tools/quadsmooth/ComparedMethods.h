@@ -3,7 +3,7 @@
 #ifndef quadsmooth_ComparedMethods_h
 #define quadsmooth_ComparedMethods_h
 
-#include "SmoothingMethod.h"
+#include "Solve/SmoothingMethod.h"
 
 #include <vector>
 

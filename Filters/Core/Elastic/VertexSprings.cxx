@@ -1,0 +1,78 @@
+#include "Elastic/VertexSprings.h"
+
+#include "Elastic/IdealDiagonal.h"
+
+#include <cmath>
+
+namespace ElasticQuad
+{
+DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const Vector2& pi,
+  const Vector2& k, double desiredSides, double actualSides, const SpringParameters& parameters)
+{
+  DiagonalSpringInput diagonal;
+  diagonal.P = p;
+  diagonal.J = j;
+  diagonal.Pi = pi;
+  diagonal.K = k;
+  diagonal.DiagonalWeight = parameters.DiagonalWeight;
+  diagonal.Jacobian = parameters.Jacobian;
+  const IdealDiagonal ideal = ComputeIdealDiagonal(p, j, pi, k);
+  if (ideal.Feasible)
+  {
+    diagonal.RestLength = ideal.Length;
+    diagonal.OptimalPosition = p + ideal.M * (pi - p);
+    diagonal.OptimalDistortion = ideal.Distortion;
+    if (parameters.DiagonalRescaling && actualSides > 0.0) // Listing 1, line 21
+    {
+      diagonal.RestLength *= desiredSides / actualSides;
+    }
+  }
+  else
+  {
+    // No slide along the diagonal gives a valid quad (its corner at Pi is inverted): aim
+    // for the diagonal of a square of the desired size, which needs no rescaling.
+    diagonal.RestLength = std::sqrt(2.0) * desiredSides / 4.0;
+    diagonal.OptimalPosition = pi + (p - pi).normalized() * diagonal.RestLength;
+    diagonal.OptimalDistortion = 0.0;
+  }
+  return diagonal;
+}
+
+void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs)
+{
+  springs.Position = positions[v];
+  springs.Size = size[v];
+  springs.SideEnds.clear();
+  springs.SideRestLengths.clear();
+  springs.Diagonals.clear();
+  for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
+  {
+    const Index other = mesh.Neighbours[n];
+    springs.SideEnds.push_back(positions[other]);
+    springs.SideRestLengths.push_back(0.5 * (size[other] + size[v])); // section 3.1
+  }
+  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+    const int corner = mesh.VertexQuadCorners[n];
+    const Index j = quad[(corner + 1) % 4];
+    const Index pi = quad[(corner + 2) % 4];
+    const Index k = quad[(corner + 3) % 4];
+    double desiredSides = 0.0;
+    double actualSides = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index a = quad[i];
+      const Index b = quad[(i + 1) % 4];
+      desiredSides += 0.5 * (size[a] + size[b]);
+      actualSides += (positions[a] - positions[b]).norm();
+    }
+    const DiagonalSpringInput diagonal = MakeDiagonalSpring(
+      positions[v], positions[j], positions[pi], positions[k], desiredSides, actualSides, parameters);
+    springs.Diagonals.push_back(diagonal);
+  }
+}
+
+} // namespace ElasticQuad

@@ -1,0 +1,52 @@
+// The springs acting on one vertex for the current positions (the paper's sections 3.1 and
+// 3.2): its sides, with rest lengths from the size field, and the diagonals of its quads, with
+// the ideal lengths of Proposition 3.1. The per-vertex solve (VertexSolver.h), the guard
+// (Solve/Guard.h) and the baselines' star (Baselines/VertexStar.h) all read this one record.
+#ifndef ElasticQuad_VertexSprings_h
+#define ElasticQuad_VertexSprings_h
+
+#include "Elastic/Springs.h"
+#include "Mesh/QuadMesh.h"
+
+#include <vector>
+
+namespace ElasticQuad
+{
+struct SpringParameters
+{
+  double SideStiffnessC = 1.0; ///< c of eq. (8)
+  double SideStiffnessD = 0.0; ///< d of eq. (8)
+  double DiagonalWeight = 0.5; ///< m_d of eq. (14)
+  /// Scale ideal diagonals by mean(desired side lengths)/mean(actual side lengths) of the quad.
+  bool DiagonalRescaling = true;
+  DiagonalJacobian Jacobian = DiagonalJacobian::ActiveCorner;
+};
+
+/// The springs at vertex v for the current positions: its sides (rest length from the size
+/// field) and its diagonals (ideal length of Proposition 3.1, optionally rescaled).
+struct VertexSprings
+{
+  Vector2 Position = Vector2::Zero();
+  double Size = 1.0;
+  std::vector<Vector2> SideEnds;
+  std::vector<double> SideRestLengths;
+  std::vector<DiagonalSpringInput> Diagonals;
+  /// The baselines' view of the same star (GatherVertexStar fills it, GatherVertexSprings
+  /// does not): per quad of Diagonals, the desired side length, the mean of its four
+  /// vertices' sizes.
+  std::vector<double> QuadSizes;
+};
+void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs);
+
+/// The diagonal spring P-Pi of quad {P, J, Pi, K} (counter-clockwise) with its rest length:
+/// the ideal length of Proposition 3.1, times desiredSides / actualSides (the sums of the
+/// quad's desired and actual side lengths) when DiagonalRescaling is on; when no slide along
+/// the diagonal gives a valid quad, the diagonal of a square of the desired size.
+DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const Vector2& pi,
+  const Vector2& k, double desiredSides, double actualSides, const SpringParameters& parameters);
+
+} // namespace ElasticQuad
+
+#endif

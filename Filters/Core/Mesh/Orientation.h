@@ -1,0 +1,35 @@
+// Making every quad counter-clockwise before smoothing.
+//
+// Flipping each clockwise cell on its own would "repair" a genuinely inverted cell of a
+// tangled mesh into a cell that disagrees with its neighbours. Instead, cells are oriented
+// consistently through their shared edges (a shared edge is walked in opposite directions by
+// its two quads), and then each connected piece is turned so that its total signed area is
+// positive. An inverted cell that agrees with its neighbours stays inverted.
+#ifndef ElasticQuad_Orientation_h
+#define ElasticQuad_Orientation_h
+
+#include "Mesh/Geometry.h"
+#include "Mesh/QuadMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace ElasticQuad
+{
+struct OrientationResult
+{
+  Index FlippedQuads = 0;
+  std::string Error; ///< set when the quads cannot be oriented consistently
+};
+
+/// Reorders the vertices of the mesh's quads in place ({a, b, c, d} -> {a, d, c, b}) where
+/// needed and keeps VertexQuadCorners in step, so the mesh stays what BuildQuadMesh would
+/// build from the reoriented quads (the other arrays do not depend on the order). Quads that
+/// share an edge are found through the mesh's vertex -> quad lists: no second edge list, which
+/// set the filter's peak memory when this step sorted one of its own (BENCHMARKS.md, memory).
+/// On error the mesh is left partly reoriented; callers discard it.
+OrientationResult OrientQuadsCounterClockwise(
+  QuadMesh& mesh, const std::vector<Vector2>& positions);
+} // namespace ElasticQuad
+
+#endif

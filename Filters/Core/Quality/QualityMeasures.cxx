@@ -1,0 +1,194 @@
+#include "Quality/QualityMeasures.h"
+
+#include "Quality/OddyDistortion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ElasticQuad
+{
+namespace
+{
+constexpr double DegreesPerRadian = 57.295779513082320876798154814105;
+
+double Slope(double first, double second)
+{
+  return (second - first) / (0.5 * (first + second));
+}
+} // namespace
+
+double SideSizeError(const Vector2& a, const Vector2& b, double sizeA, double sizeB)
+{
+  const double desired = 0.5 * (sizeA + sizeB);
+  return std::abs((a - b).norm() - desired) / desired;
+}
+
+double GrowthSlopeError(const Vector2& before, const Vector2& center, const Vector2& after,
+  double sizeBefore, double sizeCenter, double sizeAfter)
+{
+  const double actual = Slope((center - before).norm(), (after - center).norm());
+  const double desired = Slope(0.5 * (sizeBefore + sizeCenter), 0.5 * (sizeCenter + sizeAfter));
+  return (std::atan(actual) - std::atan(desired)) * DegreesPerRadian;
+}
+
+double Percentile(std::vector<double> values, double p)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  const double weight = rank - static_cast<double>(below);
+  return values[below] + weight * (values[above] - values[below]);
+}
+
+std::vector<std::pair<Index, Index>> OppositeNeighbourPairs(const QuadMesh& mesh, Index v)
+{
+  if (mesh.OnBoundary[v] || mesh.NumberOfNeighboursOf(v) != 4 || mesh.NumberOfQuadsAt(v) != 4)
+  {
+    return {};
+  }
+  // Two neighbours are adjacent around v when some quad at v has both; the neighbour that
+  // shares no quad with a given one is its opposite.
+  auto shareQuad = [&](Index x, Index y) {
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+      const int corner = mesh.VertexQuadCorners[n];
+      const Index next = quad[(corner + 1) % 4];
+      const Index previous = quad[(corner + 3) % 4];
+      if ((next == x && previous == y) || (next == y && previous == x))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  const Index* around = mesh.Neighbours.data() + mesh.NeighbourOffsets[v];
+  std::vector<std::pair<Index, Index>> pairs;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int k = i + 1; k < 4; ++k)
+    {
+      if (!shareQuad(around[i], around[k]))
+      {
+        pairs.emplace_back(around[i], around[k]);
+      }
+    }
+  }
+  if (pairs.size() != 2)
+  {
+    return {}; // not a regular fan of four quads
+  }
+  return pairs;
+}
+
+CellQuality MeasureCells(
+  const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size)
+{
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  CellQuality quality;
+  quality.OddyDistortion.resize(numberOfQuads);
+  quality.SideSizeError.resize(numberOfQuads);
+  quality.GrowthError.resize(numberOfQuads);
+  MeasureCellsInto(mesh, positions, size,
+    { quality.OddyDistortion.data(), quality.SideSizeError.data(), quality.GrowthError.data() });
+  return quality;
+}
+
+void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const CellQualityArrays& quality)
+{
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  std::fill_n(quality.GrowthError, numberOfQuads, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t q = 0; q < numberOfQuads; ++q)
+  {
+    const Quad& quad = mesh.Quads[q];
+    quality.OddyDistortion[q] = QuadDistortion(QuadCorners(positions, quad));
+    double worst = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index a = quad[i];
+      const Index b = quad[(i + 1) % 4];
+      worst = std::max(worst, SideSizeError(positions[a], positions[b], size[a], size[b]));
+    }
+    quality.SideSizeError[q] = worst;
+  }
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    double largest = -1.0;
+    for (const auto& [a, c] : OppositeNeighbourPairs(mesh, v))
+    {
+      largest = std::max(largest, std::abs(GrowthSlopeError(positions[a], positions[v],
+                                    positions[c], size[a], size[v], size[c])));
+    }
+    if (largest < 0.0)
+    {
+      continue;
+    }
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      double& cell = quality.GrowthError[mesh.VertexQuads[n]];
+      cell = std::isnan(cell) ? largest : std::max(cell, largest);
+    }
+  }
+}
+
+QualitySummary SummarizeQuality(
+  const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size)
+{
+  QualitySummary summary;
+  std::vector<double> distortions;
+  distortions.reserve(mesh.Quads.size());
+  for (const Quad& quad : mesh.Quads)
+  {
+    const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
+    distortions.push_back(QuadDistortion(corners));
+    summary.InvertedCells += IsInvertedQuad(corners) ? 1 : 0;
+  }
+  if (!distortions.empty())
+  {
+    double total = 0.0;
+    for (const double d : distortions)
+    {
+      total += d;
+    }
+    summary.MeanOddyDistortion = total / static_cast<double>(distortions.size());
+    summary.P99OddyDistortion = Percentile(std::move(distortions), 99.0); // last use: no copy
+  }
+  if (mesh.NumberOfEdges() > 0)
+  {
+    double total = 0.0;
+    Index within = 0;
+    ForEachEdge(mesh, [&](Index a, Index b) {
+      const double error = SideSizeError(positions[a], positions[b], size[a], size[b]);
+      total += error;
+      within += error <= 0.1 ? 1 : 0;
+    });
+    const double edges = static_cast<double>(mesh.NumberOfEdges());
+    summary.MeanSideSizeError = total / edges;
+    summary.SidesWithin10Percent = static_cast<double>(within) / edges;
+  }
+  double totalGrowth = 0.0;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    for (const auto& [a, c] : OppositeNeighbourPairs(mesh, v))
+    {
+      const double error = std::abs(
+        GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
+      summary.MaxGrowthError = std::max(summary.MaxGrowthError, error);
+      totalGrowth += error;
+      ++summary.GrowthPairs;
+    }
+  }
+  if (summary.GrowthPairs > 0)
+  {
+    summary.MeanAbsGrowthError = totalGrowth / static_cast<double>(summary.GrowthPairs);
+  }
+  return summary;
+}
+} // namespace ElasticQuad

@@ -1,0 +1,40 @@
+// Every setting of a smoothing run, in one record: the per-vertex rule, the sweep mode, the
+// stopping rules, the damping, the springs and the per-vertex Newton solve.
+#ifndef ElasticQuad_SmoothingSettings_h
+#define ElasticQuad_SmoothingSettings_h
+
+#include "Elastic/VertexSolver.h"
+#include "Solve/OscillationDamping.h"
+#include "Solve/SmoothingMethod.h"
+#include "Solve/SweepMode.h"
+
+namespace ElasticQuad
+{
+struct SmoothingSettings
+{
+  /// The per-vertex rule (VertexStep.h). Springs below apply to the elastic method only;
+  /// Newton (iteration cap, tolerances, DistortionBound) to the baselines' minimiser and
+  /// guard too.
+  SmoothingMethod Method = SmoothingMethod::Elastic;
+  SweepMode Mode = SweepMode::Jacobi;
+  /// Full-step Jacobi (1.0, as the paper prints it) oscillates on graded unstructured meshes;
+  /// half steps settle close to the Gauss-Seidel result.
+  double RelaxationFactor = 0.5;
+  int MaximumSweeps = 1000;
+  /// Converged when every vertex's Newton displacement |t| is below this times its size.
+  double Tolerance = 1e-4;
+  /// The stopping rule on the measured quality (StoppingRule.h; not in the paper): when > 0,
+  /// the mesh is measured after every sweep, the best iterate is kept, and the run stops once
+  /// this many sweeps have passed without improvement; the positions returned are the best
+  /// iterate's. 0: sweep until Tolerance, as the paper does.
+  int QualityPatience = 0;
+  /// Under-relaxation of vertices that swing back and forth (OscillationDamping.h; not in the
+  /// paper, on by default).
+  DampingSettings Damping;
+  SpringParameters Springs;
+  NewtonSettings Newton;
+};
+
+} // namespace ElasticQuad
+
+#endif

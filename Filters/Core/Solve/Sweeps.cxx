@@ -1,0 +1,290 @@
+#include "Solve/Sweeps.h"
+
+#include "Quality/StoppingRule.h"
+#include "Solve/Guard.h"
+#include "Solve/OscillationDamping.h"
+#include "Solve/VertexStep.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <optional>
+
+namespace ElasticQuad
+{
+namespace
+{
+// Vertices are compared by their Newton displacement relative to their own size, so the
+// threshold means the same in metres and in millimetres.
+double RelativeMove(const VertexSolution& solution, double size)
+{
+  return solution.Displacement.norm() / size;
+}
+
+struct SweepState
+{
+  const QuadMesh& Mesh;
+  const std::vector<double>& Size;
+  const SmoothingSettings& Settings;
+  /// The movable vertices, ascending; empty for ColoredGaussSeidel, whose classes hold them.
+  const std::vector<Index>& MovableList;
+  /// For ColoredGaussSeidel: the movable vertices grouped by colour.
+  const std::vector<std::vector<Index>>& ColorClasses;
+  /// Written only in each vertex's own slots.
+  OscillationDamping& Damping;
+};
+
+// The Gauss-Seidel step of one vertex: solve against the positions as they are now and
+// move at once; returns |t| / size. The solve kept every quad around v acceptable with the
+// neighbours where they are, and they do not move while v does, so the full step needs no
+// further check. A damped step (OscillationDamping.h) is a point on the segment to it: every
+// corner area is affine in v's position, so no valid corner is lost, but the distortion
+// guard was checked at the full step only; where the damped point breaks it the full step
+// is taken.
+double SolveAndMove(
+  const SweepState& state, Index v, VertexSprings& springs, std::vector<Vector2>& positions)
+{
+  const VertexSolution solution =
+    ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
+  Vector2 move = state.Damping.DampedStep(v, solution.Displacement);
+  if (move != solution.Displacement &&
+    !KeepsQuadsAcceptable(springs, positions[v], positions[v] + move,
+      state.Settings.Newton.DistortionBound))
+  {
+    move = solution.Displacement;
+  }
+  positions[v] += move;
+  state.Damping.RecordMove(v, move);
+  return RelativeMove(solution, state.Size[v]);
+}
+
+// Raises `largest` to `value` if that is larger, from any thread. The maximum does not depend
+// on the order the ranges finish in, so neither does the result.
+void RaiseTo(std::atomic<double>& largest, double value)
+{
+  double seen = largest.load();
+  while (value > seen && !largest.compare_exchange_weak(seen, value))
+  {
+  }
+}
+
+double ColoredGaussSeidelSweep(
+  const SweepState& state, const ParallelFor& parallelFor, std::vector<Vector2>& positions)
+{
+  std::atomic<double> largest{ 0.0 };
+  for (const std::vector<Index>& members : state.ColorClasses)
+  {
+    // No two members share a quad, so each reads only resting neighbours and writes only its
+    // own position: no races, and the same result for any split of the range.
+    parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
+      VertexSprings springs;
+      double largestHere = 0.0;
+      for (Index n = begin; n < end; ++n)
+      {
+        largestHere = std::max(largestHere, SolveAndMove(state, members[n], springs, positions));
+      }
+      RaiseTo(largest, largestHere);
+    });
+  }
+  return largest.load();
+}
+
+double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions)
+{
+  VertexSprings springs;
+  double largest = 0.0;
+  for (const Index v : state.MovableList)
+  {
+    largest = std::max(largest, SolveAndMove(state, v, springs, positions));
+  }
+  return largest;
+}
+
+double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
+  std::vector<Vector2>& positions, std::vector<Vector2>& next, Index& pulledBack)
+{
+  const Index count = static_cast<Index>(state.MovableList.size());
+  std::vector<double> relativeMoves(count, 0.0);
+  // Double buffering: every vertex reads `positions` and writes only its own slot of `next`,
+  // which is what keeps the parallel sweep free of races and independent of thread count.
+  parallelFor(count, [&](Index begin, Index end) {
+    VertexSprings springs;
+    for (Index n = begin; n < end; ++n)
+    {
+      const Index v = state.MovableList[n];
+      const VertexSolution solution =
+        ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
+      next[v] = positions[v] +
+        state.Settings.RelaxationFactor * state.Damping.DampedStep(v, solution.Displacement);
+      relativeMoves[n] = RelativeMove(solution, state.Size[v]);
+    }
+  });
+
+  // Each move alone keeps its quads acceptable (valid, and within the distortion guard), but
+  // two neighbours moving at once can still spoil a quad they share.
+  pulledBack += PullBackSpoilingMoves(state.Mesh, state.MovableList,
+    state.Settings.Newton.DistortionBound, parallelFor, positions, next);
+
+  parallelFor(count, [&](Index begin, Index end) {
+    for (Index n = begin; n < end; ++n)
+    {
+      const Index v = state.MovableList[n];
+      state.Damping.RecordMove(v, next[v] - positions[v]);
+      positions[v] = next[v];
+    }
+  });
+  return relativeMoves.empty() ? 0.0
+                               : *std::max_element(relativeMoves.begin(), relativeMoves.end());
+}
+} // namespace
+
+std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable)
+{
+  std::vector<int> color(mesh.NumberOfPoints, -1);
+  std::vector<std::uint8_t> taken;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (!movable[v])
+    {
+      continue;
+    }
+    taken.assign(taken.size(), 0);
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      for (const Index other : mesh.Quads[mesh.VertexQuads[n]])
+      {
+        if (other != v && color[other] >= 0)
+        {
+          if (static_cast<std::size_t>(color[other]) >= taken.size())
+          {
+            taken.resize(color[other] + 1, 0);
+          }
+          taken[color[other]] = 1;
+        }
+      }
+    }
+    int chosen = 0;
+    while (chosen < static_cast<int>(taken.size()) && taken[chosen])
+    {
+      ++chosen;
+    }
+    color[v] = chosen;
+  }
+  return color;
+}
+
+std::vector<std::uint8_t> MovableVertices(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& pinned)
+{
+  std::vector<std::uint8_t> movable(mesh.NumberOfPoints, 0);
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    const bool isPinned = !pinned.empty() && pinned[v];
+    movable[v] = (mesh.IsUsed(v) && !mesh.OnBoundary[v] && !isPinned) ? 1 : 0;
+  }
+  return movable;
+}
+
+SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
+  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
+{
+  SmoothingResult result;
+  // The lists get their exact sizes (counted first): growing by doubling would leave up to
+  // half of each unused for the whole run.
+  std::vector<Index> movableList;
+  movableList.reserve(
+    std::count_if(movable.begin(), movable.end(), [](std::uint8_t m) { return m != 0; }));
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (movable[v])
+    {
+      movableList.push_back(v);
+    }
+  }
+  const bool anyMovable = !movableList.empty();
+  std::vector<std::vector<Index>> colorClasses;
+  if (settings.Mode == SweepMode::ColoredGaussSeidel)
+  {
+    const std::vector<int> color = ColorMovableVertices(mesh, movable);
+    std::vector<std::size_t> classSizes;
+    for (const Index v : movableList)
+    {
+      const std::size_t c = static_cast<std::size_t>(color[v]);
+      if (c >= classSizes.size())
+      {
+        classSizes.resize(c + 1, 0);
+      }
+      ++classSizes[c];
+    }
+    colorClasses.resize(classSizes.size());
+    for (std::size_t c = 0; c < classSizes.size(); ++c)
+    {
+      colorClasses[c].reserve(classSizes[c]);
+    }
+    for (const Index v : movableList)
+    {
+      colorClasses[color[v]].push_back(v);
+    }
+    std::vector<Index>().swap(movableList); // the classes hold the same vertices
+  }
+  OscillationDamping damping(mesh, settings.Damping);
+  const SweepState state{ mesh, size, settings, movableList, colorClasses, damping };
+  std::vector<Vector2> next;
+  if (settings.Mode == SweepMode::Jacobi)
+  {
+    next = positions;
+  }
+  if (!anyMovable)
+  {
+    result.Converged = true;
+    return result;
+  }
+  std::optional<BestIterateKeeper> keeper;
+  if (settings.QualityPatience > 0)
+  {
+    keeper.emplace(mesh, size, settings.QualityPatience, positions);
+  }
+  for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
+  {
+    switch (settings.Mode)
+    {
+      case SweepMode::Jacobi:
+        result.LargestRelativeMove =
+          JacobiSweep(state, parallelFor, positions, next, result.PulledBackMoves);
+        break;
+      case SweepMode::GaussSeidel:
+        result.LargestRelativeMove = GaussSeidelSweep(state, positions);
+        break;
+      case SweepMode::ColoredGaussSeidel:
+        result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
+        break;
+    }
+    damping.EndSweep();
+    result.Sweeps = sweep;
+    result.BestSweep = sweep;
+    result.Converged = result.LargestRelativeMove < settings.Tolerance;
+    const bool qualityStalled = keeper && keeper->Record(sweep, positions);
+    if (observer && !observer(sweep, result.LargestRelativeMove))
+    {
+      result.Aborted = true;
+      break;
+    }
+    if (result.Converged)
+    {
+      break;
+    }
+    if (qualityStalled)
+    {
+      result.StoppedOnQuality = true;
+      break;
+    }
+  }
+  if (keeper)
+  {
+    positions = keeper->BestPositions();
+    result.BestSweep = keeper->BestSweep();
+  }
+  return result;
+}
+} // namespace ElasticQuad

@@ -1,0 +1,56 @@
+// The whole-mesh procedures: sweeps of the per-vertex solve until the mesh settles
+// (the paper's Listing 1, sequential/Gauss-Seidel, and Listing 2, parallel/Jacobi).
+//
+// The core knows nothing of threads: the caller passes a ParallelFor (vtkSMPTools in the VTK
+// filter, a plain loop in tests). Every value a vertex computes depends only on positions
+// fixed for the sweep, and the only reduction is a maximum, so the result is identical for any
+// number of threads and any split of the range.
+//
+// A vertex that is not Movable (boundary, pinned, or a ghost owned by another process whose
+// positions arrive between sweeps) is read but never written.
+#ifndef ElasticQuad_Sweeps_h
+#define ElasticQuad_Sweeps_h
+
+#include "Solve/ParallelFor.h"
+#include "Solve/SmoothingSettings.h"
+
+#include <functional>
+
+namespace ElasticQuad
+{
+/// Told after every sweep (1-based) with the largest |t| / size of that sweep; returning false
+/// stops the run (abort) with the positions of the last completed sweep.
+using SweepObserver = std::function<bool(int sweep, double largestRelativeMove)>;
+
+struct SmoothingResult
+{
+  int Sweeps = 0;
+  bool Converged = false;
+  bool Aborted = false;
+  double LargestRelativeMove = 0.0; ///< of the last sweep
+  /// Vertex moves cut back after a Jacobi sweep because neighbours' simultaneous moves would
+  /// have inverted a shared quad (summed over sweeps).
+  Index PulledBackMoves = 0;
+  /// The sweep whose positions were returned: the last one, or with QualityPatience the best
+  /// by the quality objective (0 = the input itself).
+  int BestSweep = 0;
+  /// True when the quality stopping rule ended the run.
+  bool StoppedOnQuality = false;
+};
+
+/// Moves the Movable vertices of `positions` in place. The observer sees every sweep; with
+/// QualityPatience the positions left are those of the best sweep, also after an abort.
+SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
+  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions);
+
+/// A colour per movable vertex (-1 for the others) such that two movable vertices of one quad
+/// never share a colour: greedy, in vertex order, so it depends only on the mesh.
+std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable);
+
+/// The vertices a smoother may move: used, interior (not on the boundary) and not pinned.
+std::vector<std::uint8_t> MovableVertices(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& pinned);
+} // namespace ElasticQuad
+
+#endif
