@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Regenerate the README's "Comparison with the baselines": `quadsmooth compare` on every
-# Data/*.vtp (every method, default settings, the m_d sweep), then
+# Regenerate the comparison of the sample meshes: `quadsmooth compare` on every Data/*.vtp
+# (every method, default settings, the m_d sweep), then
 #   docs/compare/<mesh>.png   the contact sheet (methods x quantities, no edges, 1000 px wide)
 #   docs/compare/tradeoff.png the m_d trade-off of every mesh
-#   README.md                 the block between the compare-samples markers: tables + figures
-# and print the tables. Full results (meshes, per-method figures, JSON, CSV) stay in
-# $COMPARE_DIR (default build-compare-samples/). Takes about 5 minutes per mesh on 2 busy
-# cores. MESHES="Data/a.vtp Data/b.vtp" limits it to some meshes (the README block then holds
-# only those).
+#   docs/results.md           the block between the compare-samples markers: every mesh's
+#                             table and figure, then the trade-off plot
+#   README.md                 the block between the results-summary markers: one table, the
+#                             raw mesh, the elastic method and the best baseline per mesh
+# (both written by scripts/compare_readme.py from the same table.md files), and print the
+# tables. Full results (meshes, per-method figures, JSON, CSV) stay in $COMPARE_DIR (default
+# build-compare-samples/). Takes about 5 minutes per mesh on 2 busy cores.
+# MESHES="Data/a.vtp Data/b.vtp" limits it to some meshes (both blocks then hold only those).
 #
 # TRADEOFF_MAX_SWEEPS (default 1000) caps the trade-off runs only: m_d >= 2 settles very
 # slowly; capped points are drawn hollow and marked in the CSV/JSON (converged false).
@@ -38,6 +41,7 @@ for mesh in ${MESHES:-Data/*.vtp}; do
 done
 /usr/bin/python3 scripts/plot_tradeoff.py --output docs/compare/tradeoff.png "${folders[@]}" >/dev/null
 
-/usr/bin/python3 scripts/compare_readme.py README.md "${folders[@]}"
-echo "compare-samples: docs/compare/*.png and README.md updated; full results in $out_root/" >&2
+/usr/bin/python3 scripts/compare_readme.py --readme README.md --results docs/results.md \
+  --figures docs/compare "${folders[@]}"
+echo "compare-samples: docs/compare/*.png, docs/results.md and README.md updated; full results in $out_root/" >&2
 du -ch docs/compare/*.png | tail -1 >&2

@@ -1,49 +1,195 @@
-"""Write the README's comparison block from `quadsmooth compare` folders, and print it.
+"""Write the comparison of the sample meshes from `quadsmooth compare` folders, and print it.
 
-    python3 scripts/compare_readme.py README.md DIR [DIR ...]
+    python3 scripts/compare_readme.py [--readme README.md] [--results docs/results.md]
+                                      [--figures docs/compare] DIR [DIR ...]
 
-Replaces what lies between the lines <!-- compare-samples:begin --> and
-<!-- compare-samples:end --> of README.md by, for each DIR, its mesh's name, its
-table.md and its figure docs/compare/<mesh>.png, then the trade-off plot
-docs/compare/tradeoff.png. scripts/compare-samples.sh makes the figures first.
+Two blocks are rewritten, each between its own pair of comment lines:
+
+- in the results file (docs/results.md), between <!-- compare-samples:begin --> and
+  <!-- compare-samples:end -->: for each DIR, its mesh's name, its table.md and its figure
+  FIGURES/<mesh>.png, then the trade-off plot FIGURES/tradeoff.png (links relative to the
+  results file);
+- in the README, between <!-- results-summary:begin --> and <!-- results-summary:end -->:
+  one table with three rows per mesh, taken from the same table.md files: the raw mesh, the
+  elastic method, and the best baseline (every other method; the best value of each column,
+  with the method that has it, or "all"). Of the elastic and best-baseline values the
+  strictly better one is bold.
+
+Both files are checked for their markers before either is written.
+scripts/compare-samples.sh makes the figures first.
 """
 
+import argparse
 import json
 import os
 import sys
 
-BEGIN = "<!-- compare-samples:begin -->"
-END = "<!-- compare-samples:end -->"
+RESULTS_MARKERS = ("<!-- compare-samples:begin -->", "<!-- compare-samples:end -->")
+SUMMARY_MARKERS = ("<!-- results-summary:begin -->", "<!-- results-summary:end -->")
+
+RAW = "raw"          # the unsmoothed mesh's row (RawMeshLabel in CompareReport.h)
+ELASTIC = "elastic"  # the paper's method; every other row is a baseline
+# Columns of table.md that are not quality (they describe the run) and stay out of the summary.
+BOOKKEEPING = {"sweeps", "converged", "seconds"}
+# Quality columns where more is better; in all others less is better.
+HIGHER_IS_BETTER = {"sides within 10%"}
+SHORT_NAMES = {
+    "laplacian": "L",
+    "giuliani": "G",
+    "giuliani-sarrate-huerta": "SH",
+    "product": "P",
+}
 
 
-def block(folders):
+def read_folder(folder):
+    """(mesh name, table.md text) of one `quadsmooth compare` folder."""
+    with open(os.path.join(folder, "metrics.json")) as f:
+        metrics = json.load(f)
+    name = os.path.splitext(os.path.basename(metrics["input"]))[0]
+    with open(os.path.join(folder, "table.md")) as f:
+        table = f.read().strip()
+    return name, table
+
+
+def parse_table(table):
+    """Header cells and a list of row cells of a Markdown table (the alignment row dropped)."""
+    lines = [line.strip() for line in table.splitlines() if line.strip().startswith("|")]
+    cells = [[c.strip() for c in line.strip("|").split("|")] for line in lines]
+    return cells[0], cells[2:]
+
+
+def value(cell):
+    """The number in a table.md cell ("12.14%", "36.96 deg", "0.801 s", "1454"), or None."""
+    text = cell.replace("%", "").replace("deg", "").replace(" s", "").strip()
+    try:
+        return float(text)
+    except ValueError:  # "-", "n/a", "yes", "no"
+        return None
+
+
+def better(a, b, higher):
+    return a > b if higher else a < b
+
+
+def summary_rows(name, table):
+    """The raw, elastic and best-baseline rows of one mesh, as lists of cells."""
+    header, rows = parse_table(table)
+    columns = [i for i, h in enumerate(header) if i > 0 and h not in BOOKKEEPING]
+    by_method = {row[0]: row for row in rows}
+    baselines = [row for row in rows if row[0] not in (RAW, ELASTIC)]
+    out = []
+    if RAW in by_method:
+        out.append([name, RAW] + [by_method[RAW][i] for i in columns])
+    elastic_cells = []
+    best_cells = []
+    for i in columns:
+        higher = header[i] in HIGHER_IS_BETTER
+        best, holders = None, []
+        for row in baselines:
+            v = value(row[i])
+            if v is None:
+                continue
+            if best is None or better(v, best, higher):
+                best, holders = v, [row[0]]
+            elif v == best:
+                holders.append(row[0])
+        own = by_method[ELASTIC][i] if ELASTIC in by_method else None
+        own_value = value(own) if own is not None else None
+        own_bold = best_bold = False
+        if own_value is not None and best is not None:
+            own_bold = better(own_value, best, higher)
+            best_bold = better(best, own_value, higher)
+        if own is not None:
+            elastic_cells.append("**%s**" % own if own_bold else own)
+        if best is None:
+            best_cells.append("-")
+        else:
+            text = next(row[i] for row in baselines if row[0] == holders[0])
+            text = "**%s**" % text if best_bold else text
+            who = ("all" if len(holders) == len(baselines) > 1
+                   else ", ".join(SHORT_NAMES.get(h, h) for h in holders))
+            best_cells.append("%s (%s)" % (text, who))
+    if ELASTIC in by_method:
+        out.append(["" if out else name, ELASTIC] + elastic_cells)
+    if baselines:
+        out.append(["" if out else name, "best baseline"] + best_cells)
+    return [header[i] for i in columns], out
+
+
+def markdown_row(cells):
+    return "| " + " | ".join(cells) + " |\n"
+
+
+def summary_block(meshes):
+    """The README's table: three rows per mesh, then the legend of the baselines' names."""
+    header, rows = None, []
+    used = set()
+    for name, table in meshes:
+        header, mesh_rows = summary_rows(name, table)
+        rows += mesh_rows
+        used.update(row[0] for row in parse_table(table)[1] if row[0] not in (RAW, ELASTIC))
+    if header is None:
+        return ""
+    text = markdown_row(["mesh", "run"] + header)
+    text += markdown_row([":---", ":---"] + ["---:"] * len(header))
+    text += "".join(markdown_row(row) for row in rows)
+    legend = ", ".join("%s = `%s`" % (SHORT_NAMES[m], m) for m in SHORT_NAMES if m in used)
+    if legend:
+        text += "\nBest baseline: the best value of each column among the other methods (%s).\n" % legend
+    return text
+
+
+def results_block(meshes, figures, results):
+    """The full block of docs/results.md: each mesh's table and figure, then the trade-off."""
+    here = os.path.dirname(results) or "."
+
+    def link(png):
+        return os.path.relpath(os.path.join(figures, png), here).replace(os.sep, "/")
+
     parts = []
-    for folder in folders:
-        with open(os.path.join(folder, "metrics.json")) as f:
-            metrics = json.load(f)
-        name = os.path.splitext(os.path.basename(metrics["input"]))[0]
-        with open(os.path.join(folder, "table.md")) as f:
-            table = f.read().strip()
+    for name, table in meshes:
         parts.append("#### %s\n\n%s\n\n![%s: every method, coloured by Oddy distortion, side "
-                     "size error and growth error](docs/compare/%s.png)\n"
-                     % (name, table, name, name))
-    return "\n".join(parts) + "\n![m_d trade-off on the sample meshes](docs/compare/tradeoff.png)\n"
+                     "size error and growth error](%s)\n"
+                     % (name, table, name, link(name + ".png")))
+    return ("\n".join(parts)
+            + "\n![m_d trade-off on the sample meshes](%s)\n" % link("tradeoff.png"))
+
+
+def split(path, markers):
+    """(text before and including the begin marker, text from the end marker on)."""
+    with open(path) as f:
+        old = f.read()
+    begin, end = markers
+    if begin not in old or end not in old or old.index(begin) > old.index(end):
+        sys.exit("compare_readme: %s has no %s ... %s block" % (path, begin, end))
+    head, rest = old.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    return head + begin + "\n", end + tail
 
 
 def main(argv):
-    if len(argv) < 2:
-        sys.exit("usage: compare_readme.py README.md DIR [DIR ...]")
-    readme, folders = argv[0], argv[1:]
-    text = block(folders)
-    print(text)
-    with open(readme) as f:
-        old = f.read()
-    if BEGIN not in old or END not in old:
-        sys.exit("compare_readme: %s has no %s ... %s block" % (readme, BEGIN, END))
-    head, rest = old.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    with open(readme, "w") as f:
-        f.write(head + BEGIN + "\n" + text + END + tail)
+    parser = argparse.ArgumentParser(
+        description="Write the sample-mesh comparison into docs/results.md and its summary "
+                    "into README.md.")
+    parser.add_argument("--readme", default="README.md")
+    parser.add_argument("--results", default=os.path.join("docs", "results.md"))
+    parser.add_argument("--figures", default=os.path.join("docs", "compare"),
+                        help="folder of <mesh>.png and tradeoff.png")
+    parser.add_argument("folders", nargs="+", metavar="DIR")
+    args = parser.parse_args(argv)
+
+    meshes = [read_folder(folder) for folder in args.folders]
+    full = results_block(meshes, args.figures, args.results)
+    summary = summary_block(meshes)
+    # Both files must have their markers before either is written.
+    results_parts = split(args.results, RESULTS_MARKERS)
+    readme_parts = split(args.readme, SUMMARY_MARKERS)
+    print(full)
+    print(summary)
+    for path, (head, tail), text in ((args.results, results_parts, full),
+                                     (args.readme, readme_parts, summary)):
+        with open(path, "w") as f:
+            f.write(head + text + tail)
 
 
 if __name__ == "__main__":
