@@ -71,49 +71,55 @@ def better(a, b, higher):
     return a > b if higher else a < b
 
 
+def best_of(rows, i, higher):
+    """(value, cell, methods holding it) of the best number in column i of rows, or None."""
+    best = None
+    for row in rows:
+        v = value(row[i])
+        if v is None:
+            continue
+        if best is None or better(v, best[0], higher):
+            best = (v, row[i], [row[0]])
+        elif v == best[0]:
+            best[2].append(row[0])
+    return best
+
+
+def bold(cell, condition):
+    return "**%s**" % cell if condition else cell
+
+
 def summary_rows(name, table):
-    """The raw, elastic and best-baseline rows of one mesh, as lists of cells."""
+    """The quality headers, and the raw, elastic and best-baseline rows of one mesh."""
     header, rows = parse_table(table)
     columns = [i for i, h in enumerate(header) if i > 0 and h not in BOOKKEEPING]
     by_method = {row[0]: row for row in rows}
     baselines = [row for row in rows if row[0] not in (RAW, ELASTIC)]
-    out = []
-    if RAW in by_method:
-        out.append([name, RAW] + [by_method[RAW][i] for i in columns])
-    elastic_cells = []
-    best_cells = []
+    elastic = by_method.get(ELASTIC)
+    elastic_cells, best_cells = [], []
     for i in columns:
         higher = header[i] in HIGHER_IS_BETTER
-        best, holders = None, []
-        for row in baselines:
-            v = value(row[i])
-            if v is None:
-                continue
-            if best is None or better(v, best, higher):
-                best, holders = v, [row[0]]
-            elif v == best:
-                holders.append(row[0])
-        own = by_method[ELASTIC][i] if ELASTIC in by_method else None
-        own_value = value(own) if own is not None else None
-        own_bold = best_bold = False
-        if own_value is not None and best is not None:
-            own_bold = better(own_value, best, higher)
-            best_bold = better(best, own_value, higher)
-        if own is not None:
-            elastic_cells.append("**%s**" % own if own_bold else own)
+        best = best_of(baselines, i, higher)
+        own = value(elastic[i]) if elastic else None
+        both = own is not None and best is not None
+        if elastic:
+            elastic_cells.append(bold(elastic[i], both and better(own, best[0], higher)))
         if best is None:
             best_cells.append("-")
         else:
-            text = next(row[i] for row in baselines if row[0] == holders[0])
-            text = "**%s**" % text if best_bold else text
+            holders = best[2]
             who = ("all" if len(holders) == len(baselines) > 1
                    else ", ".join(SHORT_NAMES.get(h, h) for h in holders))
-            best_cells.append("%s (%s)" % (text, who))
-    if ELASTIC in by_method:
-        out.append(["" if out else name, ELASTIC] + elastic_cells)
+            best_cells.append("%s (%s)" % (bold(best[1], both and better(best[0], own, higher)), who))
+    out = []
+    if RAW in by_method:
+        out.append([RAW] + [by_method[RAW][i] for i in columns])
+    if elastic:
+        out.append([ELASTIC] + elastic_cells)
     if baselines:
-        out.append(["" if out else name, "best baseline"] + best_cells)
-    return [header[i] for i in columns], out
+        out.append(["best baseline"] + best_cells)
+    out = [[name if k == 0 else ""] + row for k, row in enumerate(out)]
+    return [header[i] for i in columns], out, [row[0] for row in baselines]
 
 
 def markdown_row(cells):
@@ -125,9 +131,9 @@ def summary_block(meshes):
     header, rows = None, []
     used = set()
     for name, table in meshes:
-        header, mesh_rows = summary_rows(name, table)
+        header, mesh_rows, baselines = summary_rows(name, table)
         rows += mesh_rows
-        used.update(row[0] for row in parse_table(table)[1] if row[0] not in (RAW, ELASTIC))
+        used.update(baselines)
     if header is None:
         return ""
     text = markdown_row(["mesh", "run"] + header)
