@@ -49,7 +49,8 @@
  * vertices would spoil are pulled back.
  *
  * The cost of one sweep is linear in the number of vertices (a few Newton iterations of
- * 2x2 systems per vertex); the number of sweeps to equilibrium grows with mesh size.
+ * 2x2 systems per vertex); the number of sweeps to equilibrium grows with mesh size
+ * (BENCHMARKS.md has the measurements).
  *
  * @sa vtkConstrainedSmoothingFilter vtkSmoothPolyDataFilter vtkMeshQuality
  */
@@ -70,7 +71,7 @@ public:
   /**
    * The per-vertex rule. ELASTIC is the paper's method; the others are the baselines its
    * Table 1 compares against, run through the same sweeps, convergence test, boundary and
-   * pinning rules and no-inversion safeguard (README.md, "Smoothing methods", gives each
+   * pinning rules and no-inversion safeguard (docs/method.md, "Smoothing methods", gives each
    * formula and where it had to be reconstructed).
    */
   enum Methods
@@ -156,8 +157,7 @@ public:
   ///@}
 
   ///@{
-  /** Sweep cap. Default 5000 (under-relaxed Jacobi needs 700-2600 sweeps on the 2,000-vertex
-   * sample meshes to reach the default tolerance; Gauss-Seidel 150-300). */
+  /** Sweep cap. Default 5000: a safety net; the stopping rules end a run long before it. */
   vtkSetClampMacro(MaximumNumberOfSweeps, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaximumNumberOfSweeps, int);
   ///@}
@@ -261,8 +261,10 @@ public:
 
   ///@{
   /**
-   * Threads for the parallel sweeps; 0 (default) uses every core.
-   * The result is the same bit for bit for any number of threads.
+   * Threads for the parallel sweeps; 0 (default) lets the SMP backend choose (every core).
+   * The backend is STDThread (ParaView's VTK starts on Sequential), unless the environment
+   * variable VTK_SMP_BACKEND_IN_USE names one: that choice, Sequential included, is kept.
+   * The result is the same bit for bit for any number of threads and any backend.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);

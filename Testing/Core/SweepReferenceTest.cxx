@@ -8,7 +8,7 @@
 // last bits of some roots, and the undamped sweeps amplify such a change: measured on this
 // mesh, the largest vertex difference from the old code is 6e-15 of the local size after 1
 // sweep, 8e-9 after 5, 7e-8 after 25 (sums off by up to 3e-7, 5e-11 of extent x vertices) and
-// 2e-4 after 100, where a few valence-3 vertices cycle (README, "Oscillation damping"). A real
+// 2e-4 after 100, where a few valence-3 vertices cycle (docs/method.md, "Oscillation damping"). A real
 // change of a step moves them by orders of magnitude more. The oscillation damping came later
 // and changes the trajectory by design, so these runs leave it off; its own tests are in
 // OscillationDampingTest.cxx.

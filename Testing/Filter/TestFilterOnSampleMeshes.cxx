@@ -91,7 +91,7 @@ TEST(SweepModes, RelaxedJacobiSettlesOnAGradedUnstructuredMesh)
 TEST(QualityStop, BeatsTheEquilibriumOnAStronglyGradedMesh)
 {
   // The finding behind the default QualityPatience: on plate_with_hole the mean side size
-  // error is lowest after a few sweeps and rises again while the springs settle (README,
+  // error is lowest after a few sweeps and rises again while the springs settle (docs/method.md,
   // "Stopping rule"). The default run must keep that better iterate, with no worse shapes
   // to speak of, in far fewer sweeps than sweeping to the tolerance.
   vtkSmartPointer<vtkPolyData> input = ReadSampleMesh("plate_with_hole.vtp");

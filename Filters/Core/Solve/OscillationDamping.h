@@ -2,31 +2,20 @@
 // paper).
 //
 // Why: on graded unstructured meshes the plain sweeps (every mode) can end in a limit cycle
-// instead of at rest. Measured on the benchmark generator's 2,000-vertex mesh with colored
-// Gauss-Seidel: after 300 sweeps a cluster of valence-3 vertices repeats the same moves with
-// period 4 (1e-2 of the size per sweep, successive moves at right angles or reversed) while
-// each per-vertex Newton solve converges to |f| < 1e-10; it cycles forever, with and without
-// the distortion guard. The cause is the coupling through the ideal diagonals of Prop. 3.1:
-// by finite differences at the cycling vertices of the 10,000-vertex mesh, the ideal length
-// of a quad's diagonal changes 14-21 times as much as its far corner moves (smoothly, no
-// jump), so solving one vertex exactly overshoots its neighbours' equilibria, and the kinks
-// of the min-max optimum keep the overshoot from dying out. (The global Newton mode does not
-// get past it either: with the guard off it stalls at a largest step of ~0.1 of the size.)
+// instead of at rest, although every per-vertex Newton solve converges. The cause is the
+// coupling through the ideal diagonals of Prop. 3.1: a quad's ideal diagonal reacts to a move
+// of its far corner many times over, so solving one vertex exactly overshoots its neighbours'
+// equilibria, and the kinks of the min-max optimum keep the overshoot from dying out
+// (docs/method.md, "Oscillation damping", has the measurements).
 //
 // The cure is the classic one for a non-contracting relaxation: under-relax where it
 // oscillates, and only there. Each vertex keeps a factor in [MinimumFactor, 1] and its last
 // move; when its new step points against its last move (negative dot product) its factor is
 // halved, otherwise it grows back by Recovery up to 1. The vertex moves by the smallest
 // factor among itself and the vertices of its quads, times its step: the vertices of a
-// cycling cluster overshoot each other, so damping one of them alone is not enough.
-// Measured on the benchmark generator's meshes (colored Gauss-Seidel, tolerance 1e-4, guard
-// on), undamped / own factor only / smallest factor of the star (this code):
-// - 2,000 vertices: cycles (largest step 8.4e-3 after 3,000 sweeps) / converged in 530
-//   sweeps / converged in 1,233;
-// - 10,000 vertices: cycles (1.7e-2 after 1,000 sweeps) / still 1.5e-2 after 2,300 sweeps
-//   (a few valence-3 vertices keep cycling, also with a floor of 1/256) / converged in 4,086.
-// A vertex moving steadily one way (the slow smooth error that takes most sweeps) is not
-// damped unless a neighbour oscillates.
+// cycling cluster overshoot each other, so damping one of them alone is not enough (it was
+// measured not to be). A vertex moving steadily one way (the slow smooth error that takes
+// most sweeps) is not damped unless a neighbour oscillates.
 //
 // What it does not change: the convergence test still uses the full Newton step, so
 // "converged" means every vertex is at its own equilibrium, as without damping; the rest

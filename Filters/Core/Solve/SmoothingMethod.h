@@ -1,5 +1,5 @@
 // Which per-vertex rule the sweeps apply: the paper's elastic springs or one of the baselines
-// its Table 1 compares against. README.md ("Smoothing methods") gives each formula, its
+// its Table 1 compares against. docs/method.md ("Smoothing methods") gives each formula, its
 // source, and where the formula is a reconstruction.
 #ifndef ElasticQuad_SmoothingMethod_h
 #define ElasticQuad_SmoothingMethod_h
