@@ -30,7 +30,7 @@ find_package(ParaView 5.11 REQUIRED
 # calls, e.g. Python3 for VTK::Python).
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonSystem
-             FiltersCore FiltersVerdict IOXML IOLegacy
+             FiltersCore FiltersGeometry FiltersVerdict IOXML IOLegacy
              Python WrappingPythonCore)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)

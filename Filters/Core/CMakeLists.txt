@@ -9,6 +9,7 @@
 # (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
 # which reads only Elastic/VertexSprings.h.)
 add_library(ElasticQuadCore STATIC
+  Mesh/LocalSize.cxx
   Mesh/Orientation.cxx
   Mesh/PlanarFrame.cxx
   Mesh/QuadMesh.cxx

@@ -3,6 +3,7 @@
 // Filters/Core (no VTK there).
 #include "vtkElasticQuadSmoother.h"
 
+#include "Mesh/LocalSize.h"
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Quality/OddyDistortion.h"
@@ -23,6 +24,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -52,6 +54,10 @@ struct PreparedMesh
   std::vector<double> Size;
   std::vector<std::uint8_t> Pinned;
   Index FlippedQuads = 0; ///< clockwise quads re-oriented in Mesh
+  /// Where Size came from, for the output's "SizeSource" field array; SizeComputed when it
+  /// is not a point array of the input (the output then gets it as "DesiredSize").
+  std::string SizeDescription;
+  bool SizeComputed = false;
 };
 
 std::string DescribeCellSize(vtkIdType size)
@@ -67,7 +73,8 @@ std::string DescribeCellSize(vtkIdType size)
   }
 }
 
-// The polys as quads; an error names the first cell that is not one.
+// The polys as quads; an error names the first cell that is not one (by its cell id: vertex
+// and line cells come first in a vtkPolyData).
 std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
 {
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
@@ -78,24 +85,15 @@ std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
       std::to_string(MaximumIndex) + " points and " + std::to_string(MaximumQuads) +
       " cells are supported (32-bit indices)";
   }
-  const struct
+  if (input->GetNumberOfStrips() > 0)
   {
-    vtkIdType Count;
-    const char* Kind;
-  } others[] = { { input->GetNumberOfVerts(), "vertex cells" },
-    { input->GetNumberOfLines(), "line cells" }, { input->GetNumberOfStrips(), "triangle strips" } };
-  for (const auto& other : others)
-  {
-    if (other.Count > 0)
-    {
-      return "the input has " + std::to_string(other.Count) + " " + other.Kind +
-        "; only quads are accepted";
-    }
+    return "the input has " + std::to_string(input->GetNumberOfStrips()) +
+      " triangle strips; only quads are accepted (with vertex and line cells, which pass through)";
   }
   quads.clear();
   quads.reserve(input->GetNumberOfPolys());
   auto iterator = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  vtkIdType cellId = 0;
+  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
   for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
        iterator->GoToNextCell(), ++cellId)
   {
@@ -117,6 +115,40 @@ std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
       quad[i] = static_cast<Index>(ids[i]);
     }
     quads.push_back(quad);
+  }
+  return {};
+}
+
+// Vertex and line cells pass through unchanged, and their points stay where they are: a
+// gmsh line element marks a boundary or an embedded curve, a point element a geometric
+// point. Sets those points in `pinned` (sized to the points when any is set).
+std::string PinPointsOfVertexAndLineCells(vtkPolyData* input, std::vector<std::uint8_t>& pinned)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  vtkIdType cellId = 0;
+  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++cellId)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      iterator->GetCurrentCell(size, ids);
+      for (vtkIdType i = 0; i < size; ++i)
+      {
+        if (ids[i] < 0 || ids[i] >= numberOfPoints)
+        {
+          return MissingPointMessage(cellId, ids[i]);
+        }
+        pinned.resize(numberOfPoints, 0);
+        pinned[ids[i]] = 1;
+      }
+    }
   }
   return {};
 }
@@ -269,15 +301,26 @@ std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
     return error;
   }
   const std::string sizeName = SelectedArrayName(filter, 0);
-  error = ReadSizes(sizeArray,
-    sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, prepared.Size);
-  if (!error.empty())
+  const int sizeSource = filter->GetSizeSource();
+  const bool sizeFromArray = sizeSource == vtkElasticQuadSmoother::SIZE_FROM_POINT_ARRAY ||
+    (sizeSource == vtkElasticQuadSmoother::SIZE_AUTOMATIC && sizeArray);
+  if (sizeFromArray)
   {
-    return error;
+    error = ReadSizes(
+      sizeArray, sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, prepared.Size);
+    if (!error.empty())
+    {
+      return error;
+    }
+    prepared.SizeDescription = "point array '" + (sizeName.empty() ? "size" : sizeName) + "'";
   }
   const std::string pinnedName = SelectedArrayName(filter, 1);
   if (!pinnedName.empty() &&
     !(error = ReadFixedPoints(input, pinnedName, prepared.Pinned)).empty())
+  {
+    return error;
+  }
+  if (!(error = PinPointsOfVertexAndLineCells(input, prepared.Pinned)).empty())
   {
     return error;
   }
@@ -302,6 +345,22 @@ std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
     return orientation.Error;
   }
   prepared.FlippedQuads = orientation.FlippedQuads;
+  if (!sizeFromArray)
+  {
+    if (sizeSource == vtkElasticQuadSmoother::SIZE_CONSTANT)
+    {
+      prepared.Size.assign(numberOfPoints, filter->GetConstantSize());
+      prepared.SizeDescription = "constant " + std::to_string(filter->GetConstantSize());
+    }
+    else
+    {
+      const int rings = filter->GetSizeSmoothingRings();
+      prepared.Size = MeshLocalSize(mesh, prepared.Positions, rings);
+      prepared.SizeDescription = "the mesh's own local size (mean side length at each point, "
+                                 "averaged over " + std::to_string(rings) + " rings)";
+    }
+    prepared.SizeComputed = true;
+  }
   return {};
 }
 
@@ -365,10 +424,16 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
     input->GetPoint(v, original.data());
     return frame.FromPlane(positions[v], original);
   };
-  const vtkIdType numberOfCells = static_cast<vtkIdType>(mesh.Quads.size());
+  // One value per output cell: NaN for the vertex and line cells, which come first.
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const vtkIdType firstQuad = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkNew<vtkDoubleArray> oddy = NewCellArray("OddyDistortion", numberOfCells);
   vtkNew<vtkDoubleArray> sideSize = NewCellArray("SideSizeError", numberOfCells);
   vtkNew<vtkDoubleArray> growth = NewCellArray("GrowthError", numberOfCells);
+  for (vtkDoubleArray* array : { oddy.Get(), sideSize.Get(), growth.Get() })
+  {
+    std::fill_n(array->GetPointer(0), firstQuad, std::nan(""));
+  }
   QualitySummary after;
   {
     std::vector<Vector2> measured = positions;
@@ -383,7 +448,8 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
       }
     }
     MeasureCellsInto(mesh, measured, prepared.Size,
-      { oddy->GetPointer(0), sideSize->GetPointer(0), growth->GetPointer(0) });
+      { oddy->GetPointer(firstQuad), sideSize->GetPointer(firstQuad),
+        growth->GetPointer(firstQuad) });
     after = SummarizeQuality(mesh, measured, prepared.Size);
   }
   std::vector<Quad> quads;
@@ -392,6 +458,13 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
     quads = std::move(mesh.Quads);
   }
   mesh = QuadMesh(); // all the output needs now is the points and any re-oriented quads
+  vtkNew<vtkDoubleArray> desiredSize;
+  if (prepared.SizeComputed)
+  {
+    desiredSize->SetName("DesiredSize");
+    desiredSize->SetNumberOfTuples(numberOfPoints);
+    std::copy(prepared.Size.begin(), prepared.Size.end(), desiredSize->GetPointer(0));
+  }
   std::vector<double>().swap(prepared.Size);
 
   output->ShallowCopy(input);
@@ -418,6 +491,10 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
     }
     output->SetPolys(polys);
   }
+  if (prepared.SizeComputed)
+  {
+    output->GetPointData()->AddArray(desiredSize);
+  }
   vtkCellData* cellData = output->GetCellData();
   cellData->AddArray(oddy);
   cellData->AddArray(sideSize);
@@ -435,6 +512,10 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
   vtkNew<vtkFieldData> fieldData;
   fieldData->ShallowCopy(input->GetFieldData());
   fieldData->AddArray(summary);
+  vtkNew<vtkStringArray> sizeSource;
+  sizeSource->SetName("SizeSource");
+  sizeSource->InsertNextValue(prepared.SizeDescription);
+  fieldData->AddArray(sizeSource);
   output->SetFieldData(fieldData);
 }
 
@@ -605,4 +686,8 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NewtonStepTolerance: " << this->NewtonStepTolerance << "\n";
   os << indent << "DistortionBound: " << this->DistortionBound << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  const char* const sizeSources[] = { "Automatic", "PointArray", "Mesh", "Constant" };
+  os << indent << "SizeSource: " << sizeSources[this->SizeSource] << "\n";
+  os << indent << "SizeSmoothingRings: " << this->SizeSmoothingRings << "\n";
+  os << indent << "ConstantSize: " << this->ConstantSize << "\n";
 }

@@ -17,12 +17,15 @@
  * distortion x size-error product), run with the same sweeps and guarantees.
  *
  * Input: vtkPolyData whose polys are all quads lying in one plane (any plane: the mesh is
- * smoothed in a 2D frame of that plane and mapped back). The desired element side length
- * per vertex comes from the point-data array selected with
+ * smoothed in a 2D frame of that plane and mapped back). Vertex and line cells (gmsh writes
+ * its point and boundary line elements along with the mesh) pass through unchanged, and
+ * their points never move. The desired element side length per vertex comes from the
+ * point-data array selected with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name)
- * (default: "size"). An optional point-data mask selected with index 1 pins vertices
- * (non-zero = fixed). Vertices on the boundary (edges used by exactly one quad) never move:
- * their coordinates are copied bit for bit.
+ * (default: "size") or, where the input has none, from the mesh itself (SizeSource). An
+ * optional point-data mask selected with index 1 pins vertices (non-zero = fixed). Vertices
+ * on the boundary (edges used by exactly one quad) never move: their coordinates are copied
+ * bit for bit.
  *
  * Output: the input with moved points, its point and cell data passed through, and
  * - cell array "OddyDistortion": max over the 4 corners of 2(Q^2-1), Q=(|a|^2+|b|^2)/(2 a x b)
@@ -36,10 +39,12 @@
  * - field array "QualitySummary": 2 tuples (0 = input, 1 = output), one named component
  *   per figure of the paper's Table 1 plus bookkeeping (see QualitySummaryComponents).
  *
+ * The three cell arrays hold NaN on vertex and line cells.
+ *
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
- * (non-quad cells, missing or non-positive or non-finite sizes, non-finite coordinates,
- * a non-planar mesh, an edge shared by more than two quads) is an error and the output is
- * empty. An empty input gives an empty output.
+ * (polygons other than quads, triangle strips, a missing size array where one is required,
+ * non-positive or non-finite sizes, non-finite coordinates, a non-planar mesh, an edge
+ * shared by more than two quads) is an error and the output is empty. An empty input gives an empty output.
  *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
@@ -109,6 +114,49 @@ public:
    * quadsmooth --method names); nullptr outside ELASTIC..PRODUCT. */
   static const char* GetMethodName(int method);
   const char* GetMethodName() { return GetMethodName(this->Method); }
+  ///@}
+
+  /** Where the desired side length at each point comes from. */
+  enum SizeSources
+  {
+    /** The size point array if the input has it (SetInputArrayToProcess index 0, default
+     * "size"), otherwise the mesh's own local size (default). */
+    SIZE_AUTOMATIC = 0,
+    /** The size point array; an error if the input has none. */
+    SIZE_FROM_POINT_ARRAY = 1,
+    /** The mesh's own local size: at each point the mean length of its sides, averaged over
+     * SizeSmoothingRings rings of side neighbours (keeps the grading, removes the
+     * cell-to-cell noise). */
+    SIZE_FROM_MESH = 2,
+    /** ConstantSize everywhere. */
+    SIZE_CONSTANT = 3
+  };
+
+  ///@{
+  /**
+   * Size source, default SIZE_AUTOMATIC. When the size is not a point array of the input,
+   * the output carries the one used as the point array "DesiredSize"; the field array
+   * "SizeSource" always says which was used.
+   */
+  vtkSetClampMacro(SizeSource, int, SIZE_AUTOMATIC, SIZE_CONSTANT);
+  vtkGetMacro(SizeSource, int);
+  void SetSizeSourceToAutomatic() { this->SetSizeSource(SIZE_AUTOMATIC); }
+  void SetSizeSourceToPointArray() { this->SetSizeSource(SIZE_FROM_POINT_ARRAY); }
+  void SetSizeSourceToMesh() { this->SetSizeSource(SIZE_FROM_MESH); }
+  void SetSizeSourceToConstant() { this->SetSizeSource(SIZE_CONSTANT); }
+  ///@}
+
+  ///@{
+  /** Rings of side neighbours the mesh's own size is averaged over (SIZE_FROM_MESH and the
+   * automatic fallback). Default 2; 0 keeps each point's mean side length. */
+  vtkSetClampMacro(SizeSmoothingRings, int, 0, 1000);
+  vtkGetMacro(SizeSmoothingRings, int);
+  ///@}
+
+  ///@{
+  /** The desired side length everywhere for SIZE_CONSTANT. Default 1. */
+  vtkSetClampMacro(ConstantSize, double, VTK_DBL_MIN, VTK_DOUBLE_MAX);
+  vtkGetMacro(ConstantSize, double);
   ///@}
 
   /** How vertices are updated within one sweep. */
@@ -307,6 +355,9 @@ protected:
   double NewtonStepTolerance = 1e-8;
   double DistortionBound = 2.0;
   int NumberOfThreads = 0;
+  int SizeSource = SIZE_AUTOMATIC;
+  int SizeSmoothingRings = 2;
+  double ConstantSize = 1.0;
 
 private:
   vtkElasticQuadSmoother(const vtkElasticQuadSmoother&) = delete;

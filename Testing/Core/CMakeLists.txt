@@ -10,6 +10,7 @@ add_executable(ElasticQuadCoreTests
   BaselineSweepsTest.cxx
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
+  LocalSizeTest.cxx
   OddyDistortionTest.cxx
   OscillationDampingTest.cxx
   OrientationTest.cxx

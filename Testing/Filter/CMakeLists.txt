@@ -6,14 +6,17 @@ add_executable(ElasticQuadFilterTests
   TestFilterMethods.cxx
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
-  TestFilterSettings.cxx)
+  TestFilterSettings.cxx
+  TestGmshInput.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersVerdict VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
+  VTK::IOXML
   GTest::gtest_main)
 target_compile_definitions(ElasticQuadFilterTests PRIVATE
   ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadFilterTests
-  MODULES ElasticQuad::Smoothing VTK::CommonCore VTK::FiltersVerdict VTK::IOXML)
+  MODULES ElasticQuad::Smoothing VTK::CommonCore VTK::FiltersGeometry VTK::FiltersVerdict
+  VTK::IOLegacy VTK::IOXML)
 include(GoogleTest)
 gtest_discover_tests(ElasticQuadFilterTests TEST_PREFIX "filter." DISCOVERY_TIMEOUT 60)

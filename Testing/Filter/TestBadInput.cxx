@@ -48,27 +48,6 @@ TEST(BadInput, PolygonIsRejected)
   ExpectRejected(mesh, "a polygon with 5 points");
 }
 
-TEST(BadInput, LinesMixedInAreRejected)
-{
-  auto mesh = MakeGrid(3, 3, 0.1);
-  vtkNew<vtkCellArray> lines;
-  const vtkIdType line[2] = { 0, 1 };
-  lines->InsertNextCell(2, line);
-  mesh->SetLines(lines);
-  ExpectRejected(mesh, "1 line cells; only quads");
-}
-
-TEST(BadInput, VertexCellsMixedInAreRejected)
-{
-  auto mesh = MakeGrid(3, 3, 0.1);
-  vtkNew<vtkCellArray> verts;
-  const vtkIdType vertex[1] = { 5 };
-  verts->InsertNextCell(1, vertex);
-  verts->InsertNextCell(1, vertex);
-  mesh->SetVerts(verts);
-  ExpectRejected(mesh, "the input has 2 vertex cells; only quads are accepted");
-}
-
 TEST(BadInput, TriangleStripsAreRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
@@ -94,13 +73,17 @@ TEST(BadInput, MissingSizeArrayIsRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   mesh->GetPointData()->RemoveArray("size");
-  ExpectRejected(mesh, "no point array named 'size'");
+  // Required only when asked for: by default a mesh without one gets its own local size
+  // (TestGmshInput.cxx).
+  ExpectRejected(mesh, "no point array named 'size'",
+    [](vtkElasticQuadSmoother* smoother) { smoother->SetSizeSourceToPointArray(); });
 }
 
 TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   ExpectRejected(mesh, "no point array named 'h'", [](vtkElasticQuadSmoother* smoother) {
+    smoother->SetSizeSourceToPointArray();
     smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "h");
   });
   mesh->GetPointData()->GetArray("size")->SetName("h");

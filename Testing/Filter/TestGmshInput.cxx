@@ -1,0 +1,165 @@
+// Meshes as gmsh writes them: point and boundary line elements along with the quads, and no
+// size array. Data/gmsh/l_shape_save_all.vtk is gmsh 4.8's own output
+// (`gmsh -2 -nt 1 -save_all -format vtk Data/l_shape.geo -o ...`): 6 vertex cells, 160 line
+// cells, 1,546 quads, no point data.
+#include "FilterTestUtilities.h"
+#include "vtkElasticQuadSmoother.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkGeometryFilter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> ReadGmshVtk(const std::string& name)
+{
+  vtkNew<vtkUnstructuredGridReader> reader;
+  reader->SetFileName((std::string(ELASTICQUAD_DATA_DIR) + "/gmsh/" + name).c_str());
+  vtkNew<vtkGeometryFilter> geometry; // keeps vertex and line cells as verts and lines
+  geometry->SetInputConnection(reader->GetOutputPort());
+  geometry->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(geometry->GetOutput());
+  return mesh;
+}
+
+// The point ids of the vertex and line cells.
+std::vector<vtkIdType> PointsOfVertsAndLines(vtkPolyData* mesh)
+{
+  std::set<vtkIdType> ids;
+  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines() })
+  {
+    vtkIdType size;
+    const vtkIdType* points;
+    for (cells->InitTraversal(); cells->GetNextCell(size, points);)
+    {
+      ids.insert(points, points + size);
+    }
+  }
+  return { ids.begin(), ids.end() };
+}
+
+bool SameCells(vtkCellArray* a, vtkCellArray* b)
+{
+  if (a->GetNumberOfCells() != b->GetNumberOfCells())
+  {
+    return false;
+  }
+  vtkIdType sizeA, sizeB;
+  const vtkIdType *idsA, *idsB;
+  a->InitTraversal();
+  b->InitTraversal();
+  while (a->GetNextCell(sizeA, idsA))
+  {
+    b->GetNextCell(sizeB, idsB);
+    if (sizeA != sizeB || !std::equal(idsA, idsA + sizeA, idsB))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string SizeSourceOf(vtkPolyData* output)
+{
+  auto* array = vtkStringArray::SafeDownCast(output->GetFieldData()->GetAbstractArray("SizeSource"));
+  return array && array->GetNumberOfValues() == 1 ? array->GetValue(0) : std::string("(none)");
+}
+} // namespace
+
+TEST(GmshInput, SaveAllVtkIsSmoothedWithItsOwnSizeAndKeepsEveryCell)
+{
+  vtkSmartPointer<vtkPolyData> input = ReadGmshVtk("l_shape_save_all.vtk");
+  ASSERT_EQ(input->GetNumberOfVerts(), 6);
+  ASSERT_EQ(input->GetNumberOfLines(), 160);
+  ASSERT_EQ(input->GetNumberOfPolys(), 1546);
+  ASSERT_EQ(input->GetPointData()->GetArray("size"), nullptr) << "gmsh writes no size";
+
+  const Outcome run = Smooth(input);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  vtkPolyData* output = run.Output;
+  // Every node and every cell kept, the vertex and line cells unchanged.
+  EXPECT_EQ(output->GetNumberOfPoints(), input->GetNumberOfPoints());
+  EXPECT_TRUE(SameCells(output->GetVerts(), input->GetVerts()));
+  EXPECT_TRUE(SameCells(output->GetLines(), input->GetLines()));
+  EXPECT_TRUE(SameCells(output->GetPolys(), input->GetPolys()));
+  // Their points, and the boundary, stay bit for bit; the interior moved.
+  EXPECT_TRUE(SamePointsBitwise(input, output, PointsOfVertsAndLines(input)));
+  EXPECT_TRUE(SamePointsBitwise(input, output, BoundaryPoints(input)));
+  EXPECT_FALSE(SamePointsBitwise(input, output, AllPoints(input))) << "nothing moved";
+  EXPECT_EQ(CountInvertedQuads(output), 0);
+  EXPECT_LT(Summary(output, 1, "P99OddyDistortion"), Summary(output, 0, "P99OddyDistortion"));
+  // The size the run used is the mesh's own, and is in the output.
+  EXPECT_NE(SizeSourceOf(output).find("mesh's own local size"), std::string::npos)
+    << SizeSourceOf(output);
+  vtkDataArray* desired = output->GetPointData()->GetArray("DesiredSize");
+  ASSERT_NE(desired, nullptr);
+  EXPECT_EQ(desired->GetNumberOfTuples(), input->GetNumberOfPoints());
+  // One quality value per cell, NaN on the vertex and line cells.
+  vtkDataArray* oddy = output->GetCellData()->GetArray("OddyDistortion");
+  ASSERT_NE(oddy, nullptr);
+  ASSERT_EQ(oddy->GetNumberOfTuples(), output->GetNumberOfCells());
+  for (vtkIdType c = 0; c < 166; ++c)
+  {
+    EXPECT_TRUE(std::isnan(oddy->GetComponent(c, 0))) << "cell " << c;
+  }
+  for (vtkIdType c = 166; c < output->GetNumberOfCells(); ++c)
+  {
+    EXPECT_TRUE(std::isfinite(oddy->GetComponent(c, 0))) << "cell " << c;
+  }
+}
+
+TEST(GmshInput, AnEmbeddedLineStaysWhereItIs)
+{
+  // A line cell across the interior of a jittered grid (an embedded curve): its points do
+  // not move, the other interior points do.
+  auto input = MakeGrid(6, 6, 0.2);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[3] = { 8, 9, 10 }; // interior points of the second row
+  lines->InsertNextCell(3, line);
+  input->SetLines(lines);
+  const Outcome run = Smooth(input);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  EXPECT_TRUE(SamePointsBitwise(input, run.Output, { 8, 9, 10 }));
+  EXPECT_FALSE(SamePointsBitwise(input, run.Output, { 15, 16, 22 }));
+  EXPECT_EQ(SizeSourceOf(run.Output), "point array 'size'");
+  EXPECT_EQ(run.Output->GetPointData()->GetArray("DesiredSize"), nullptr);
+}
+
+TEST(GmshInput, SizeSources)
+{
+  auto input = MakeGrid(5, 5, 0.2);
+  // Automatic with a size array present takes the array.
+  EXPECT_EQ(SizeSourceOf(Smooth(input).Output), "point array 'size'");
+  // The mesh's own size, asked for, ignores the array.
+  const Outcome mesh = Smooth(input, [](vtkElasticQuadSmoother* s) { s->SetSizeSourceToMesh(); });
+  ASSERT_TRUE(mesh.Errors.empty());
+  EXPECT_NE(SizeSourceOf(mesh.Output).find("averaged over 2 rings"), std::string::npos);
+  // A constant: every desired size is that value.
+  const Outcome constant = Smooth(input, [](vtkElasticQuadSmoother* s) {
+    s->SetSizeSourceToConstant();
+    s->SetConstantSize(0.75);
+  });
+  ASSERT_TRUE(constant.Errors.empty());
+  vtkDataArray* desired = constant.Output->GetPointData()->GetArray("DesiredSize");
+  ASSERT_NE(desired, nullptr);
+  double range[2];
+  desired->GetRange(range);
+  EXPECT_EQ(range[0], 0.75);
+  EXPECT_EQ(range[1], 0.75);
+  // Unit cells asked to be 0.75: the smoother must have changed the interior.
+  EXPECT_FALSE(SamePointsBitwise(input, constant.Output, AllPoints(input)));
+}
