@@ -1,18 +1,53 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
+    <!-- The panel: properties are listed in the order of the groups at the end (ParaView
+         puts a group's members together at its first member, so the XML order below is the
+         panel order too). Experts' knobs are panel_visibility="advanced" (the gear button).
+         A property is shown only where it acts: Relaxation Factor for Jacobi, the springs
+         for Method Elastic, the per-vertex solve settings for every method but Laplacian
+         (whose target is closed-form), Number Of Threads for the parallel sweep modes.
+         Testing/Python/TestPlugin.py checks the groups and these rules. -->
     <SourceProxy name="ElasticQuadSmoother"
                  class="vtkElasticQuadSmoother"
                  label="Elastic Quad Smoother">
       <Documentation
-        long_help="Smooth a planar quadrilateral mesh with nonlinear side and diagonal springs (Blecua and Falco)."
-        short_help="Elastic smoothing of planar quad meshes.">
-        Moves the interior vertices of a planar quad mesh to the equilibrium of nonlinear
-        springs: every quad side is a spring whose rest length comes from a per-vertex size
-        field, and every diagonal is a spring whose rest length minimises the Oddy distortion
-        of its quad. Boundary vertices and vertices flagged in the optional fixed-points array
-        never move; topology never changes. The output carries the cell arrays OddyDistortion,
-        SideSizeError and GrowthError (degrees) and the field array QualitySummary (tuple 0:
-        input, tuple 1: output).
+        long_help="Move the interior vertices of a planar quad mesh so that element sides follow a size field and elements become well shaped: nonlinear side and diagonal springs (Blecua and Falco) or one of four baseline rules."
+        short_help="Smooth a planar quad mesh towards a size field.">
+        Moves the interior vertices of a planar quadrilateral mesh so that element sides
+        follow a desired size field and elements become well shaped; the topology never
+        changes. The default method, Elastic (C. Blecua and A. Falco), makes every quad side
+        a spring whose rest length comes from the size field and every diagonal a spring
+        whose rest length minimises the Oddy distortion of its quad and whose stiffness grows
+        with that distortion; Laplacian, Giuliani, Giuliani (Sarrate-Huerta) and Product are
+        the baselines the paper compares against (see Method). Each vertex is solved on its
+        own, in sweeps over the mesh (see Sweep Mode), until every vertex's move falls below
+        Convergence Tolerance, the measured quality has not improved for Quality Patience
+        sweeps, or Maximum Number Of Sweeps is reached.
+        Input: a vtkPolyData made only of quads lying in one plane (any plane), with a
+        one-component point array giving the desired side length at every vertex (Size
+        Array). Vertices on the boundary (edges used by a single quad) and vertices flagged in
+        the optional Fixed Points Array never move: their coordinates are copied exactly.
+        Clockwise quads are re-oriented, with a warning. Bad input (cells that are not quads,
+        sizes that are missing, zero, negative or not finite, coordinates that are not
+        finite, a non-planar mesh, a quad that names a point twice, an edge shared by more
+        than two quads) is reported as an error in the Output Messages window and gives an
+        empty output. A valid input never gives an inverted cell, and the result is the same
+        for any number of threads.
+        Output: the input with moved points (same precision as the input's) and its point,
+        cell and field data, plus the cell arrays OddyDistortion (the largest of the four
+        corner values 2(Q^2 - 1), Q = (|a|^2 + |b|^2) / (2 a x b) for the corner's edges a and
+        b; 0 for a square, 1e6 for an inverted corner), SideSizeError (the worst of the
+        cell's four |length - L| / L, L the mean desired size at the side's two ends) and
+        GrowthError (degrees: at interior vertices with exactly four edges, how far the size
+        change between two opposite edges differs from the size field's, the largest value
+        at the cell's corners; NaN where no corner qualifies), and the field array
+        QualitySummary, whose tuple 0 measures the input and tuple 1 the output, with the
+        components MeanOddyDistortion, P99OddyDistortion, MeanSideSizeError,
+        SidesWithin10Percent (fraction of sides within 10 % of their desired length),
+        MaxGrowthError, MeanAbsGrowthError (degrees), InvertedCells, Sweeps, Converged (1 if
+        the run ended on Convergence Tolerance or Quality Patience rather than on the sweep
+        cap) and SmoothingSeconds (the last three are 0 in tuple 0). Show it in a Spreadsheet
+        view with Attribute: Field Data.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -29,32 +64,11 @@
         <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
                           optional="1" />
         <Documentation>A vtkPolyData made only of quads lying in one plane, with a
-        point-data size array.</Documentation>
+        one-component point array of desired side lengths. The filter is unavailable in the
+        Filters menu until the input has such a point array.</Documentation>
       </InputProperty>
 
-      <IntVectorProperty name="Method"
-                         label="Method"
-                         command="SetMethod"
-                         number_of_elements="1"
-                         default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="Elastic" />
-          <Entry value="1" text="Laplacian" />
-          <Entry value="2" text="Giuliani" />
-          <Entry value="3" text="Giuliani (Sarrate-Huerta)" />
-          <Entry value="4" text="Product" />
-        </EnumerationDomain>
-        <Documentation>The per-vertex rule. Elastic (default): Blecua and Falco's side and
-        diagonal springs. The others are the baselines of the paper's Table 1, run through the
-        same sweeps, convergence test and no-inversion guard: Laplacian (each vertex to the
-        mean of its side neighbours); Giuliani (1982: the mean of the minimisers of a
-        distortion and a squeeze function of the corner triangles around the vertex); Giuliani (Sarrate-Huerta) (the 2000
-        size-respecting variant); Product (per-vertex minimisation of distortion times size
-        error, after Gargallo-Peiro, Roca and Sarrate 2014, with the Oddy distortion). The
-        exact Giuliani, Sarrate-Huerta and Product functionals are reconstructions; the
-        README's "Smoothing methods" gives the formulas used. The spring properties apply to
-        Elastic only and are hidden for the others.</Documentation>
-      </IntVectorProperty>
+      <!-- ============================== Input Arrays ============================== -->
 
       <!-- SetInputArrayToProcess(idx, port, connection, association, name). The full-length
            default (";"-separated) carries idx 0 and prefers an array called "size". -->
@@ -71,8 +85,14 @@
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array with the desired element side length at each vertex
-        (positive, finite). Defaults to the array named "size".</Documentation>
+        <Documentation>One-component point array with the desired element side length at
+        each vertex; every value must be positive and finite. Picks the array named "size"
+        when the input has one, else the first suitable point array. A side's desired length
+        is the mean of the values at its two ends. Elastic and Product move the vertices
+        towards these sizes; Laplacian, Giuliani and Giuliani (Sarrate-Huerta) do not read
+        them in their rule, but every method uses them to scale Convergence Tolerance and the
+        per-vertex solve's tolerances, for Quality Patience's measure and for the output
+        quality arrays.</Documentation>
       </StringVectorProperty>
 
       <StringVectorProperty name="FixedPointsArray"
@@ -89,9 +109,43 @@
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Optional point array; vertices where it is non-zero never move.
-        "None" pins no vertex (boundary vertices are always fixed).</Documentation>
+        <Documentation>Optional one-component point array that pins vertices: where it is
+        non-zero the vertex never moves (its coordinates are copied exactly). None (the
+        default) pins no vertex; boundary vertices are always fixed either
+        way.</Documentation>
       </StringVectorProperty>
+
+      <!-- ================================= Method ================================= -->
+
+      <IntVectorProperty name="Method"
+                         label="Method"
+                         command="SetMethod"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Elastic" />
+          <Entry value="1" text="Laplacian" />
+          <Entry value="2" text="Giuliani" />
+          <Entry value="3" text="Giuliani (Sarrate-Huerta)" />
+          <Entry value="4" text="Product" />
+        </EnumerationDomain>
+        <Documentation>The rule that moves each vertex. Elastic (default): Blecua and Falco's
+        side and diagonal springs (see Springs); follows the size field. The others are the baselines of the paper's Table 1. Laplacian: to the
+        mean of the vertex's side neighbours; ignores the size field. Giuliani (1982): to the
+        mean of the minimisers of a distortion and a squeeze function of the corner triangles
+        around the vertex; ignores the size field and equalises areas, so it flattens size
+        gradations. Giuliani (Sarrate-Huerta, 2000): the same with each corner's squeeze
+        weighted by its own element's area, which respects the existing element sizes;
+        ignores the size field too. Product:
+        minimises, over the vertex's quads, (1 + mean Oddy corner distortion) x size error
+        (sigma + 1/sigma)/2, sigma = quad area / desired side^2 (after Gargallo-Peiro, Roca and
+        Sarrate 2014); follows the size field. The Giuliani, Sarrate-Huerta and Product
+        formulas are reconstructions from the paper's descriptions, not the original
+        authors' code. Every method gets the same sweeps, stopping rules, fixed vertices and
+        no-inversion safeguard (Distortion Bound). The Springs group applies to Elastic only
+        and the Per-Vertex Solve group to every method but Laplacian; each is hidden where it
+        does not apply.</Documentation>
+      </IntVectorProperty>
 
       <IntVectorProperty name="SweepMode"
                          label="Sweep Mode"
@@ -102,18 +156,16 @@
           <Entry value="2" text="Colored Gauss-Seidel" />
           <Entry value="1" text="Gauss-Seidel" />
           <Entry value="0" text="Jacobi" />
-          <Entry value="3" text="Global Newton" />
         </EnumerationDomain>
-        <Documentation>Colored Gauss-Seidel (default): vertices that share no quad are solved
-        together on all cores, each moving as soon as it is solved; few sweeps. Gauss-Seidel:
-        one vertex after the other (the paper's sequential procedure). Jacobi: every vertex
-        solves against the previous sweep's positions (the paper's parallel procedure, relaxed
-        by Relaxation Factor); keeps symmetric meshes symmetric but needs many more
-        sweeps. Global Newton: all vertices at once by Newton's method with a sparse linear
-        solve per iteration, under the same guard, coloured Gauss-Seidel finishing if Newton
-        stalls; tens of iterations where the sweeps need hundreds only where the guard is
-        inactive, slower than the default on guarded and large meshes (its preconditioner's
-        cost grows faster than the mesh: README.md).</Documentation>
+        <Documentation>How the vertices are updated in one sweep over the mesh. Colored
+        Gauss-Seidel (default): vertices that share no quad are solved together on all cores,
+        each moving as soon as it is solved; about as few sweeps as Gauss-Seidel. Gauss-Seidel: one
+        vertex after the other on a single thread (the paper's sequential procedure).
+        Jacobi: every vertex solves against the previous sweep's positions and moves by
+        Relaxation Factor of its step, on all cores (the paper's parallel procedure); keeps
+        symmetric meshes symmetric but needs about three times as many sweeps or more. All three reach
+        about the same quality, and each gives the same result for any number of
+        threads.</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="RelaxationFactor"
@@ -122,61 +174,29 @@
                             number_of_elements="1"
                             default_values="0.5">
         <DoubleRangeDomain name="range" min="0.01" max="1.0" />
-        <Documentation>Fraction of its Newton step a vertex moves in a Jacobi sweep. Full
-        steps (1) oscillate on graded unstructured meshes.</Documentation>
+        <Documentation>Jacobi only (hidden for the other sweep modes): the fraction of its
+        step a vertex moves in a Jacobi sweep, from 0.01 to 1. Full steps (1, the paper's
+        procedure) oscillate on graded unstructured meshes; the default 0.5 settles close to
+        the Gauss-Seidel result.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="SweepMode" value="0" />
         </Hints>
       </DoubleVectorProperty>
 
-      <IntVectorProperty name="MaximumNumberOfSweeps"
-                         label="Maximum Number Of Sweeps"
-                         command="SetMaximumNumberOfSweeps"
-                         number_of_elements="1"
-                         default_values="5000">
-        <IntRangeDomain name="range" min="0" />
-        <Documentation>Upper bound on the number of sweeps over the mesh.</Documentation>
-      </IntVectorProperty>
+      <!-- ======================== Springs (Elastic only) ========================= -->
 
-      <DoubleVectorProperty name="ConvergenceTolerance"
-                            label="Convergence Tolerance"
-                            command="SetConvergenceTolerance"
+      <DoubleVectorProperty name="DiagonalWeight"
+                            label="Diagonal Weight"
+                            command="SetDiagonalWeight"
                             number_of_elements="1"
-                            default_values="1e-4">
+                            default_values="0.5">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Stop when every vertex's Newton displacement is below this fraction of
-        its desired size.</Documentation>
+        <Documentation>m_d in the diagonal spring stiffness E = m_d D_Oddy + 1 (the paper's
+        eq. 14), D_Oddy the Oddy distortion of the spring's quad: the weight of element shape
+        against element size. Larger values give better-shaped cells at a larger side size
+        error; 0 makes the diagonals plain springs of constant stiffness.</Documentation>
       </DoubleVectorProperty>
-
-      <IntVectorProperty name="QualityPatience"
-                         label="Quality Patience"
-                         command="SetQualityPatience"
-                         number_of_elements="1"
-                         default_values="20">
-        <IntRangeDomain name="range" min="0" />
-        <Documentation>Stopping rule on the measured quality (not in the paper): measure the
-        mesh after every sweep (mean side size error + mean growth error in radians + mean
-        shape error sqrt(Oddy/2)), keep the best iterate, and stop after this many sweeps
-        without improvement. On graded meshes the size error is lowest after a few dozen
-        sweeps and rises again as the springs settle. 0 sweeps to the convergence tolerance,
-        as the paper does.</Documentation>
-      </IntVectorProperty>
-
-      <IntVectorProperty name="OscillationDamping"
-                         label="Oscillation Damping"
-                         command="SetOscillationDamping"
-                         number_of_elements="1"
-                         default_values="1"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Damp vertices that swing back and forth (not in the paper): a vertex
-        whose step reverses its previous move halves its factor (down to 1/16), which
-        otherwise grows back by 10 % per sweep up to 1; each vertex moves by the smallest
-        factor among the vertices of its quads times its step. Ends the limit
-        cycles the plain sweeps can fall into on graded unstructured meshes; convergence is
-        still tested on the full step. Off gives the paper's iteration.</Documentation>
-      </IntVectorProperty>
 
       <DoubleVectorProperty name="SideStiffnessC"
                             label="Side Stiffness C"
@@ -184,12 +204,10 @@
                             number_of_elements="1"
                             default_values="1.0"
                             panel_visibility="advanced">
-        <Documentation>c in the side stiffness E = 1 + exp(c (|1 - L/l| - d)) (eq. 8): how
-        fast a side stiffens as its length departs from the desired one.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Method" value="0" />
-        </Hints>
+        <Documentation>c in the side spring stiffness E = 1 + exp(c (|1 - L/l| - d)) (the
+        paper's eq. 8), L the side's desired length and l its current length: how fast a side
+        stiffens as its length departs from the desired one. 0 gives every side the constant
+        stiffness 2.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="SideStiffnessD"
@@ -198,26 +216,9 @@
                             number_of_elements="1"
                             default_values="0.0"
                             panel_visibility="advanced">
-        <Documentation>d in the side stiffness E = 1 + exp(c (|1 - L/l| - d)) (eq. 8): the
-        relative length error at which stiffening sets in.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Method" value="0" />
-        </Hints>
-      </DoubleVectorProperty>
-
-      <DoubleVectorProperty name="DiagonalWeight"
-                            label="Diagonal Weight"
-                            command="SetDiagonalWeight"
-                            number_of_elements="1"
-                            default_values="0.5">
-        <DoubleRangeDomain name="range" min="0" />
-        <Documentation>m_d in the diagonal stiffness E = m_d D_Oddy + 1 (eq. 14): weight of
-        element shape against element size.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Method" value="0" />
-        </Hints>
+        <Documentation>d in the side spring stiffness E = 1 + exp(c (|1 - L/l| - d)) (the
+        paper's eq. 8): the relative length error |1 - L/l| at which the stiffening sets
+        in.</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="DiagonalRescaling"
@@ -227,12 +228,10 @@
                          default_values="1"
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
-        <Documentation>Scale each ideal diagonal length by the ratio of the mean desired to
-        the mean actual side length of its quad (Listing 1, line 21).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Method" value="0" />
-        </Hints>
+        <Documentation>Scale each diagonal's ideal length by the ratio of the mean desired to
+        the mean current side length of its quad (the paper's optional step, Listing 1, line
+        21), so the diagonals pull towards the desired size rather than the current
+        one.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="DiagonalJacobian"
@@ -245,14 +244,92 @@
           <Entry value="0" text="Active corner" />
           <Entry value="1" text="Paper secant" />
         </EnumerationDomain>
-        <Documentation>Generalized Jacobian of the diagonal springs in the per-vertex
-        semi-smooth Newton: the gradient of the active (largest) corner distortion, or the
-        paper's secant-like matrix g deltaD t^T (section 4).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Method" value="0" />
-        </Hints>
+        <Documentation>Which generalized Jacobian of the diagonal springs each vertex's
+        semi-smooth Newton solve uses (the diagonal stiffness has a kink where the quad's
+        most distorted corner changes). Active corner (default): the gradient of the
+        currently largest corner distortion. Paper secant: the paper's secant-like matrix g
+        deltaD t^T (its section 4). The spring forces are the same either way; only the
+        Newton steps towards their equilibrium differ.</Documentation>
       </IntVectorProperty>
+
+      <!-- =========================== Sweeps and Stopping =========================== -->
+
+      <IntVectorProperty name="MaximumNumberOfSweeps"
+                         label="Maximum Number Of Sweeps"
+                         command="SetMaximumNumberOfSweeps"
+                         number_of_elements="1"
+                         default_values="5000">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Upper bound on the number of sweeps over the mesh. A run that reaches
+        it without meeting Convergence Tolerance or Quality Patience ends with a "not
+        converged" warning and QualitySummary Converged = 0. 0 moves nothing and only
+        measures the input.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceTolerance"
+                            label="Convergence Tolerance"
+                            command="SetConvergenceTolerance"
+                            number_of_elements="1"
+                            default_values="1e-4">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Stop when, in one sweep, every vertex's full step (the move its rule
+        asks for, before damping or relaxation) is below this fraction of its desired size:
+        every vertex is then at its own equilibrium. 0 never stops on this
+        test.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="QualityPatience"
+                         label="Quality Patience"
+                         command="SetQualityPatience"
+                         number_of_elements="1"
+                         default_values="20">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Stopping rule on the measured quality (not in the paper). After every
+        sweep the mesh is scored by mean side size error + mean growth error (in radians) +
+        mean shape error sqrt(Oddy distortion / 2); the best-scoring sweep is kept, the run
+        stops once this many sweeps pass without an improvement, and the output is that best
+        sweep; the rule does not stop while the best sweep still has an inverted cell. On
+        graded meshes the side size error is lowest after a few dozen sweeps and rises again
+        as the springs settle, so this gives a better mesh in fewer sweeps. 0 turns the rule
+        off: sweep until Convergence Tolerance or Maximum Number Of Sweeps, as the paper
+        does, and output the last sweep.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OscillationDamping"
+                         label="Oscillation Damping"
+                         command="SetOscillationDamping"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Damp vertices that swing back and forth (not in the paper): a vertex
+        whose step reverses its previous move halves its factor (down to 1/16), which
+        otherwise grows back by 10 % per sweep up to 1; each vertex moves by the smallest
+        factor among the vertices of its quads times its step. Ends the limit cycles the
+        plain sweeps can fall into on graded unstructured meshes, where they would otherwise
+        never meet Convergence Tolerance; the convergence test still uses the full step, so
+        the equilibrium is the same. Off gives the paper's iteration.</Documentation>
+      </IntVectorProperty>
+
+      <!-- ================================ Safeguards ================================ -->
+
+      <DoubleVectorProperty name="DistortionBound"
+                            label="Distortion Bound"
+                            command="SetDistortionBound"
+                            number_of_elements="1"
+                            default_values="2.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Distortion guard (not in the paper), for every method: a vertex move
+        may not raise a quad's Oddy distortion above both the worst distortion among the
+        vertex's quads before the move and this bound, so the worst output cell is never
+        worse than max(worst input cell, bound). A 2:1 rectangle scores 1.125. Without it,
+        rough graded meshes drift towards slivers over many sweeps. A huge value (e.g. 1e300)
+        turns the guard off; a move that would invert a corner is refused
+        regardless.</Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ============================= Per-Vertex Solve ============================= -->
 
       <IntVectorProperty name="MaximumNewtonIterations"
                          label="Maximum Newton Iterations"
@@ -261,7 +338,11 @@
                          default_values="20"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000" />
-        <Documentation>Iteration cap of each vertex's Newton solve.</Documentation>
+        <Documentation>Iteration cap of each vertex's solve in a sweep: the semi-smooth
+        Newton solve of the spring forces (Elastic), or the Newton minimisation of the
+        vertex objective (the distortion term of both Giuliani methods, Product). Not used
+        by Laplacian, whose
+        target is the neighbours' mean (hidden there).</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="NewtonResidualTolerance"
@@ -271,8 +352,10 @@
                             default_values="1e-10"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>A vertex's Newton solve stops when the (dimensionless) force sum |f|
-        falls below this.</Documentation>
+        <Documentation>A vertex's solve stops when its residual falls below this: the
+        (dimensionless) spring force sum |f| for Elastic, the objective's gradient norm
+        times the local desired size for Giuliani, Giuliani (Sarrate-Huerta) and
+        Product.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="NewtonStepTolerance"
@@ -282,24 +365,11 @@
                             default_values="1e-8"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>A vertex's Newton solve stops when its step is below this fraction of
-        the local desired size.</Documentation>
+        <Documentation>A vertex's solve stops when its last Newton step is below this
+        fraction of the local desired size.</Documentation>
       </DoubleVectorProperty>
 
-      <DoubleVectorProperty name="DistortionBound"
-                            label="Distortion Bound"
-                            command="SetDistortionBound"
-                            number_of_elements="1"
-                            default_values="2.0"
-                            panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" />
-        <Documentation>Distortion guard (not in the paper): a vertex move may not raise a
-        quad's Oddy distortion above both the worst distortion among the vertex's quads before
-        the move and this bound, so the
-        worst output cell is never worse than max(worst input cell, bound). Without it, rough
-        graded meshes drift towards slivers over many sweeps. Use a huge value to turn it
-        off.</Documentation>
-      </DoubleVectorProperty>
+      <!-- =============================== Performance =============================== -->
 
       <IntVectorProperty name="NumberOfThreads"
                          label="Number Of Threads"
@@ -308,9 +378,60 @@
                          default_values="0"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024" />
-        <Documentation>Threads for the Jacobi sweep and the quality measures; 0 uses every
-        core. The result is identical for any number of threads.</Documentation>
+        <Documentation>Threads for the parallel sweep modes, Colored Gauss-Seidel and Jacobi
+        (Gauss-Seidel runs on one thread, and this is hidden there); 0 uses every core. The
+        result is the same bit for bit for any number of threads.</Documentation>
       </IntVectorProperty>
+
+      <!-- The groups, in panel order. A group's Hints apply to each of its properties. -->
+      <PropertyGroup label="Input Arrays">
+        <Property name="SizeArray" />
+        <Property name="FixedPointsArray" />
+      </PropertyGroup>
+      <PropertyGroup label="Method">
+        <Property name="Method" />
+        <Property name="SweepMode" />
+        <Property name="RelaxationFactor" />
+      </PropertyGroup>
+      <PropertyGroup label="Springs">
+        <Property name="DiagonalWeight" />
+        <Property name="SideStiffnessC" />
+        <Property name="SideStiffnessD" />
+        <Property name="DiagonalRescaling" />
+        <Property name="DiagonalJacobian" />
+        <Hints>
+          <!-- Method Elastic only. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="0" />
+        </Hints>
+      </PropertyGroup>
+      <PropertyGroup label="Sweeps and Stopping">
+        <Property name="MaximumNumberOfSweeps" />
+        <Property name="ConvergenceTolerance" />
+        <Property name="QualityPatience" />
+        <Property name="OscillationDamping" />
+      </PropertyGroup>
+      <PropertyGroup label="Safeguards">
+        <Property name="DistortionBound" />
+      </PropertyGroup>
+      <PropertyGroup label="Per-Vertex Solve">
+        <Property name="MaximumNewtonIterations" />
+        <Property name="NewtonResidualTolerance" />
+        <Property name="NewtonStepTolerance" />
+        <Hints>
+          <!-- Every method but Laplacian (a closed-form target, no iterations). -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Method" value="1" inverse="1" />
+        </Hints>
+      </PropertyGroup>
+      <PropertyGroup label="Performance">
+        <Property name="NumberOfThreads" />
+        <Hints>
+          <!-- The parallel sweep modes only: Gauss-Seidel is sequential. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SweepMode" value="1" inverse="1" />
+        </Hints>
+      </PropertyGroup>
 
       <Hints>
         <ShowInMenu category="Quad Mesh" />
