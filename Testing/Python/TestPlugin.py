@@ -30,6 +30,147 @@ checks.check("proxy ElasticQuadSmoother defined", "ElasticQuadSmoother" in globa
 # Python see vtkElasticQuadSmoother's own methods on the proxy's VTK object.
 elasticquad = checks.attempt("import elasticquad", lambda: __import__("elasticquad"))
 
+# The Properties panel as the XML defines it (issue 13): the groups in panel order with their
+# members, the properties on the default (non-advanced) panel, and where each property acts,
+# from the filter's semantics (vtkElasticQuadSmoother.h); the decorators must hide a property
+# exactly where it does not act.
+PANEL_GROUPS = [
+    ("Input Arrays", ["SizeArray", "FixedPointsArray"]),
+    ("Method", ["Method", "SweepMode", "RelaxationFactor"]),
+    ("Springs", ["DiagonalWeight", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
+                 "DiagonalJacobian"]),
+    ("Sweeps and Stopping", ["MaximumNumberOfSweeps", "ConvergenceTolerance", "QualityPatience",
+                             "OscillationDamping"]),
+    ("Safeguards", ["DistortionBound"]),
+    ("Per-Vertex Solve", ["MaximumNewtonIterations", "NewtonResidualTolerance",
+                          "NewtonStepTolerance"]),
+    ("Performance", ["NumberOfThreads"]),
+]
+DEFAULT_PANEL = {"SizeArray", "FixedPointsArray", "Method", "SweepMode", "RelaxationFactor",
+                 "DiagonalWeight", "MaximumNumberOfSweeps", "ConvergenceTolerance",
+                 "QualityPatience"}
+METHODS = {0: "Elastic", 1: "Laplacian", 2: "Giuliani", 3: "Giuliani (Sarrate-Huerta)",
+           4: "Product"}
+SWEEP_MODES = {2: "Colored Gauss-Seidel", 1: "Gauss-Seidel", 0: "Jacobi"}
+ELASTIC, LAPLACIAN, JACOBI, GAUSS_SEIDEL = 0, 1, 0, 1
+
+
+def acts(name, method, mode):
+    """Whether property `name` changes the result for this Method and SweepMode."""
+    if name == "RelaxationFactor":
+        return mode == JACOBI
+    if name in dict(PANEL_GROUPS)["Springs"]:
+        return method == ELASTIC
+    if name in dict(PANEL_GROUPS)["Per-Vertex Solve"]:
+        return method != LAPLACIAN  # Laplacian's target is closed-form
+    if name == "NumberOfThreads":
+        return mode != GAUSS_SEIDEL  # the sequential sweep
+    return True
+
+
+def decorators(hints):
+    """The PropertyWidgetDecorator elements of a <Hints> element (None: no hints)."""
+    found = []
+    for i in range(hints.GetNumberOfNestedElements() if hints else 0):
+        element = hints.GetNestedElement(i)
+        if element.GetName() == "PropertyWidgetDecorator":
+            found.append(element)
+    return found
+
+
+def shown(element, values):
+    """What a GenericDecorator in visibility mode decides for the controlling values."""
+    value = element.GetAttribute("value")
+    accepted = [value] if value is not None else (element.GetAttribute("values") or "").split()
+    match = str(values[element.GetAttribute("property")]) in accepted
+    return not match if element.GetAttribute("inverse") == "1" else match
+
+
+def check_panel(proxy):
+    from paraview.modules.vtkRemotingServerManager import vtkSMOrderedPropertyIterator
+
+    smproxy = proxy.SMProxy
+    groups = []
+    group_hints = {}
+    for i in range(smproxy.GetNumberOfPropertyGroups()):
+        group = smproxy.GetPropertyGroup(i)
+        members = [smproxy.GetPropertyName(group.GetProperty(j))
+                   for j in range(group.GetNumberOfProperties())]
+        groups.append((group.GetXMLLabel(), members))
+        for name in members:
+            group_hints[name] = group.GetHints()
+    checks.check("property groups and their members", groups == PANEL_GROUPS,
+                 "got %s" % groups)
+
+    # ParaView lays the panel out in XML property order, a group's members gathered at its
+    # first one; keeping the XML in group order makes both the same.
+    order = []
+    it = vtkSMOrderedPropertyIterator()
+    it.SetProxy(smproxy)
+    it.Begin()
+    while not it.IsAtEnd():
+        order.append(it.GetKey())
+        it.Next()
+    expected = ["Input"] + [name for _, members in PANEL_GROUPS for name in members]
+    checks.check("XML property order is the panel order", order == expected, order)
+
+    default = {name for name in order
+               if name != "Input" and smproxy.GetProperty(name).GetPanelVisibility() == "default"}
+    checks.check("properties on the default (non-advanced) panel", default == DEFAULT_PANEL,
+                 "default: %s" % sorted(default))
+    others = {smproxy.GetProperty(name).GetPanelVisibility() for name in order
+              if name != "Input" and name not in default}
+    checks.check("the other properties are advanced", others <= {"advanced"}, others)
+
+    checks.check("SweepMode offers the three sweeps (no Global Newton)",
+                 list(proxy.GetProperty("SweepMode").Available) == list(SWEEP_MODES.values()),
+                 proxy.GetProperty("SweepMode").Available)
+    checks.check("Method offers the five methods",
+                 list(proxy.GetProperty("Method").Available) == list(METHODS.values()),
+                 proxy.GetProperty("Method").Available)
+
+    # Every decorator must be one whose effect this test can evaluate.
+    rules = {}
+    for name in order:
+        if name == "Input":
+            continue
+        rules[name] = (decorators(smproxy.GetProperty(name).GetHints())
+                       + decorators(group_hints.get(name)))
+        for element in rules[name]:
+            checks.check("decorator of %s is a visibility GenericDecorator on Method or "
+                         "SweepMode" % name,
+                         element.GetAttribute("type") == "GenericDecorator"
+                         and element.GetAttribute("mode") == "visibility"
+                         and element.GetAttribute("property") in ("Method", "SweepMode"),
+                         element.GetAttribute("type"))
+    wrong = []
+    for method in METHODS:
+        for mode in SWEEP_MODES:
+            values = {"Method": method, "SweepMode": mode}
+            for name, elements in rules.items():
+                visible = all(shown(element, values) for element in elements)
+                if visible != acts(name, method, mode):
+                    wrong.append("%s %s under %s/%s" % ("shown" if visible else "hidden",
+                                                        name, METHODS[method],
+                                                        SWEEP_MODES[mode]))
+    checks.check("each property is shown exactly where it acts", not wrong,
+                 "%d wrong, e.g. %s" % (len(wrong), "; ".join(wrong[:6])))
+
+    # The tooltips and help pages are all a GUI user gets: every property documented, and
+    # no text that sends the user elsewhere or names the removed mode.
+    doc = smproxy.GetDocumentation()
+    for part, text in (("long help", doc.GetLongHelp()), ("short help", doc.GetShortHelp()),
+                       ("description", doc.GetDescription())):
+        stale = [w for w in ("README", ".md", "Global Newton", "placeholder") if w in text]
+        checks.check("the filter's %s is self-contained" % part, text and not stale, stale)
+    for name in order:
+        doc = smproxy.GetProperty(name).GetDocumentation()
+        text = doc.GetDescription() if doc else ""
+        checks.check("%s is documented" % name, len(text.split()) >= 8, repr(text))
+        stale = [w for w in ("README", ".md", "Global Newton", "placeholder") if w in text]
+        checks.check("%s's documentation is self-contained" % name, not stale, stale)
+
+
 # pvbatch runs this script on rank 0 only, so under mpiexec one rank writes.
 mesh_file = eqtest.write_mesh(tempfile.mkdtemp(prefix="eqtest-pv-"))
 reader = OpenDataFile(mesh_file)
@@ -92,6 +233,8 @@ if smoother is not None:
                  set(smoother.ListProperties()) - {"Input"} <= set(settings),
                  "untested: %s" % sorted(set(smoother.ListProperties()) - {"Input"} - set(settings)))
 
+    check_panel(smoother)
+
     for name, (value, _, _) in settings.items():
         checks.attempt("set %s" % name, lambda n=name, v=value: setattr(smoother, n, v))
     checks.attempt("UpdatePipeline", smoother.UpdatePipeline)
@@ -114,7 +257,7 @@ if smoother is not None:
                  info.GetNumberOfPoints())
     for name in eqtest.CELL_ARRAYS:
         checks.check("cell array %s" % name, smoother.CellData.GetArray(name) is not None,
-                     "missing (the placeholder filter only copies its input)")
+                     "missing from the output")
     summary = smoother.FieldData.GetArray(eqtest.FIELD_ARRAY)
     checks.check("field array %s" % eqtest.FIELD_ARRAY, summary is not None, "missing")
     if summary is not None:

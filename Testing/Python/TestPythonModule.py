@@ -72,7 +72,7 @@ if cls is not None:
                  out.GetNumberOfPoints())
     for name in eqtest.CELL_ARRAYS:
         checks.check("cell array %s" % name, out.GetCellData().GetArray(name) is not None,
-                     "missing (the placeholder filter only copies its input)")
+                     "missing from the output")
     summary = out.GetFieldData().GetArray(eqtest.FIELD_ARRAY)
     checks.check("field array %s (2 tuples)" % eqtest.FIELD_ARRAY,
                  summary is not None and summary.GetNumberOfTuples() == 2, "missing")
