@@ -18,6 +18,9 @@ packages=(
   libbenchmark-dev time
   # the paraview GUI test and quadsmooth compare's figures run under a virtual X server
   xvfb xauth
+  # the plugin's GUI help pages (Plugin/CMakeLists.txt, XML_DOCUMENTATION): Qt's xmlpatterns,
+  # Qt5Help's CMake files and qhelpgenerator; build tools only, the plugin links no Qt
+  qtxmlpatterns5-dev-tools qttools5-dev qttools5-dev-tools
   # the sanitizer and fuzzing build (scripts/sanitize.sh, scripts/fuzz.sh): clang and its
   # ASan/UBSan/libFuzzer runtimes
   clang libclang-rt-14-dev

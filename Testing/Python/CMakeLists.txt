@@ -1,6 +1,7 @@
 # Python-level tests: the plugin in pvpython / pvbatch / mpiexec pvbatch / the
-# paraview GUI, and the wrapped module on its own. Executables are used by full
-# path so a stray pvpython or python3 on PATH (pyenv, conda) is never picked up.
+# paraview GUI, the plugin's help pages, and the wrapped module on its own.
+# Executables are used by full path so a stray pvpython or python3 on PATH
+# (pyenv, conda) is never picked up.
 foreach (prog IN ITEMS pvpython pvbatch paraview xvfb-run mpiexec)
   string(TOUPPER "${prog}_EXECUTABLE" var)
   string(REPLACE "-" "_" var "${var}")
@@ -47,3 +48,12 @@ set_tests_properties(Python.Plugin.paraview-gui PROPERTIES RUN_SERIAL ON)
 elasticquad_python_test(Python.Module.pvpython
   "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${module_script}")
 elasticquad_python_test(Python.Module.python3 "${Python3_EXECUTABLE}" "${module_script}")
+
+# (e) the plugin's GUI help pages (Plugin/CMakeLists.txt, ELASTICQUAD_PLUGIN_HELP): the
+# compiled help holds the filter's page with every property, and the plugin embeds it.
+if (ELASTICQUAD_PLUGIN_HELP)
+  elasticquad_python_test(Python.Plugin.help "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginHelp.py"
+    "${CMAKE_BINARY_DIR}/Plugin/paraview_help/ElasticQuadSmoothing.qch"
+    "$<TARGET_FILE:ElasticQuadSmoothing>")
+endif ()
