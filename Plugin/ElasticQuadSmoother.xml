@@ -58,17 +58,41 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
         </DataTypeDomain>
-        <!-- The size field is required: the filter is greyed out without a point array. -->
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <!-- The size field is optional (a bare mesh gets its own local size), so its domain
+             must not make the filter unavailable. -->
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"
+                          optional="1" />
         <!-- The mask is optional, so its domain must not make the filter unavailable. -->
         <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
                           optional="1" />
-        <Documentation>A vtkPolyData made only of quads lying in one plane, with a
-        one-component point array of desired side lengths. The filter is unavailable in the
-        Filters menu until the input has such a point array.</Documentation>
+        <Documentation>A vtkPolyData whose polygons are quads lying in one plane. Vertex and
+        line cells (gmsh writes its point and boundary line elements with the mesh) pass
+        through unchanged and their points never move. A point array of desired side lengths
+        is optional (Size Source).</Documentation>
       </InputProperty>
 
-      <!-- ============================== Input Arrays ============================== -->
+      <!-- ================================== Size ================================== -->
+
+      <IntVectorProperty name="SizeSource"
+                         label="Size Source"
+                         command="SetSizeSource"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Point Array" />
+          <Entry value="2" text="Mesh" />
+          <Entry value="3" text="Constant" />
+        </EnumerationDomain>
+        <Documentation>Where the desired side length at each vertex comes from. Automatic
+        (default): the Size Array if the input has one, otherwise the mesh's own local size.
+        Point Array: the Size Array, which must exist. Mesh: at each vertex the mean length of
+        its sides, averaged over Size Smoothing Rings rings of neighbours, which keeps the
+        mesh's grading and removes its cell-to-cell noise. Constant: Constant Size everywhere.
+        When the size is not a point array of the input, the output carries the one used as
+        the point array DesiredSize; the field array SizeSource always names the source
+        used.</Documentation>
+      </IntVectorProperty>
 
       <!-- SetInputArrayToProcess(idx, port, connection, association, name). The full-length
            default (";"-separated) carries idx 0 and prefers an array called "size". -->
@@ -92,8 +116,45 @@
         towards these sizes; Laplacian, Giuliani and Giuliani (Sarrate-Huerta) do not read
         them in their rule, but every method uses them to scale Convergence Tolerance and the
         per-vertex solve's tolerances, for Quality Patience's measure and for the output
-        quality arrays.</Documentation>
+        quality arrays. Used when Size Source is Automatic (if the input has the array) or
+        Point Array.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SizeSource" values="0 1" />
+        </Hints>
       </StringVectorProperty>
+
+      <IntVectorProperty name="SizeSmoothingRings"
+                         label="Size Smoothing Rings"
+                         command="SetSizeSmoothingRings"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="20" />
+        <Documentation>For the mesh's own size (Size Source Mesh, or Automatic on an input
+        without a size array): how many rings of side neighbours each vertex's mean side
+        length is averaged over. 0 keeps every vertex's own mean side length; the default 2
+        keeps the mesh's grading and removes the cell-to-cell noise.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SizeSource" values="0 2" />
+        </Hints>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConstantSize"
+                            label="Constant Size"
+                            command="SetConstantSize"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-300" />
+        <Documentation>Size Source Constant only: the desired side length at every vertex,
+        in the mesh's units.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="SizeSource" value="3" />
+        </Hints>
+      </DoubleVectorProperty>
+
 
       <StringVectorProperty name="FixedPointsArray"
                             label="Fixed Points Array"
@@ -384,8 +445,13 @@
       </IntVectorProperty>
 
       <!-- The groups, in panel order. A group's Hints apply to each of its properties. -->
-      <PropertyGroup label="Input Arrays">
+      <PropertyGroup label="Size">
+        <Property name="SizeSource" />
         <Property name="SizeArray" />
+        <Property name="SizeSmoothingRings" />
+        <Property name="ConstantSize" />
+      </PropertyGroup>
+      <PropertyGroup label="Fixed Points">
         <Property name="FixedPointsArray" />
       </PropertyGroup>
       <PropertyGroup label="Method">

@@ -181,6 +181,8 @@ def gui_stage():
         # Another Method or Sweep Mode shows what the panel hides for it.
         if os.environ.get("PANEL_METHOD"):
             smoother.Method = os.environ["PANEL_METHOD"]
+        if os.environ.get("PANEL_SIZE_SOURCE"):
+            smoother.SizeSource = os.environ["PANEL_SIZE_SOURCE"]
         if os.environ.get("PANEL_SWEEP_MODE"):
             smoother.SweepMode = os.environ["PANEL_SWEEP_MODE"]
         display = Show(smoother, view)

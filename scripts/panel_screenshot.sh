@@ -19,7 +19,7 @@
 # with the gear button on, so every group shows; 0: the default panel), SCREEN (1600x1200:
 # the virtual screen; the main window fills it), DOCK_WIDTH (470: the panel's width in
 # pixels), SETTLE (5: seconds to let the GUI paint after the filter is applied), METHOD and
-# SWEEP_MODE (the filter's defaults unless set, e.g. METHOD=Laplacian SWEEP_MODE=Jacobi: to
+# SWEEP_MODE and SIZE_SOURCE (the filter's defaults unless set, e.g. METHOD=Laplacian SWEEP_MODE=Jacobi: to
 # see which properties the panel hides for them).
 #
 # ParaView's settings go to a throwaway HOME: a first, empty GUI run writes the default ones,
@@ -90,7 +90,7 @@ status=0
 env HOME="$work/home" XDG_RUNTIME_DIR="$work/run" work="$work" helper="$helper" \
   screen="$screen" dock_width="$dock_width" advanced="$advanced" settle="$settle" \
   PANEL_PLUGIN="$plugin" PANEL_MESH="$mesh" PANEL_MARKER="$work/marker" \
-  PANEL_METHOD="${METHOD:-}" PANEL_SWEEP_MODE="${SWEEP_MODE:-}" \
+  PANEL_METHOD="${METHOD:-}" PANEL_SWEEP_MODE="${SWEEP_MODE:-}" PANEL_SIZE_SOURCE="${SIZE_SOURCE:-}" \
   timeout 300 xvfb-run -a -s "-screen 0 ${screen}x24" bash "$work/on_display.sh" || status=$?
 # The GUI's messages (ParaView's own startup noise aside, none is expected).
 echo "---- paraview output (screenshot run) ----"

@@ -35,7 +35,8 @@ elasticquad = checks.attempt("import elasticquad", lambda: __import__("elasticqu
 # from the filter's semantics (vtkElasticQuadSmoother.h); the decorators must hide a property
 # exactly where it does not act.
 PANEL_GROUPS = [
-    ("Input Arrays", ["SizeArray", "FixedPointsArray"]),
+    ("Size", ["SizeSource", "SizeArray", "SizeSmoothingRings", "ConstantSize"]),
+    ("Fixed Points", ["FixedPointsArray"]),
     ("Method", ["Method", "SweepMode", "RelaxationFactor"]),
     ("Springs", ["DiagonalWeight", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
@@ -46,17 +47,26 @@ PANEL_GROUPS = [
                           "NewtonStepTolerance"]),
     ("Performance", ["NumberOfThreads"]),
 ]
-DEFAULT_PANEL = {"SizeArray", "FixedPointsArray", "Method", "SweepMode", "RelaxationFactor",
+DEFAULT_PANEL = {"SizeSource", "SizeArray", "ConstantSize", "FixedPointsArray", "Method", "SweepMode", "RelaxationFactor",
                  "DiagonalWeight", "MaximumNumberOfSweeps", "ConvergenceTolerance",
                  "QualityPatience"}
 METHODS = {0: "Elastic", 1: "Laplacian", 2: "Giuliani", 3: "Giuliani (Sarrate-Huerta)",
            4: "Product"}
 SWEEP_MODES = {2: "Colored Gauss-Seidel", 1: "Gauss-Seidel", 0: "Jacobi"}
+SIZE_SOURCES = {0: "Automatic", 1: "Point Array", 2: "Mesh", 3: "Constant"}
 ELASTIC, LAPLACIAN, JACOBI, GAUSS_SEIDEL = 0, 1, 0, 1
+AUTOMATIC, POINT_ARRAY, MESH, CONSTANT = 0, 1, 2, 3
 
 
-def acts(name, method, mode):
-    """Whether property `name` changes the result for this Method and SweepMode."""
+def acts(name, method, mode, source):
+    """Whether property `name` changes the result for this Method, SweepMode and SizeSource
+    (Automatic counts as both the array and the mesh's size: which one depends on the input)."""
+    if name == "SizeArray":
+        return source in (AUTOMATIC, POINT_ARRAY)
+    if name == "SizeSmoothingRings":
+        return source in (AUTOMATIC, MESH)
+    if name == "ConstantSize":
+        return source == CONSTANT
     if name == "RelaxationFactor":
         return mode == JACOBI
     if name in dict(PANEL_GROUPS)["Springs"]:
@@ -137,22 +147,24 @@ def check_panel(proxy):
         rules[name] = (decorators(smproxy.GetProperty(name).GetHints())
                        + decorators(group_hints.get(name)))
         for element in rules[name]:
-            checks.check("decorator of %s is a visibility GenericDecorator on Method or "
-                         "SweepMode" % name,
+            checks.check("decorator of %s is a visibility GenericDecorator on Method, "
+                         "SweepMode or SizeSource" % name,
                          element.GetAttribute("type") == "GenericDecorator"
                          and element.GetAttribute("mode") == "visibility"
-                         and element.GetAttribute("property") in ("Method", "SweepMode"),
+                         and element.GetAttribute("property") in ("Method", "SweepMode",
+                                                                  "SizeSource"),
                          element.GetAttribute("type"))
     wrong = []
     for method in METHODS:
         for mode in SWEEP_MODES:
-            values = {"Method": method, "SweepMode": mode}
-            for name, elements in rules.items():
-                visible = all(shown(element, values) for element in elements)
-                if visible != acts(name, method, mode):
-                    wrong.append("%s %s under %s/%s" % ("shown" if visible else "hidden",
-                                                        name, METHODS[method],
-                                                        SWEEP_MODES[mode]))
+            for source in SIZE_SOURCES:
+                values = {"Method": method, "SweepMode": mode, "SizeSource": source}
+                for name, elements in rules.items():
+                    visible = all(shown(element, values) for element in elements)
+                    if visible != acts(name, method, mode, source):
+                        wrong.append("%s %s under %s/%s/%s" % (
+                            "shown" if visible else "hidden", name, METHODS[method],
+                            SWEEP_MODES[mode], SIZE_SOURCES[source]))
     checks.check("each property is shown exactly where it acts", not wrong,
                  "%d wrong, e.g. %s" % (len(wrong), "; ".join(wrong[:6])))
 
@@ -192,7 +204,10 @@ if smoother is not None:
 
     # Every property once: name -> (value to set, getter, expected getter value).
     settings = {
+        "SizeSource": ("Point Array", "GetSizeSource", 1),
         "SizeArray": (["POINTS", "size"], None, None),
+        "SizeSmoothingRings": (3, "GetSizeSmoothingRings", 3),
+        "ConstantSize": (0.5, "GetConstantSize", 0.5),
         "FixedPointsArray": (["POINTS", "fixed"], None, None),
         "Method": ("Giuliani (Sarrate-Huerta)", "GetMethod", 3),
         "SweepMode": ("Gauss-Seidel", "GetSweepMode", 1),
