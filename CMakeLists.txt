@@ -67,7 +67,8 @@ add_subdirectory(Filters/Core)
 # the tool, the tests and the Python package need it even if the plugin is off.
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Smoothing/vtk.module"
-  REQUEST_MODULES  ElasticQuad::Smoothing
+                   "${CMAKE_CURRENT_SOURCE_DIR}/IO/Gmsh/vtk.module"
+  REQUEST_MODULES  ElasticQuad::Smoothing ElasticQuad::IOGmsh
   PROVIDES_MODULES elasticquad_modules
   HIDE_MODULES_FROM_CACHE ON)
 vtk_module_build(
@@ -76,7 +77,7 @@ vtk_module_build(
   INSTALL_HEADERS     OFF
   TEST_DIRECTORY_NAME NONE)
 
-# Python: `from elasticquad import vtkElasticQuadSmoother`.
+# Python: `from elasticquad import vtkElasticQuadSmoother, vtkGmshReader, vtkGmshWriter`.
 vtk_module_wrap_python(
   MODULES             ${elasticquad_modules}
   TARGET              ElasticQuad::Python
@@ -85,11 +86,12 @@ vtk_module_wrap_python(
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   BUILD_STATIC        OFF
   INSTALL_HEADERS     OFF)
-# The wrapper makes elasticquad/ElasticQuadSmoothing*.so; the package needs an
+# The wrapper makes elasticquad/ElasticQuadSmoothing*.so and ElasticQuadIOGmsh*.so; the package needs an
 # __init__ that re-exports it so users import from `elasticquad` directly.
 file(WRITE "${CMAKE_BINARY_DIR}/${ELASTICQUAD_PYTHON_DESTINATION}/elasticquad/__init__.py"
   "\"\"\"ElasticQuad VTK filters (Python wrapping of ElasticQuad::Smoothing).\"\"\"\n"
-  "from .ElasticQuadSmoothing import *  # noqa: F401,F403\n")
+  "from .ElasticQuadSmoothing import *  # noqa: F401,F403\n"
+  "from .ElasticQuadIOGmsh import *  # noqa: F401,F403\n")
 install(FILES "${CMAKE_BINARY_DIR}/${ELASTICQUAD_PYTHON_DESTINATION}/elasticquad/__init__.py"
   DESTINATION "${ELASTICQUAD_PYTHON_DESTINATION}/elasticquad" COMPONENT python)
 

@@ -35,6 +35,6 @@ endif ()
 paraview_add_plugin(ElasticQuadSmoothing
   VERSION            "${PROJECT_VERSION}"
   REQUIRED_ON_SERVER
-  MODULES            ElasticQuad::Smoothing
-  SERVER_MANAGER_XML ElasticQuadSmoother.xml
+  MODULES            ElasticQuad::Smoothing ElasticQuad::IOGmsh
+  SERVER_MANAGER_XML ElasticQuadSmoother.xml GmshFiles.xml
   XML_DOCUMENTATION  ${elasticquad_plugin_help})

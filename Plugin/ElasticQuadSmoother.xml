@@ -110,8 +110,9 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>One-component point array with the desired element side length at
-        each vertex; every value must be positive and finite. Picks the array named "size"
-        when the input has one, else the first suitable point array. A side's desired length
+        each vertex; every value must be positive and finite. Defaults to the array named
+        "size"; an input without one gets the mesh's own size under Size Source Automatic
+        (another point array is used only when chosen here). A side's desired length
         is the mean of the values at its two ends. Elastic and Product move the vertices
         towards these sizes; Laplacian, Giuliani and Giuliani (Sarrate-Huerta) do not read
         them in their rule, but every method uses them to scale Convergence Tolerance and the
@@ -121,6 +122,10 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="SizeSource" values="0 1" />
+          <!-- Keep the XML default "size": without it ParaView would pick the input's first
+               point array, which may be anything (gmsh's node tags, say); an input without
+               a "size" array then gets the mesh's own size under Automatic. -->
+          <NoDefault />
         </Hints>
       </StringVectorProperty>
 

@@ -14,6 +14,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   # the project's own dependencies
   libeigen3-dev libgtest-dev
+  # gmsh's .msh in and out (IO/Gmsh: its C++ API), and the gmsh CLI that makes the test meshes
+  libgmsh-dev gmsh
   # the benchmark (scripts/benchmark.sh): Google Benchmark and GNU time for peak memory
   libbenchmark-dev time
   # the paraview GUI test and quadsmooth compare's figures run under a virtual X server

@@ -57,3 +57,11 @@ if (ELASTICQUAD_PLUGIN_HELP)
     "${CMAKE_BINARY_DIR}/Plugin/paraview_help/ElasticQuadSmoothing.qch"
     "$<TARGET_FILE:ElasticQuadSmoothing>")
 endif ()
+
+# (e) the gmsh reader and writer of the plugin in pvpython, on real gmsh output.
+elasticquad_python_test(Python.Plugin.gmsh
+  "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestGmshInParaView.py")
+set_tests_properties(Python.Plugin.gmsh PROPERTIES
+  ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh"
+  FIXTURES_REQUIRED gmsh_meshes)

@@ -1,0 +1,252 @@
+// gmsh .msh in and out on gmsh's own output (MakeMeshes.cmake), ASCII and binary: the reader
+// against gmsh's API, and read -> smooth -> write checked against the original file through
+// gmsh's API again: every node and element with its tag, every entity and physical group
+// kept, the boundary bit for bit, the interior moved, nothing inverted.
+#include "vtkElasticQuadSmoother.h"
+#include "vtkGmshReader.h"
+#include "vtkGmshWriter.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <gmsh.h>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace
+{
+std::string MeshPath(const std::string& name)
+{
+  return std::string(ELASTICQUAD_GMSH_DIR) + "/" + name + ".msh";
+}
+
+// Everything a solver reads from a .msh, as gmsh's API gives it.
+struct GmshModel
+{
+  std::map<std::size_t, std::array<double, 3>> Nodes; // tag -> coordinates
+  /// (dim, entity tag) -> (element type, element tags, node tags)
+  std::map<std::pair<int, int>, std::vector<std::tuple<int, std::vector<std::size_t>,
+                                  std::vector<std::size_t>>>> Elements;
+  /// (dim, entity tag) -> its physical groups
+  std::map<std::pair<int, int>, std::vector<int>> Physicals;
+  /// (dim, physical tag) -> name
+  std::map<std::pair<int, int>, std::string> PhysicalNames;
+  /// node tags on curves and points (classified on entities of dimension < 2)
+  std::vector<std::size_t> BoundaryNodes;
+};
+
+GmshModel OpenWithGmsh(const std::string& path)
+{
+  GmshModel model;
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::open(path);
+  std::vector<std::size_t> tags;
+  std::vector<double> coordinates, parametric;
+  gmsh::model::mesh::getNodes(tags, coordinates, parametric, -1, -1, false, false);
+  for (std::size_t i = 0; i < tags.size(); ++i)
+  {
+    model.Nodes[tags[i]] = { coordinates[3 * i], coordinates[3 * i + 1], coordinates[3 * i + 2] };
+  }
+  gmsh::vectorpair entities;
+  gmsh::model::getEntities(entities);
+  for (const auto& [dim, tag] : entities)
+  {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> elementTags, nodeTags;
+    gmsh::model::mesh::getElements(types, elementTags, nodeTags, dim, tag);
+    for (std::size_t t = 0; t < types.size(); ++t)
+    {
+      model.Elements[{ dim, tag }].emplace_back(types[t], elementTags[t], nodeTags[t]);
+    }
+    gmsh::model::getPhysicalGroupsForEntity(dim, tag, model.Physicals[{ dim, tag }]);
+    if (dim < 2)
+    {
+      std::vector<std::size_t> onEntity;
+      gmsh::model::mesh::getNodes(onEntity, coordinates, parametric, dim, tag, false, false);
+      model.BoundaryNodes.insert(model.BoundaryNodes.end(), onEntity.begin(), onEntity.end());
+    }
+  }
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups);
+  for (const auto& [dim, tag] : groups)
+  {
+    gmsh::model::getPhysicalName(dim, tag, model.PhysicalNames[{ dim, tag }]);
+  }
+  gmsh::finalize();
+  return model;
+}
+
+bool IsBinary(const std::string& path)
+{
+  std::ifstream file(path, std::ios::binary);
+  std::string line;
+  std::getline(file, line); // $MeshFormat
+  std::getline(file, line);
+  std::string version;
+  int fileType = -1;
+  std::istringstream(line) >> version >> fileType;
+  return fileType == 1;
+}
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(reader->GetOutput());
+  return mesh;
+}
+
+int CountInvertedQuads(vtkPolyData* mesh)
+{
+  int inverted = 0;
+  vtkIdType size;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+  {
+    bool bad = false;
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      double a[3], b[3], c[3];
+      mesh->GetPoint(ids[i], a);
+      mesh->GetPoint(ids[(i + 1) % size], b);
+      mesh->GetPoint(ids[(i + size - 1) % size], c);
+      bad = bad || (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) <= 0.0;
+    }
+    inverted += bad;
+  }
+  return inverted;
+}
+
+class GmshFiles : public ::testing::TestWithParam<std::string>
+{
+};
+} // namespace
+
+TEST_P(GmshFiles, ReaderGivesEveryNodeAndElementOfTheFile)
+{
+  const std::string path = MeshPath(GetParam());
+  const GmshModel model = OpenWithGmsh(path);
+  vtkSmartPointer<vtkPolyData> mesh = Read(path);
+  ASSERT_EQ(mesh->GetNumberOfPoints(), static_cast<vtkIdType>(model.Nodes.size()));
+  std::size_t points = 0, lines = 0, faces = 0;
+  for (const auto& [entity, blocks] : model.Elements)
+  {
+    for (const auto& [type, tags, nodes] : blocks)
+    {
+      (type == 15 ? points : type == 1 ? lines : faces) += tags.size();
+    }
+  }
+  EXPECT_EQ(mesh->GetNumberOfVerts(), static_cast<vtkIdType>(points));
+  EXPECT_EQ(mesh->GetNumberOfLines(), static_cast<vtkIdType>(lines));
+  EXPECT_EQ(mesh->GetNumberOfPolys(), static_cast<vtkIdType>(faces));
+  EXPECT_GT(faces, 1000u);
+  // Each point is its node: the tag array and the coordinates agree with gmsh.
+  vtkDataArray* tags = mesh->GetPointData()->GetArray("GmshNodeTag");
+  ASSERT_NE(tags, nullptr);
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    const auto& expected = model.Nodes.at(static_cast<std::size_t>(tags->GetComponent(p, 0)));
+    double x[3];
+    mesh->GetPoint(p, x);
+    ASSERT_EQ(x[0], expected[0]);
+    ASSERT_EQ(x[1], expected[1]);
+  }
+  for (const char* name : { "GmshElementTag", "GmshEntityDimension", "GmshEntityTag",
+         "GmshPhysicalTag" })
+  {
+    ASSERT_NE(mesh->GetCellData()->GetArray(name), nullptr) << name;
+    EXPECT_EQ(mesh->GetCellData()->GetArray(name)->GetNumberOfTuples(), mesh->GetNumberOfCells());
+  }
+}
+
+TEST_P(GmshFiles, SmoothedAndWrittenBackKeepsTheFileAndImprovesIt)
+{
+  const std::string path = MeshPath(GetParam());
+  const std::string written = testing::TempDir() + "/smoothed-" + GetParam() + ".msh";
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkElasticQuadSmoother> smoother; // no size array in a .msh: the mesh's own size
+  smoother->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkGmshWriter> writer;
+  writer->SetInputConnection(smoother->GetOutputPort());
+  writer->SetFileName(written.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkPolyData* smoothed = smoother->GetOutput();
+  vtkDataArray* summary = smoothed->GetFieldData()->GetArray("QualitySummary");
+  ASSERT_NE(summary, nullptr);
+  EXPECT_LT(summary->GetComponent(1, 1), summary->GetComponent(0, 1)) << "p99 Oddy must improve";
+  EXPECT_EQ(summary->GetComponent(1, 6), 0.0) << "inverted cells";
+
+  const GmshModel before = OpenWithGmsh(path);
+  const GmshModel after = OpenWithGmsh(written);
+  EXPECT_EQ(IsBinary(written), IsBinary(path)) << "the encoding is the template's";
+  EXPECT_EQ(after.Elements, before.Elements) << "elements, their tags, types and nodes";
+  EXPECT_EQ(after.Physicals, before.Physicals);
+  EXPECT_EQ(after.PhysicalNames, before.PhysicalNames);
+  ASSERT_EQ(after.Nodes.size(), before.Nodes.size());
+  for (const std::size_t tag : before.BoundaryNodes)
+  {
+    EXPECT_EQ(after.Nodes.at(tag), before.Nodes.at(tag)) << "boundary node " << tag;
+  }
+  std::size_t moved = 0;
+  for (const auto& [tag, x] : before.Nodes)
+  {
+    moved += after.Nodes.at(tag) != x;
+  }
+  EXPECT_GT(moved, before.Nodes.size() / 2) << "the interior nodes must have moved";
+  EXPECT_EQ(CountInvertedQuads(Read(written)), 0);
+  std::remove(written.c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, GmshFiles,
+  ::testing::Values("l_shape-ascii", "l_shape-binary", "channel_with_groups-ascii",
+    "channel_with_groups-binary"));
+
+TEST(GmshWriter, AFailedWriteLeavesAnExistingFileUntouched)
+{
+  const std::string target = testing::TempDir() + "/keep-me.msh";
+  {
+    std::ofstream(target) << "the user's file\n";
+  }
+  vtkNew<vtkPolyData> notFromGmsh; // no GmshNodeTag, no template
+  vtkNew<vtkGmshWriter> writer;
+  writer->SetInputData(notFromGmsh);
+  writer->SetFileName(target.c_str());
+  writer->SetTemplateFileName(MeshPath("l_shape-ascii").c_str());
+  writer->GlobalWarningDisplayOff();
+  EXPECT_EQ(writer->Write(), 0);
+  std::ifstream file(target);
+  std::string content;
+  std::getline(file, content);
+  EXPECT_EQ(content, "the user's file");
+  std::remove(target.c_str());
+}
+
+TEST(GmshReader, ANonGmshFileIsAClearError)
+{
+  const std::string path = testing::TempDir() + "/not-a-mesh.msh";
+  {
+    std::ofstream(path) << "hello\n";
+  }
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->GlobalWarningDisplayOff();
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  std::remove(path.c_str());
+}
