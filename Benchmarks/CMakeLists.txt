@@ -24,5 +24,10 @@ target_link_libraries(ElasticQuadBenchmarks PRIVATE
 add_executable(ElasticQuadPeakMemory PeakMemory.cxx)
 target_link_libraries(ElasticQuadPeakMemory PRIVATE ElasticQuadBenchmarkCases ElasticQuad::Smoothing)
 
+# One benchmark mesh as a .vtp file, for quadsmooth and ParaView (BENCHMARKS.md, default run).
+add_executable(ElasticQuadWriteMesh WriteBenchmarkMesh.cxx)
+target_link_libraries(ElasticQuadWriteMesh PRIVATE ElasticQuadBenchmarkCases VTK::IOXML)
+
 vtk_module_autoinit(TARGETS ElasticQuadBenchmarks ElasticQuadPeakMemory
   MODULES ElasticQuad::Smoothing VTK::CommonCore VTK::FiltersCore)
+vtk_module_autoinit(TARGETS ElasticQuadWriteMesh MODULES VTK::CommonCore VTK::IOXML)
