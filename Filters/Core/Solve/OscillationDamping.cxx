@@ -48,11 +48,14 @@ Vector2 OscillationDamping::DampedStep(Index v, const Vector2& step)
   return factor * step;
 }
 
-void OscillationDamping::EndSweep()
+void OscillationDamping::EndSweep(const ParallelFor& parallelFor)
 {
   if (this->Settings.Enabled)
   {
-    this->CommittedFactors = this->OwnFactors;
+    parallelFor(static_cast<Index>(this->OwnFactors.size()), [&](Index begin, Index end) {
+      std::copy(this->OwnFactors.begin() + begin, this->OwnFactors.begin() + end,
+        this->CommittedFactors.begin() + begin);
+    });
   }
 }
 } // namespace ElasticQuad

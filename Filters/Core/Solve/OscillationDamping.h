@@ -37,6 +37,7 @@
 #define ElasticQuad_OscillationDamping_h
 
 #include "Mesh/QuadMesh.h"
+#include "Solve/ParallelFor.h"
 
 #include <vector>
 
@@ -66,8 +67,9 @@ public:
 
   /// The move vertex v should take for its full `step` (updates v's own factor).
   Vector2 DampedStep(Index v, const Vector2& step);
-  /// Makes this sweep's factors the ones neighbours read in the next sweep.
-  void EndSweep();
+  /// Makes this sweep's factors the ones neighbours read in the next sweep (a copy per
+  /// vertex, split by `parallelFor` like the sweep itself).
+  void EndSweep(const ParallelFor& parallelFor = SerialFor);
   /// What v actually moved this sweep (after any cut-back): the next reversal test uses it.
   void RecordMove(Index v, const Vector2& move)
   {

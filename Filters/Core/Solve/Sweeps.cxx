@@ -260,7 +260,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
         result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
         break;
     }
-    damping.EndSweep();
+    damping.EndSweep(parallelFor);
     result.Sweeps = sweep;
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
