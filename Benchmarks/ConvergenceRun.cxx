@@ -60,7 +60,7 @@ ConvergenceReport RunToEquilibrium(
   };
   const ElasticQuad::SmoothingResult result = ElasticQuad::SmoothMesh(mesh.Topology,
     mesh.Geometry.Size, mesh.Movable, settings, SMPParallelFor(),
-    [&](int sweep, double move) {
+    [&](int sweep, double move, double) {
       moves.push_back(move);
       return elapsed() < budgetSeconds;
     },

@@ -442,12 +442,13 @@ void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
 SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, PreparedMesh& prepared,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings)
 {
-  // Progress: the larger of the share of the sweep cap used and how far the largest move
-  // has come down (on a log scale) from the first sweep towards the tolerance; never
+  // Progress: the largest of the share of the sweep cap used, how far the largest move has
+  // come down (on a log scale) from the first sweep towards the tolerance, and how far the
+  // quality rule has come towards its plateau (the stop that ends a default run); never
   // backwards, although the largest move itself does not fall monotonically.
   double firstMove = 0.0;
   double progress = 0.0;
-  const SweepObserver observer = [&](int sweep, double move) {
+  const SweepObserver observer = [&](int sweep, double move, double plateauProgress) {
     if (sweep == 1)
     {
       firstMove = move;
@@ -458,6 +459,7 @@ SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, PreparedMesh& prepar
       estimate = std::max(estimate,
         std::log(firstMove / move) / std::log(firstMove / settings.Tolerance));
     }
+    estimate = std::max(estimate, plateauProgress);
     progress = std::max(progress, std::clamp(estimate, 0.0, 0.99));
     filter->UpdateProgress(progress);
     return !filter->CheckAbort();

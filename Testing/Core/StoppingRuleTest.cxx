@@ -1,7 +1,9 @@
-// StoppingRule.h: the quality objective against a computation from first principles, the
-// best-iterate bookkeeping on a hand sequence, and SmoothMesh returning the best sweep.
+// StoppingRule.h: the quality objective against a computation from first principles and
+// across thread counts, the best-iterate bookkeeping and the plateau stop on hand sequences,
+// and SmoothMesh returning the best sweep.
 #include "Quality/StoppingRule.h"
 
+#include "GradedQuadMesh.h"
 #include "Quality/OddyDistortion.h"
 #include "Quality/QualityMeasures.h"
 #include "TestMeshes.h"
@@ -117,7 +119,7 @@ TEST(StoppingRule, ObjectiveCountsAnInvertedCellAsVeryBad)
   EXPECT_GT(objective(grid.Positions), square + 100.0);
 }
 
-TEST(StoppingRule, KeeperReturnsTheBestIterateAndStopsAfterPatience)
+TEST(StoppingRule, KeeperReturnsTheBestIterateAndStopsAWindowWithoutGainLater)
 {
   // A 2 x 2 grid whose centre vertex sits d off its place: the objective grows with |d|.
   const PlanarMesh grid = UniformGrid(2, 2, 1.0);
@@ -127,19 +129,20 @@ TEST(StoppingRule, KeeperReturnsTheBestIterateAndStopsAfterPatience)
     p[GridIndex(2, 1, 1)] += Vector2(d, 0.5 * d);
     return p;
   };
-  BestIterateKeeper keeper(mesh, grid.Size, 3, at(0.4));
+  // A plateau share of 0 leaves only "no improvement over the window" as a stop here.
+  BestIterateKeeper keeper(mesh, grid.Size, 3, 0.0, at(0.4));
   const double offsets[] = { 0.3, 0.2, 0.1, 0.15, 0.2 };
   for (int sweep = 1; sweep <= 5; ++sweep)
   {
     EXPECT_FALSE(keeper.Record(sweep, at(offsets[sweep - 1]))) << "sweep " << sweep;
   }
-  EXPECT_TRUE(keeper.Record(6, at(0.25))); // three sweeps after the best
+  EXPECT_TRUE(keeper.Record(6, at(0.25))); // a whole window after the best
   EXPECT_EQ(keeper.BestSweep(), 3);
   EXPECT_EQ(keeper.BestPositions(), at(0.1));
   EXPECT_EQ(keeper.BestObjective(), QualityObjective(mesh, grid.Size)(at(0.1)));
 
   // An input better than every sweep stays the answer.
-  BestIterateKeeper stays(mesh, grid.Size, 2, at(0.0));
+  BestIterateKeeper stays(mesh, grid.Size, 2, 0.01, at(0.0));
   EXPECT_FALSE(stays.Record(1, at(0.1)));
   EXPECT_TRUE(stays.Record(2, at(0.1)));
   EXPECT_EQ(stays.BestSweep(), 0);
@@ -150,7 +153,7 @@ TEST(StoppingRule, KeeperReturnsTheBestIterateAndStopsAfterPatience)
   std::vector<Vector2> beyond = grid.Positions;
   beyond[GridIndex(2, 1, 1)] = Vector2(2.5, 2.5);
   ASSERT_TRUE(IsInvertedQuad(CornersOf(beyond, grid.Quads[3]))); // the cell it jumped across
-  BestIterateKeeper tangled(mesh, grid.Size, 2, beyond);
+  BestIterateKeeper tangled(mesh, grid.Size, 2, 0.01, beyond);
   for (int sweep = 1; sweep <= 10; ++sweep)
   {
     EXPECT_FALSE(tangled.Record(sweep, beyond)) << "sweep " << sweep;
@@ -161,7 +164,89 @@ TEST(StoppingRule, KeeperReturnsTheBestIterateAndStopsAfterPatience)
   EXPECT_EQ(tangled.BestSweep(), 11);
 }
 
-TEST(StoppingRule, SmoothMeshReturnsTheBestSweepAndStopsPatienceSweepsLater)
+TEST(StoppingRule, OnPlateauComparesTheWindowsFallWithTheWholeFall)
+{
+  EXPECT_FALSE(OnPlateau(0.02, 1.0, 0.01));
+  EXPECT_TRUE(OnPlateau(0.01, 1.0, 0.01));
+  EXPECT_TRUE(OnPlateau(0.0, 0.0, 0.01)); // nothing gained at all: stop
+  EXPECT_FALSE(OnPlateau(1e-9, 1e-9, 0.01)); // all of a tiny fall in the window: go on
+}
+
+TEST(StoppingRule, KeeperStopsOnARelativePlateauWhileStillImproving)
+{
+  // The centre vertex closes in on its place by a tenth of the distance every sweep after a
+  // big first step: every sweep improves (the old rule, waiting for no improvement at all,
+  // would go on), but the gain of the last window soon is a small share of the whole.
+  const PlanarMesh grid = UniformGrid(2, 2, 1.0);
+  const QuadMesh mesh = BuildMeshOrFail(grid);
+  const QualityObjective objective(mesh, grid.Size);
+  auto at = [&](double d) {
+    std::vector<Vector2> p = grid.Positions;
+    p[GridIndex(2, 1, 1)] += Vector2(d, 0.5 * d);
+    return p;
+  };
+  const int window = 4;
+  const double plateau = 0.05;
+  BestIterateKeeper keeper(mesh, grid.Size, window, plateau, at(0.4));
+  std::vector<double> values{ objective(at(0.4)) };
+  double d = 0.1;
+  int stop = 0;
+  double lastProgress = 0.0;
+  for (int sweep = 1; sweep <= 200 && stop == 0; ++sweep, d *= 0.9)
+  {
+    values.push_back(objective(at(d)));
+    ASSERT_LT(values[sweep], values[sweep - 1]) << "sweep " << sweep;
+    const bool stopped = keeper.Record(sweep, at(d));
+    // The rule's definition, on the values themselves (each is the best so far here).
+    const bool expected = sweep >= window &&
+      values[sweep - window] - values[sweep] <= plateau * (values[0] - values[sweep]);
+    EXPECT_EQ(stopped, expected) << "sweep " << sweep;
+    EXPECT_EQ(keeper.BestSweep(), sweep);
+    EXPECT_GE(keeper.PlateauProgress(), lastProgress) << "sweep " << sweep;
+    EXPECT_LT(keeper.PlateauProgress(), 1.0);
+    lastProgress = keeper.PlateauProgress();
+    if (stopped)
+    {
+      stop = sweep;
+    }
+  }
+  EXPECT_GT(stop, window);
+  EXPECT_LT(stop, 200);
+  EXPECT_GT(lastProgress, 0.5);
+}
+
+TEST(StoppingRule, ObjectiveIsTheSameBitForBitOnAnyNumberOfThreads)
+{
+  // Several blocks of the partial sums: the benchmark generator at 20,000 vertices.
+  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  options.TargetVertices = 20000;
+  const ElasticQuadBenchmark::GradedQuadMesh graded =
+    ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+  const QuadMesh mesh = BuildMeshOrFail(PlanarMesh{ graded.Positions, graded.Quads, graded.Size });
+  const QualityObjective objective(mesh, graded.Size);
+  bool serialInverted = true;
+  const double serial = objective.Evaluate(graded.Positions, serialInverted, SerialFor);
+  EXPECT_FALSE(serialInverted);
+  for (const int threads : { 1, 2, 3, 7 })
+  {
+    bool inverted = true;
+    EXPECT_EQ(objective.Evaluate(graded.Positions, inverted, ThreadedFor(threads)), serial)
+      << threads << " threads";
+    EXPECT_FALSE(inverted);
+  }
+  // An inverted cell is found in whichever block and thread it lies.
+  std::vector<Vector2> tangled = graded.Positions;
+  const Quad& last = graded.Quads.back();
+  tangled[last[0]] = tangled[last[2]] + 2.0 * (tangled[last[2]] - tangled[last[0]]);
+  for (const int threads : { 1, 2, 3 })
+  {
+    bool inverted = false;
+    objective.Evaluate(tangled, inverted, ThreadedFor(threads));
+    EXPECT_TRUE(inverted) << threads << " threads";
+  }
+}
+
+TEST(StoppingRule, SmoothMeshReturnsTheBestSweepAndStopsOnAPlateau)
 {
   const PlanarMesh& graded = RoughGradedMesh();
   const QuadMesh mesh = BuildMeshOrFail(graded);
@@ -178,20 +263,33 @@ TEST(StoppingRule, SmoothMeshReturnsTheBestSweepAndStopsPatienceSweepsLater)
     std::vector<Vector2> positions = graded.Positions;
     // The observer reads the positions SmoothMesh is moving in place.
     std::vector<double> seen{ objective(positions) };
-    const SweepObserver record = [&](int, double) {
+    std::vector<double> progress{ 0.0 };
+    const SweepObserver record = [&](int, double, double plateauProgress) {
       seen.push_back(objective(positions));
+      progress.push_back(plateauProgress);
       return true;
     };
     const SmoothingResult result =
       SmoothMesh(mesh, graded.Size, movable, settings, SerialFor, record, positions);
     ASSERT_EQ(seen.size(), static_cast<std::size_t>(result.Sweeps) + 1);
-    // The best iterate: the last one to beat every earlier best by more than 0.01 %.
+    // The best iterate: the first lowest value. The stop: the first sweep a whole window
+    // after the start whose best fell over the window by at most the plateau share of its
+    // whole fall (the input is untangled).
     int best = 0;
+    std::vector<double> bestSoFar{ seen[0] };
+    int stop = 0;
     for (int sweep = 1; sweep < static_cast<int>(seen.size()); ++sweep)
     {
-      if (seen[sweep] < (1.0 - 1e-4) * seen[best])
+      if (seen[sweep] < seen[best])
       {
         best = sweep;
+      }
+      bestSoFar.push_back(seen[best]);
+      const int w = settings.QualityPatience;
+      if (stop == 0 && sweep >= w &&
+        bestSoFar[sweep - w] - bestSoFar[sweep] <= settings.QualityPlateau * (seen[0] - seen[best]))
+      {
+        stop = sweep;
       }
     }
     std::cout << "[ info ] stopped after " << result.Sweeps << " sweeps, best " << best
@@ -199,7 +297,10 @@ TEST(StoppingRule, SmoothMeshReturnsTheBestSweepAndStopsPatienceSweepsLater)
     EXPECT_TRUE(result.StoppedOnQuality);
     EXPECT_FALSE(result.Converged);
     EXPECT_EQ(result.BestSweep, best);
-    EXPECT_EQ(result.Sweeps, best + settings.QualityPatience);
+    EXPECT_EQ(result.Sweeps, stop);
+    EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+    EXPECT_LT(progress.back(), 1.0);
+    EXPECT_GT(progress.back(), 0.0);
     EXPECT_EQ(objective(positions), seen[best]);
     EXPECT_GT(best, 0);
     for (Index v = 0; v < mesh.NumberOfPoints; ++v)

@@ -520,7 +520,7 @@ TEST(Sweeps, FullStepJacobiBehaviourIsRecorded)
     std::vector<Vector2> positions = graded.Positions;
     std::vector<double> history;
     const SmoothingResult result = SmoothMesh(mesh, graded.Size, MovableVertices(mesh, {}),
-      settings, ThreadedFor(2), [&](int, double move) {
+      settings, ThreadedFor(2), [&](int, double move, double) {
         history.push_back(move);
         return true;
       },
@@ -551,7 +551,7 @@ TEST(Sweeps, ObserverReturningFalseAbortsAfterThatSweep)
     std::vector<int> seen;
     std::vector<Vector2> positions = graded.Positions;
     const SmoothingResult result = SmoothMesh(mesh, graded.Size, movable, settings, SerialFor,
-      [&](int sweep, double move) {
+      [&](int sweep, double move, double) {
         seen.push_back(sweep);
         EXPECT_GT(move, 0.0);
         return sweep < 3;
@@ -619,7 +619,7 @@ TEST(Sweeps, NothingMovableConvergesAtOnce)
   std::vector<Vector2> positions = grid.Positions;
   int calls = 0;
   const SmoothingResult result = SmoothMesh(mesh, grid.Size, MovableVertices(mesh, {}),
-    SmoothingSettings{}, SerialFor, [&](int, double) { return ++calls > 0; }, positions);
+    SmoothingSettings{}, SerialFor, [&](int, double, double) { return ++calls > 0; }, positions);
   EXPECT_TRUE(result.Converged);
   EXPECT_EQ(result.Sweeps, 0);
   EXPECT_EQ(calls, 0);
@@ -639,7 +639,7 @@ TEST(Sweeps, MaximumSweepsIsRespected)
     std::vector<Vector2> positions = grid.Positions;
     int calls = 0;
     const SmoothingResult result = SmoothMesh(mesh, grid.Size, MovableVertices(mesh, {}),
-      settings, SerialFor, [&](int, double) { return ++calls > 0; }, positions);
+      settings, SerialFor, [&](int, double, double) { return ++calls > 0; }, positions);
     EXPECT_EQ(result.Sweeps, 4);
     EXPECT_EQ(calls, 4);
     EXPECT_FALSE(result.Converged);

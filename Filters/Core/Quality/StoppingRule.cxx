@@ -5,16 +5,32 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ElasticQuad
 {
 namespace
 {
 constexpr double RadiansPerDegree = 0.017453292519943295769236907684886;
-// An iterate counts as better only when it lowers the objective by more than this fraction:
-// near equilibrium the sweeps go on shaving off rounding-sized amounts, which must not keep
-// a run going that has in effect stopped improving.
-constexpr double MinimumRelativeImprovement = 1e-4;
+// The vertices and quads of one partial sum of the objective. Fixed, so that the blocks, and
+// with them the rounding of the sums, do not depend on how the ParallelFor splits the range.
+constexpr Index ObjectiveBlockSize = 4096;
+
+Index NumberOfBlocks(std::size_t items)
+{
+  return static_cast<Index>((items + ObjectiveBlockSize - 1) / ObjectiveBlockSize);
+}
+
+// The sum of per-block partial sums, in block order.
+double SumInOrder(const std::vector<double>& partials)
+{
+  double total = 0.0;
+  for (const double partial : partials)
+  {
+    total += partial;
+  }
+  return total;
+}
 } // namespace
 
 QualityObjective::QualityObjective(const QuadMesh& mesh, const std::vector<double>& size)
@@ -42,69 +58,141 @@ double QualityObjective::operator()(const std::vector<Vector2>& positions) const
   return this->Evaluate(positions, anyInverted);
 }
 
-double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& anyInverted) const
+double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
+  const ParallelFor& parallelFor) const
 {
-  anyInverted = false;
+  const QuadMesh& mesh = this->Mesh;
   const std::vector<double>& size = this->Size;
-  double sizeError = 0.0;
-  ForEachEdge(this->Mesh, [&](Index a, Index b) {
-    sizeError += SideSizeError(positions[a], positions[b], size[a], size[b]);
-  });
-  double growthError = 0.0;
-  auto addGrowth = [&](Index a, Index v, Index c) {
-    growthError += std::abs(
-      GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
-  };
-  for (Index v = 0; v < this->Mesh.NumberOfPoints; ++v)
-  {
-    const int opposite = this->OppositeOfFirst[v];
-    if (opposite != 0)
+  // Per block of vertices: the edges from each vertex to its higher neighbours (so every
+  // edge once, in ForEachEdge's order within the block) and each vertex's growth pairs.
+  const Index vertexBlocks = NumberOfBlocks(static_cast<std::size_t>(mesh.NumberOfPoints));
+  std::vector<double> sizeErrors(vertexBlocks, 0.0);
+  std::vector<double> growthErrors(vertexBlocks, 0.0);
+  parallelFor(vertexBlocks, [&](Index firstBlock, Index endBlock) {
+    for (Index block = firstBlock; block < endBlock; ++block)
     {
-      // The pairs in OppositeNeighbourPairs' order: the first neighbour's, then the other
-      // two ascending, so the sum is the same as over its list.
-      const Index* around = this->Mesh.Neighbours.data() + this->Mesh.NeighbourOffsets[v];
-      const int first = opposite == 1 ? 2 : 1;
-      const int second = opposite == 3 ? 2 : 3;
-      addGrowth(around[0], v, around[opposite]);
-      addGrowth(around[first], v, around[second]);
+      const Index begin = block * ObjectiveBlockSize;
+      const Index end = std::min<Index>(begin + ObjectiveBlockSize, mesh.NumberOfPoints);
+      double sizeError = 0.0;
+      double growthError = 0.0;
+      auto addGrowth = [&](Index a, Index v, Index c) {
+        growthError += std::abs(
+          GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
+      };
+      for (Index v = begin; v < end; ++v)
+      {
+        const Index* around = mesh.Neighbours.data() + mesh.NeighbourOffsets[v];
+        const Index count = mesh.NumberOfNeighboursOf(v);
+        for (Index n = 0; n < count; ++n)
+        {
+          if (around[n] > v)
+          {
+            sizeError += SideSizeError(positions[v], positions[around[n]], size[v], size[around[n]]);
+          }
+        }
+        const int opposite = this->OppositeOfFirst[v];
+        if (opposite != 0)
+        {
+          // The pairs in OppositeNeighbourPairs' order: the first neighbour's, then the other
+          // two ascending, so the sum is the same as over its list.
+          const int first = opposite == 1 ? 2 : 1;
+          const int second = opposite == 3 ? 2 : 3;
+          addGrowth(around[0], v, around[opposite]);
+          addGrowth(around[first], v, around[second]);
+        }
+      }
+      sizeErrors[block] = sizeError;
+      growthErrors[block] = growthError;
     }
-  }
-  double shapeError = 0.0;
-  for (const Quad& quad : this->Mesh.Quads)
-  {
-    // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
-    const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
-    shapeError += std::sqrt(std::max(0.0, 0.5 * QuadDistortion(corners)));
-    anyInverted = anyInverted || IsInvertedQuad(corners);
-  }
+  });
+  const Index quadBlocks = NumberOfBlocks(mesh.Quads.size());
+  std::vector<double> shapeErrors(quadBlocks, 0.0);
+  std::vector<std::uint8_t> invertedIn(quadBlocks, 0);
+  parallelFor(quadBlocks, [&](Index firstBlock, Index endBlock) {
+    for (Index block = firstBlock; block < endBlock; ++block)
+    {
+      const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
+      const std::size_t end = std::min(begin + ObjectiveBlockSize, mesh.Quads.size());
+      double shapeError = 0.0;
+      bool inverted = false;
+      for (std::size_t q = begin; q < end; ++q)
+      {
+        // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
+        const std::array<Vector2, 4> corners = QuadCorners(positions, mesh.Quads[q]);
+        shapeError += std::sqrt(std::max(0.0, 0.5 * QuadDistortion(corners)));
+        inverted = inverted || IsInvertedQuad(corners);
+      }
+      shapeErrors[block] = shapeError;
+      invertedIn[block] = inverted ? 1 : 0;
+    }
+  });
+  anyInverted = std::find(invertedIn.begin(), invertedIn.end(), 1) != invertedIn.end();
   auto mean = [](double total, std::size_t count) {
     return count > 0 ? total / static_cast<double>(count) : 0.0;
   };
-  return mean(sizeError, this->Mesh.NumberOfEdges()) +
-    mean(growthError, this->NumberOfGrowthPairs) * RadiansPerDegree +
-    mean(shapeError, this->Mesh.Quads.size());
+  return mean(SumInOrder(sizeErrors), mesh.NumberOfEdges()) +
+    mean(SumInOrder(growthErrors), this->NumberOfGrowthPairs) * RadiansPerDegree +
+    mean(SumInOrder(shapeErrors), mesh.Quads.size());
+}
+
+bool OnPlateau(double windowFall, double totalFall, double plateau)
+{
+  return windowFall <= plateau * totalFall;
 }
 
 BestIterateKeeper::BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size,
-  int patience, const std::vector<Vector2>& start)
+  int window, double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor)
   : Objective(mesh, size)
-  , Patience(patience)
+  , Window(std::max(1, window))
+  , Plateau(plateau)
+  , For(std::move(parallelFor))
   , Positions(start)
 {
-  this->BestValue = this->Objective.Evaluate(start, this->BestInverted);
+  this->BestValue = this->Objective.Evaluate(start, this->BestInverted, this->For);
+  this->BestHistory.push_back(this->BestValue);
+  if (!this->BestInverted)
+  {
+    this->UntangledSweep = 0;
+    this->UntangledValue = this->BestValue;
+  }
 }
 
 bool BestIterateKeeper::Record(int sweep, const std::vector<Vector2>& positions)
 {
   bool inverted = false;
-  const double value = this->Objective.Evaluate(positions, inverted);
-  if (value < (1.0 - MinimumRelativeImprovement) * this->BestValue)
+  const double value = this->Objective.Evaluate(positions, inverted, this->For);
+  if (value < this->BestValue)
   {
     this->BestValue = value;
     this->BestInverted = inverted;
     this->Best = sweep;
-    this->Positions = positions;
+    // The copy is part of nearly every sweep's work: split like the rest.
+    this->For(static_cast<Index>(positions.size()), [&](Index begin, Index end) {
+      std::copy(positions.begin() + begin, positions.begin() + end, this->Positions.begin() + begin);
+    });
   }
-  return !this->BestInverted && sweep - this->Best >= this->Patience;
+  this->BestHistory.push_back(this->BestValue);
+  if (this->BestInverted)
+  {
+    return false;
+  }
+  if (this->UntangledSweep < 0)
+  {
+    this->UntangledSweep = sweep;
+    this->UntangledValue = this->BestValue;
+  }
+  if (sweep - this->UntangledSweep < this->Window)
+  {
+    return false;
+  }
+  const double windowFall = this->BestHistory[sweep - this->Window] - this->BestValue;
+  const double totalFall = this->UntangledValue - this->BestValue;
+  if (totalFall > 0.0 && windowFall > 0.0 && this->Plateau > 0.0 && this->Plateau < 1.0)
+  {
+    const double share = std::min(1.0, windowFall / totalFall);
+    this->Progress = std::max(this->Progress,
+      std::min(0.99, std::log(share) / std::log(this->Plateau)));
+  }
+  return OnPlateau(windowFall, totalFall, this->Plateau);
 }
 } // namespace ElasticQuad

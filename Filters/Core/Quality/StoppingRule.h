@@ -8,6 +8,13 @@
 // every sweep, keeps the best iterate seen, and stops when it has not improved for a number
 // of sweeps.
 //
+// When to stop: on large meshes the objective keeps falling by tiny amounts for thousands of
+// sweeps (the slow smooth error takes sweeps in proportion to the mesh's diameter), so a rule
+// that waits for no improvement at all never fires there. The rule is relative instead: stop
+// once the best objective has fallen, over the last `window` sweeps, by less than a fraction
+// `plateau` of its whole fall so far (from the first untangled best to the best now). The
+// share of the attainable gain still to come is then small whatever the mesh size.
+//
 // The objective adds three relative errors of the same kind, so no weight is needed:
 //   mean over edges of |l - L| / L                      (side size error, Table 1)
 // + mean over opposite-edge pairs of |growth error|     (in radians: the error in the relative
@@ -21,6 +28,7 @@
 #define ElasticQuad_StoppingRule_h
 
 #include "Mesh/QuadMesh.h"
+#include "Solve/ParallelFor.h"
 
 #include <cstdint>
 #include <vector>
@@ -33,8 +41,11 @@ class QualityObjective
 public:
   QualityObjective(const QuadMesh& mesh, const std::vector<double>& size);
   double operator()(const std::vector<Vector2>& positions) const;
-  /// The objective, and whether some cell is inverted (a corner with area <= 0).
-  double Evaluate(const std::vector<Vector2>& positions, bool& anyInverted) const;
+  /// The objective, and whether some cell is inverted (a corner with area <= 0). The sums
+  /// run over fixed blocks of vertices and quads, each block's partial sum in its own slot,
+  /// then over the blocks in order: the value is the same bit for bit for any ParallelFor.
+  double Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
+    const ParallelFor& parallelFor = SerialFor) const;
 
 private:
   const QuadMesh& Mesh;
@@ -46,29 +57,47 @@ private:
   std::size_t NumberOfGrowthPairs = 0;
 };
 
+/// The relative plateau test: the best objective fell by `windowFall` over the last window
+/// and by `totalFall` since the first untangled best. True when the window's share is at most
+/// `plateau` (so also when nothing has improved at all).
+bool OnPlateau(double windowFall, double totalFall, double plateau);
+
 /// Keeps the best iterate by QualityObjective and says when to stop.
 class BestIterateKeeper
 {
 public:
-  /// `start` is the input (sweep 0); it is a candidate like any sweep.
-  BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size, int patience,
-    const std::vector<Vector2>& start);
-  /// Records the positions after `sweep`; true when `patience` sweeps have passed without an
-  /// improvement of the objective (a fall of more than 0.01 %, so that an iterate is kept
-  /// only when it is better by more than the rounding-sized gains of a settled run). Never
-  /// true while the best iterate has an inverted cell: untangling can take more sweeps than
-  /// the patience, and a tangled mesh is no answer.
+  /// `start` is the input (sweep 0); it is a candidate like any sweep. `window` >= 1 sweeps,
+  /// `plateau` >= 0 (see OnPlateau). The objective is evaluated through `parallelFor`.
+  BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size, int window,
+    double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor = SerialFor);
+  /// Records the positions after `sweep` (1, 2, ... in order); true when the best objective
+  /// is on a plateau (OnPlateau over the last `window` sweeps). Never true while the best
+  /// iterate has an inverted cell, nor within `window` sweeps of the first untangled best:
+  /// untangling can take more sweeps than the window, a tangled mesh is no answer, and the
+  /// fall of the tangled sweeps (an inverted cell scores ~700) says nothing about the rest.
   bool Record(int sweep, const std::vector<Vector2>& positions);
   int BestSweep() const { return this->Best; }
   double BestObjective() const { return this->BestValue; }
   const std::vector<Vector2>& BestPositions() const { return this->Positions; }
+  /// How far the run has come towards the plateau, in [0, 1), never falling: 0 until a whole
+  /// window has passed untangled, then the window's share of the fall on a log scale from
+  /// 1 (all of the fall in the window) down to `plateau` (the stop). For a progress bar.
+  double PlateauProgress() const { return this->Progress; }
 
 private:
   QualityObjective Objective;
-  int Patience;
+  int Window;
+  double Plateau;
+  ParallelFor For;
   int Best = 0;
   double BestValue = 0.0;
   bool BestInverted = false;
+  /// The sweep whose best was the first untangled one (-1 while none), and that best.
+  int UntangledSweep = -1;
+  double UntangledValue = 0.0;
+  /// The best objective after each sweep so far (index = sweep).
+  std::vector<double> BestHistory;
+  double Progress = 0.0;
   std::vector<Vector2> Positions;
 };
 } // namespace ElasticQuad

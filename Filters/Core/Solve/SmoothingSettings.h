@@ -25,9 +25,11 @@ struct SmoothingSettings
   double Tolerance = 1e-4;
   /// The stopping rule on the measured quality (StoppingRule.h; not in the paper): when > 0,
   /// the mesh is measured after every sweep, the best iterate is kept, and the run stops once
-  /// this many sweeps have passed without improvement; the positions returned are the best
-  /// iterate's. 0: sweep until Tolerance, as the paper does.
+  /// the best objective's fall over the last QualityPatience sweeps is at most QualityPlateau
+  /// times its whole fall so far; the positions returned are the best iterate's. 0: sweep
+  /// until Tolerance, as the paper does.
   int QualityPatience = 0;
+  double QualityPlateau = 0.01;
   /// Under-relaxation of vertices that swing back and forth (OscillationDamping.h; not in the
   /// paper, on by default).
   DampingSettings Damping;

@@ -243,7 +243,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   std::optional<BestIterateKeeper> keeper;
   if (settings.QualityPatience > 0)
   {
-    keeper.emplace(mesh, size, settings.QualityPatience, positions);
+    keeper.emplace(
+      mesh, size, settings.QualityPatience, settings.QualityPlateau, positions, parallelFor);
   }
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {
@@ -265,7 +266,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
     const bool qualityStalled = keeper && keeper->Record(sweep, positions);
-    if (observer && !observer(sweep, result.LargestRelativeMove))
+    if (observer &&
+      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0))
     {
       result.Aborted = true;
       break;

@@ -18,9 +18,12 @@
 
 namespace ElasticQuad
 {
-/// Told after every sweep (1-based) with the largest |t| / size of that sweep; returning false
-/// stops the run (abort) with the positions of the last completed sweep.
-using SweepObserver = std::function<bool(int sweep, double largestRelativeMove)>;
+/// Told after every sweep (1-based) with the largest |t| / size of that sweep and, with
+/// QualityPatience, how far the quality rule has come towards its stop
+/// (BestIterateKeeper::PlateauProgress, 0 without it); returning false stops the run (abort)
+/// with the positions of the last completed sweep.
+using SweepObserver =
+  std::function<bool(int sweep, double largestRelativeMove, double plateauProgress)>;
 
 struct SmoothingResult
 {
