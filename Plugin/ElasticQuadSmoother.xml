@@ -153,14 +153,14 @@
                          label="Quality Patience"
                          command="SetQualityPatience"
                          number_of_elements="1"
-                         default_values="20">
+                         default_values="10">
         <IntRangeDomain name="range" min="0" />
         <Documentation>Stopping rule on the measured quality (not in the paper): measure the
         mesh after every sweep (mean side size error + mean growth error in radians + mean
-        shape error sqrt(Oddy/2)), keep the best iterate, and stop after this many sweeps
-        without improvement. On graded meshes the size error is lowest after a few dozen
-        sweeps and rises again as the springs settle. 0 sweeps to the convergence tolerance,
-        as the paper does.</Documentation>
+        shape error sqrt(Oddy/2)), keep the best iterate, and stop once its gain over the last
+        this many sweeps is at most 1 % of its gain so far. On graded meshes the size error
+        is lowest after a few dozen sweeps and rises again as the springs settle. 0 sweeps to
+        the convergence tolerance, as the paper does.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="OscillationDamping"

@@ -10,8 +10,9 @@
  * quad and whose stiffness grows with that distortion. Each vertex is solved on its own by
  * a semi-smooth Newton method, in parallel (Jacobi, or Gauss-Seidel over a vertex colouring)
  * or sequential (Gauss-Seidel) sweeps,
- * until the measured quality stops improving (QualityPatience; the best sweep is output) or
- * the largest move falls below ConvergenceTolerance times the local size.
+ * until the measured quality stops improving by more than a small share of its gain so far
+ * (QualityPatience; the best sweep is output) or the largest move falls below
+ * ConvergenceTolerance times the local size.
  * Topology never changes. SetMethod() swaps the per-vertex rule for one of the baselines of
  * the paper's Table 1 (Laplacian, Giuliani, Giuliani as modified by Sarrate & Huerta, the
  * distortion x size-error product), run with the same sweeps and guarantees.
@@ -175,11 +176,14 @@ public:
   /**
    * Stopping rule on the measured quality (not in the paper). When > 0, the mesh is measured
    * after every sweep by mean side size error + mean |growth error| (radians) + mean
-   * sqrt(D_Oddy/2), the best iterate is kept, and smoothing stops once this many sweeps pass
-   * without improvement; the output is the best iterate. On graded meshes the side size
-   * error is lowest after 5-50 sweeps and rises again as the springs settle (plate_with_hole:
-   * 8.2 % after 8 sweeps, 9.8 % at equilibrium). 0 sweeps to ConvergenceTolerance as the
-   * paper does. Default 20.
+   * sqrt(D_Oddy/2), the best iterate is kept, and smoothing stops once the best value's fall
+   * over the last QualityPatience sweeps is at most 1 % of its whole fall since the input
+   * (never while the best iterate has an inverted cell); the output is the best iterate.
+   * The share is relative, so the number of sweeps does not grow with the mesh: on large
+   * meshes the value keeps falling by tiny amounts for thousands of sweeps. On graded meshes
+   * the side size error is lowest after 5-50 sweeps and rises again as the springs settle
+   * (plate_with_hole: 8.2 % after 8 sweeps, 9.8 % at equilibrium). 0 sweeps to
+   * ConvergenceTolerance as the paper does. Default 10.
    */
   vtkSetClampMacro(QualityPatience, int, 0, VTK_INT_MAX);
   vtkGetMacro(QualityPatience, int);
@@ -273,8 +277,7 @@ public:
    * P99OddyDistortion, MeanSideSizeError (fraction), SidesWithin10Percent (fraction),
    * MaxGrowthError (degrees), MeanAbsGrowthError (degrees), InvertedCells, Sweeps,
    * Converged (0/1: the run ended on a stopping rule, the moves falling below
-   * ConvergenceTolerance or QualityPatience sweeps without improvement, not on the sweep
-   * cap), SmoothingSeconds. Sweeps, Converged and SmoothingSeconds are 0 in the input tuple.
+   * ConvergenceTolerance or the quality rule's plateau, not on the sweep cap), SmoothingSeconds. Sweeps, Converged and SmoothingSeconds are 0 in the input tuple.
    */
   static int GetQualitySummaryNumberOfComponents();
   static const char* GetQualitySummaryComponentName(int component);
@@ -293,7 +296,7 @@ protected:
   double RelaxationFactor = 0.5;
   int MaximumNumberOfSweeps = 5000;
   double ConvergenceTolerance = 1e-4;
-  int QualityPatience = 20;
+  int QualityPatience = 10;
   bool OscillationDamping = true;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;

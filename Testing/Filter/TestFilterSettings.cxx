@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numeric>
@@ -189,6 +190,39 @@ TEST(Settings, ProgressNeverGoesBackAndReachesOne)
     EXPECT_GE(reports[i], reports[i - 1]) << "report " << i;
   }
   EXPECT_EQ(reports.back(), 1.0);
+}
+
+TEST(Settings, ProgressIsNearlyFullWhenTheQualityRuleStops)
+{
+  // The default run ends on the quality rule's plateau long before the sweep cap or the
+  // tolerance: the bar follows the rule, so it is nearly full at its last sweep, not at a
+  // few per cent of the cap.
+  auto input = ReadSampleMesh("plate_with_hole.vtp");
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputData(input);
+  std::vector<double> reports;
+  struct RecordProgress : vtkCommand
+  {
+    static RecordProgress* New() { return new RecordProgress; }
+    void Execute(vtkObject*, unsigned long, void* progress) override
+    {
+      this->Reports->push_back(*static_cast<double*>(progress));
+    }
+    std::vector<double>* Reports = nullptr;
+  };
+  vtkNew<RecordProgress> record;
+  record->Reports = &reports;
+  smoother->AddObserver(vtkCommand::ProgressEvent, record);
+  smoother->Update();
+  vtkPolyData* output = smoother->GetOutput();
+  ASSERT_LT(Summary(output, 1, "Sweeps"), smoother->GetMaximumNumberOfSweeps());
+  ASSERT_GT(reports.size(), 2u);
+  EXPECT_EQ(reports.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
+  // The report of the last sweep: the largest below 1 (the end of the run reports 1).
+  const auto lastSweep = std::find(reports.begin(), reports.end(), 1.0);
+  ASSERT_NE(lastSweep, reports.begin());
+  EXPECT_GE(*(lastSweep - 1), 0.9);
 }
 
 TEST(Settings, PrintSelfShowsEverySetting)

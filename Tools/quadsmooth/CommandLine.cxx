@@ -575,8 +575,9 @@ Options (before or after the paths; '--name=value' also works):
   --max-sweeps N          sweep cap (filter default 5000)
   --tolerance T           stop when every move is below T times the local size
                           (filter default 1e-4)
-  --quality-patience N    keep the best sweep by measured quality and stop N sweeps
-                          after it; 0 = sweep to the tolerance (filter default 20)
+  --quality-patience N    keep the best sweep by measured quality and stop once its
+                          gain over the last N sweeps is at most 1 % of its gain so far;
+                          0 = sweep to the tolerance (filter default 10)
   --threads N             worker threads, 0 = all cores (default)
   --relaxation W          fraction of each Newton step taken in a Jacobi sweep, 0.01..1
                           (filter default 0.5)
