@@ -348,17 +348,18 @@
                          label="Quality Patience"
                          command="SetQualityPatience"
                          number_of_elements="1"
-                         default_values="20">
+                         default_values="10">
         <IntRangeDomain name="range" min="0" />
         <Documentation>Stopping rule on the measured quality (not in the paper). After every
         sweep the mesh is scored by mean side size error + mean growth error (in radians) +
-        mean shape error sqrt(Oddy distortion / 2); the best-scoring sweep is kept, the run
-        stops once this many sweeps pass without an improvement, and the output is that best
-        sweep; the rule does not stop while the best sweep still has an inverted cell. On
-        graded meshes the side size error is lowest after a few dozen sweeps and rises again
-        as the springs settle, so this gives a better mesh in fewer sweeps. 0 turns the rule
-        off: sweep until Convergence Tolerance or Maximum Number Of Sweeps, as the paper
-        does, and output the last sweep.</Documentation>
+        mean shape error sqrt(Oddy distortion / 2); the best-scoring sweep is kept, and the run
+        stops once the score's gain over the last this many sweeps is at most 1 % of its gain
+        since the input (a plateau, whatever the mesh's size); the output is that best sweep.
+        The rule does not stop while the best sweep still has an inverted cell. On graded
+        meshes the side size error is lowest after a few dozen sweeps and rises again as the
+        springs settle, so this gives a better mesh in fewer sweeps. 0 turns the rule off:
+        sweep until Convergence Tolerance or Maximum Number Of Sweeps, as the paper does, and
+        output the last sweep.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="OscillationDamping"
