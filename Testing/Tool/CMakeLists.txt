@@ -1,7 +1,7 @@
 # Tests of the quadsmooth command-line tool. All test names start with "quadsmooth." so
 # `ctest -R quadsmooth` runs exactly these.
 #
-# - quadsmooth.unit.*   GoogleTest: command-line parsing and table/JSON formatting (no VTK)
+# - quadsmooth.unit.*   GoogleTest: command-line parsing and table/JSON formatting (no file, no pipeline)
 # - quadsmooth.fixtures writes the input meshes into the build tree (setup fixture)
 # - quadsmooth.<case>   runs the binary on one input and checks exit code, stderr, outputs
 #
@@ -16,7 +16,7 @@ if (NOT TARGET GTest::gtest_main)
 endif ()
 include(GoogleTest)
 
-# --- unit tests (no VTK)
+# --- unit tests (no file read, no pipeline run)
 add_executable(QuadsmoothUnitTests
   TestCommandLine.cxx
   TestCompareReport.cxx

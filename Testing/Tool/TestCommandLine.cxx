@@ -1,4 +1,4 @@
-// Unit tests of quadsmooth's command-line parsing (no VTK involved).
+// Unit tests of quadsmooth's command-line parsing (no file read, no pipeline run).
 #include "CommandLine.h"
 #include "FileFormats.h"
 
@@ -9,7 +9,6 @@
 
 using quadsmooth::ParseCommandLine;
 using quadsmooth::ParseResult;
-using quadsmooth::SweepMode;
 
 namespace
 {
@@ -58,7 +57,7 @@ TEST(CommandLine, AllOptionsBeforePaths)
   ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
   EXPECT_EQ(r.Opts.SizeArray, "h");
   EXPECT_EQ(r.Opts.FixedArray.value_or(""), "pin");
-  EXPECT_EQ(r.Opts.Sweep, SweepMode::GaussSeidel);
+  EXPECT_EQ(r.Opts.Sweep, vtkElasticQuadSmoother::GAUSS_SEIDEL);
   EXPECT_EQ(r.Opts.MaxSweeps.value_or(-1), 25);
   EXPECT_DOUBLE_EQ(r.Opts.Tolerance.value_or(-1), 1e-6);
   EXPECT_EQ(r.Opts.QualityPatience.value_or(-1), 0);
@@ -77,8 +76,9 @@ TEST(CommandLine, OptionsAfterAndBetweenPaths)
 {
   const auto after = Parse({ "in.vtk", "out.vtp", "--sweep", "jacobi", "-q" });
   ASSERT_EQ(after.What, ParseResult::Run) << after.ErrorMessage;
-  EXPECT_EQ(after.Opts.Sweep, SweepMode::Jacobi);
-  ExpectError(Parse({ "in.vtk", "out.vtp", "--sweep", "global-newton" }), "--sweep"); // removed
+  EXPECT_EQ(after.Opts.Sweep, vtkElasticQuadSmoother::JACOBI);
+  // A sweep mode the filter no longer has is an unknown name like any other.
+  ExpectError(Parse({ "in.vtk", "out.vtp", "--sweep", "global-newton" }), "--sweep");
   EXPECT_TRUE(after.Opts.Quiet);
   EXPECT_EQ(after.Opts.InputPath, "in.vtk");
 
@@ -129,12 +129,12 @@ TEST(CommandLine, UnknownOption)
 TEST(CommandLine, MethodNamesParseAndAnUnknownOneIsAUsageError)
 {
   EXPECT_FALSE(Parse({ "a.vtp", "b.vtp" }).Opts.Method) << "unset: the filter's default applies";
-  const std::pair<const char*, ElasticQuad::SmoothingMethod> names[] = {
-    { "elastic", ElasticQuad::SmoothingMethod::Elastic },
-    { "laplacian", ElasticQuad::SmoothingMethod::Laplacian },
-    { "giuliani", ElasticQuad::SmoothingMethod::Giuliani },
-    { "giuliani-sarrate-huerta", ElasticQuad::SmoothingMethod::GiulianiSarrateHuerta },
-    { "product", ElasticQuad::SmoothingMethod::Product } };
+  const std::pair<const char*, int> names[] = {
+    { "elastic", vtkElasticQuadSmoother::ELASTIC },
+    { "laplacian", vtkElasticQuadSmoother::LAPLACIAN },
+    { "giuliani", vtkElasticQuadSmoother::GIULIANI },
+    { "giuliani-sarrate-huerta", vtkElasticQuadSmoother::GIULIANI_SARRATE_HUERTA },
+    { "product", vtkElasticQuadSmoother::PRODUCT } };
   for (const auto& [name, method] : names)
   {
     const auto r = Parse({ "--method", name, "a.vtp", "b.vtp" });
@@ -173,7 +173,7 @@ TEST(CommandLine, BadNumbers)
   ExpectError(Parse({ "--relaxation", "1.5", "a.vtp", "b.vtp" }), "--relaxation");
   ExpectError(Parse({ "--diagonal-weight", "inf", "a.vtp", "b.vtp" }), "--diagonal-weight");
   ExpectError(Parse({ "--sweep", "fast", "a.vtp", "b.vtp" }),
-    "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
+    "'jacobi', 'gauss-seidel' or 'colored-gauss-seidel'"); // the filter's order
 }
 
 TEST(CommandLine, FirstErrorIsReported)
@@ -231,8 +231,8 @@ TEST(CommandLine, CompareOptions)
   EXPECT_EQ(r.Opts.CompareDir, "results");
   ASSERT_TRUE(r.Opts.CompareMethods);
   EXPECT_EQ(*r.Opts.CompareMethods,
-    (std::vector<ElasticQuad::SmoothingMethod>{
-      ElasticQuad::SmoothingMethod::Elastic, ElasticQuad::SmoothingMethod::Laplacian }));
+    (std::vector<int>{
+      vtkElasticQuadSmoother::ELASTIC, vtkElasticQuadSmoother::LAPLACIAN }));
   EXPECT_EQ(r.Opts.TradeoffWeights, (std::vector<double>{ 0, 0.5, 2 }));
   EXPECT_FALSE(r.Opts.Figures);
   EXPECT_EQ(r.Opts.MaxSweeps, 10);

@@ -22,8 +22,8 @@ else ()
   set(quadsmooth_version "0.1.0")
 endif ()
 
-# Plain C++ (no VTK): command-line parsing and report formatting. A separate library so the
-# unit tests in Testing/Tool can link it without VTK.
+# Command-line parsing and report formatting (no file, no pipeline). A separate library so the
+# unit tests in Testing/Tool can link it without the rest of the tool.
 add_library(QuadsmoothCommon STATIC
   CommandLine.cxx
   CompareReport.cxx
@@ -31,8 +31,8 @@ add_library(QuadsmoothCommon STATIC
   QualityReport.cxx
 )
 target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-# The core (plain C++, no VTK) names the smoothing methods.
-target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuadCore)
+# The filter's public API names the methods and sweep modes (vtkElasticQuadSmoother).
+target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing)
 target_compile_features(QuadsmoothCommon PUBLIC cxx_std_17)
 
 add_executable(quadsmooth

@@ -103,6 +103,51 @@ bool SplitList(const std::string& text, std::vector<std::string>& items)
   }
 }
 
+// The filter's names of its Methods and SweepModes values: 0, 1, ... until the first value
+// without a name. Parsing and messages both go through these, so the tool knows no name of
+// its own.
+using NameOf = const char* (*)(int); // GetMethodName(int) or GetSweepModeName(int)
+
+bool ParseName(NameOf nameOf, const std::string& text, int& value)
+{
+  for (int v = 0; const char* name = nameOf(v); ++v)
+  {
+    if (text == name)
+    {
+      value = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+// "a, b, c" (separator ", ") or "'a', 'b' or 'c'" (quoted, "or" before the last).
+std::string NameList(NameOf nameOf, bool quotedWithOr)
+{
+  std::vector<std::string> names;
+  for (int v = 0; const char* name = nameOf(v); ++v)
+  {
+    names.emplace_back(quotedWithOr ? "'" + std::string(name) + "'" : std::string(name));
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    list += i == 0 ? "" : (quotedWithOr && i + 1 == names.size() ? " or " : ", ");
+    list += names[i];
+  }
+  return list;
+}
+
+bool ParseMethod(const std::string& text, int& method)
+{
+  return ParseName(&vtkElasticQuadSmoother::GetMethodName, text, method);
+}
+
+std::string MethodNames()
+{
+  return NameList(&vtkElasticQuadSmoother::GetMethodName, false);
+}
+
 std::string BadValue(const std::string& name, const std::string& value, const char* expected)
 {
   return "invalid value '" + value + "' for " + name + ": expected " + expected;
@@ -167,10 +212,10 @@ const std::vector<OptionSpec>& OptionTable()
       } },
     { "--method", true,
       [](Options& o, const std::string& v) -> std::string {
-        ElasticQuad::SmoothingMethod method;
-        if (!ElasticQuad::ParseSmoothingMethod(v, method))
+        int method = 0;
+        if (!ParseMethod(v, method))
         {
-          return BadValue("--method", v, ("one of " + ElasticQuad::SmoothingMethodNames()).c_str());
+          return BadValue("--method", v, ("one of " + MethodNames()).c_str());
         }
         o.Method = method;
         return {};
@@ -178,23 +223,13 @@ const std::vector<OptionSpec>& OptionTable()
       ForSmooth }, // compare runs every method, or those of --methods
     { "--sweep", true,
       [](Options& o, const std::string& v) -> std::string {
-        if (v == "jacobi")
+        int mode = 0;
+        if (!ParseName(&vtkElasticQuadSmoother::GetSweepModeName, v, mode))
         {
-          o.Sweep = SweepMode::Jacobi;
+          return BadValue(
+            "--sweep", v, NameList(&vtkElasticQuadSmoother::GetSweepModeName, true).c_str());
         }
-        else if (v == "gauss-seidel")
-        {
-          o.Sweep = SweepMode::GaussSeidel;
-        }
-        else if (v == "colored-gauss-seidel")
-        {
-          o.Sweep = SweepMode::ColoredGaussSeidel;
-        }
-        else
-        {
-          return BadValue("--sweep", v,
-            "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
-        }
+        o.Sweep = mode;
         return {};
       } },
     IntegerOption("--max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::MaxSweeps),
@@ -250,16 +285,15 @@ const std::vector<OptionSpec>& OptionTable()
         if (!SplitList(v, names))
         {
           return BadValue("--methods", v,
-            ("comma-separated method names (" + ElasticQuad::SmoothingMethodNames() + ")").c_str());
+            ("comma-separated method names (" + MethodNames() + ")").c_str());
         }
-        std::vector<ElasticQuad::SmoothingMethod> methods;
+        std::vector<int> methods;
         for (const auto& name : names)
         {
-          ElasticQuad::SmoothingMethod method;
-          if (!ElasticQuad::ParseSmoothingMethod(name, method))
+          int method = 0;
+          if (!ParseMethod(name, method))
           {
-            return "--methods: unknown method '" + name + "' (methods: " +
-              ElasticQuad::SmoothingMethodNames() + ")";
+            return "--methods: unknown method '" + name + "' (methods: " + MethodNames() + ")";
           }
           if (std::find(methods.begin(), methods.end(), method) != methods.end())
           {

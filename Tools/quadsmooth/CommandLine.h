@@ -1,11 +1,12 @@
 // Command-line parsing for quadsmooth.
 //
-// Deliberately free of VTK so the parser can be unit tested on its own and so that a usage
-// mistake is reported before any mesh is touched.
+// Reads no file and runs no pipeline, so the parser can be unit tested on its own and a usage
+// mistake is reported before any mesh is touched. The method and sweep names are the filter's
+// (vtkElasticQuadSmoother::GetMethodName / GetSweepModeName), the options hold its values.
 #ifndef quadsmooth_CommandLine_h
 #define quadsmooth_CommandLine_h
 
-#include "Solve/SmoothingMethod.h" // the core's method names, no VTK
+#include "vtkElasticQuadSmoother.h" // Methods, SweepModes and their names
 
 #include <optional>
 #include <string>
@@ -20,14 +21,6 @@ enum ExitCode
   ExitSuccess = 0,
   ExitInputError = 1, // unreadable/invalid mesh, filter rejection, unwritable output
   ExitUsageError = 2  // bad option, value, argument count or unsupported file extension
-};
-
-/** Mirrors vtkElasticQuadSmoother::SweepModes without depending on the VTK header. */
-enum class SweepMode
-{
-  Jacobi,
-  GaussSeidel,
-  ColoredGaussSeidel
 };
 
 /** Which job the command line asks for: smooth one mesh, or compare every method on one. */
@@ -54,8 +47,8 @@ struct Options
   std::string OutputPath;
   std::string SizeArray = "size";
   std::optional<std::string> FixedArray;
-  std::optional<ElasticQuad::SmoothingMethod> Method;
-  std::optional<SweepMode> Sweep;
+  std::optional<int> Method; // a vtkElasticQuadSmoother::Methods value
+  std::optional<int> Sweep;  // a vtkElasticQuadSmoother::SweepModes value
   std::optional<int> MaxSweeps;
   std::optional<double> Tolerance;
   std::optional<int> QualityPatience;
@@ -71,7 +64,7 @@ struct Options
   ///@{
   /** compare only: output folder, method subset, m_d values of the trade-off sweep. */
   std::string CompareDir; // default: INPUT's stem + "-compare" in the current folder
-  std::optional<std::vector<ElasticQuad::SmoothingMethod>> CompareMethods; // default: all
+  std::optional<std::vector<int>> CompareMethods; // Methods values; default: all
   std::vector<double> TradeoffWeights = DefaultTradeoffWeights();
   std::optional<int> TradeoffMaxSweeps; // default: --max-sweeps / the filter's default
   bool Figures = true;

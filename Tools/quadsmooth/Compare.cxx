@@ -10,6 +10,7 @@
 #include "ProgressLine.h"
 #include "Smoothing.h"
 
+#include "vtkElasticQuadSmoother.h"
 #include "vtkPolyData.h"
 
 #include <filesystem>
@@ -39,18 +40,18 @@ std::vector<PlannedRun> PlanRuns(const Options& options)
   plan.push_back(raw);
   for (const auto method : options.CompareMethods ? *options.CompareMethods : ComparedMethods())
   {
-    const std::string name = ElasticQuad::SmoothingMethodName(method);
+    const std::string name = vtkElasticQuadSmoother::GetMethodName(method);
     PlannedRun run{ name, options, {}, nullptr };
     run.Settings.Method = method;
     run.Result.Method = name;
     run.Result.MeshFile = name + ".vtp";
     plan.push_back(run);
   }
-  const std::string elastic = ElasticQuad::SmoothingMethodName(ElasticQuad::SmoothingMethod::Elastic);
+  const std::string elastic = vtkElasticQuadSmoother::GetMethodName(vtkElasticQuadSmoother::ELASTIC);
   for (const double weight : options.TradeoffWeights)
   {
     PlannedRun run{ elastic + " m_d=" + JsonNumber(weight), options, {}, nullptr };
-    run.Settings.Method = ElasticQuad::SmoothingMethod::Elastic;
+    run.Settings.Method = vtkElasticQuadSmoother::ELASTIC;
     run.Settings.DiagonalWeight = weight;
     if (options.TradeoffMaxSweeps)
     {

@@ -1,30 +1,18 @@
 #include "ComparedMethods.h"
 
-#include <string>
+#include "vtkElasticQuadSmoother.h"
 
 namespace quadsmooth
 {
 
-std::vector<ElasticQuad::SmoothingMethod> ComparedMethods()
+std::vector<int> ComparedMethods()
 {
-  // The core lists its methods only as a ", "-separated string; parsing each name back keeps
-  // this list in step with the core when a method is added.
-  std::vector<ElasticQuad::SmoothingMethod> methods;
-  const std::string names = ElasticQuad::SmoothingMethodNames();
-  std::size_t start = 0;
-  while (start < names.size())
+  // The filter names exactly its methods (nullptr past the last), so this list follows it
+  // when a method is added.
+  std::vector<int> methods;
+  for (int method = 0; vtkElasticQuadSmoother::GetMethodName(method); ++method)
   {
-    std::size_t end = names.find(", ", start);
-    if (end == std::string::npos)
-    {
-      end = names.size();
-    }
-    ElasticQuad::SmoothingMethod method;
-    if (ElasticQuad::ParseSmoothingMethod(names.substr(start, end - start), method))
-    {
-      methods.push_back(method);
-    }
-    start = end + 2;
+    methods.push_back(method);
   }
   return methods;
 }

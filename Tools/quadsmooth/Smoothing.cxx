@@ -64,13 +64,11 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   }
   if (options.Method)
   {
-    // vtkElasticQuadSmoother::Methods mirrors ElasticQuad::SmoothingMethod value for value.
-    smoother->SetMethod(static_cast<int>(*options.Method));
+    smoother->SetMethod(*options.Method); // a vtkElasticQuadSmoother::Methods value
   }
   if (options.Sweep)
   {
-    // CommandLine.h's SweepMode lists the filter's SweepModes in the same order.
-    smoother->SetSweepMode(static_cast<int>(*options.Sweep));
+    smoother->SetSweepMode(*options.Sweep); // a vtkElasticQuadSmoother::SweepModes value
   }
   if (options.MaxSweeps)
   {
@@ -110,9 +108,6 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   }
 }
 
-// The --sweep names, indexed by vtkElasticQuadSmoother::SweepModes.
-const char* const SweepNames[] = { "jacobi", "gauss-seidel", "colored-gauss-seidel" };
-
 // Read back from the filter, not from the options, so the metrics record what actually ran
 // (including defaults the user did not set).
 std::vector<std::pair<std::string, std::string>> EffectiveSettings(
@@ -122,7 +117,7 @@ std::vector<std::pair<std::string, std::string>> EffectiveSettings(
     { "size_array", JsonString(options.SizeArray) },
     { "fixed_array", options.FixedArray ? JsonString(*options.FixedArray) : "null" },
     { "method", JsonString(vtkElasticQuadSmoother::GetMethodName(s->GetMethod())) },
-    { "sweep", JsonString(SweepNames[s->GetSweepMode()]) },
+    { "sweep", JsonString(vtkElasticQuadSmoother::GetSweepModeName(s->GetSweepMode())) },
     { "max_sweeps", JsonNumber(s->GetMaximumNumberOfSweeps()) },
     { "tolerance", JsonNumber(s->GetConvergenceTolerance()) },
     { "quality_patience", JsonNumber(s->GetQualityPatience()) },
