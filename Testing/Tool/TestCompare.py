@@ -1,6 +1,6 @@
 """End-to-end test of `quadsmooth compare` (run with Debian's python3: needs Pillow, numpy).
 
-    python3 TestCompare.py QUADSMOOTH INPUT CASE_DIR METHOD[,METHOD...] [--no-figures-checks]
+    python3 TestCompare.py QUADSMOOTH INPUT CASE_DIR METHOD[,METHOD...]
 
 Runs `quadsmooth compare INPUT --out CASE_DIR/out` with few sweeps and a two-point m_d sweep,
 then checks what it wrote: the Markdown table parses, has the Table 1 columns and one row per

@@ -603,7 +603,8 @@ Options (before or after the paths; '--name=value' also works):
   --fixed-array NAME      point array marking pinned vertices (non-zero = fixed)
   --method NAME           elastic (default: Blecua & Falco's springs), or a baseline:
                           laplacian, giuliani, giuliani-sarrate-huerta, product (the
-                          last three are reconstructions: README.md, "Smoothing methods")
+                          last three are reconstructions: docs/method.md, "Smoothing
+                          methods"; their comparison on the sample meshes: docs/results.md)
   --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
                           (sequential) or jacobi (parallel, many more sweeps)
   --max-sweeps N          sweep cap (filter default 5000)
