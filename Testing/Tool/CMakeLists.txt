@@ -372,6 +372,15 @@ add_test(NAME quadsmooth.interrupted_leaves_nothing
 set_tests_properties(quadsmooth.interrupted_leaves_nothing PROPERTIES
   LABELS "quadsmooth" TIMEOUT 120)
 
+# --- results that cannot be put in place (an OUTPUT under a regular file, OUTPUT or the
+# metrics path turning into a folder mid-run): exit 1, and a previous OUTPUT and metrics file
+# are left byte for byte as they were
+add_test(NAME quadsmooth.commit_failure_keeps_previous_files
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/CommitFailureCase.sh" $<TARGET_FILE:quadsmooth>
+    "${PROJECT_SOURCE_DIR}/Data/rectangle_circle.vtp" "${quadsmooth_case_root}/commit_failure")
+set_tests_properties(quadsmooth.commit_failure_keeps_previous_files PROPERTIES
+  LABELS "quadsmooth" TIMEOUT 300)
+
 # --- quadsmooth compare, end to end on the smallest sample mesh (few sweeps, two m_d values):
 # files, table, JSON, CSV, figures (pvpython under xvfb-run), and the missing-renderer errors.
 set(quadsmooth_compare_methods "elastic,laplacian,giuliani,giuliani-sarrate-huerta,product")

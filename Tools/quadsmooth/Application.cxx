@@ -141,19 +141,23 @@ int RunQuadsmooth(const Options& options)
     {
       return Fail(progress, "--metrics: " + error, ExitInputError);
     }
-    if (!metricsFile.Commit(error))
-    {
-      return Fail(progress, "--metrics: " + error, ExitInputError);
-    }
   }
-  if (!outputFile.Commit(error))
+  // Both files or neither: the output first, kept undoable until the metrics are in place.
+  // A failure leaves a previous OUTPUT and a previous metrics file exactly as they were.
+  if (!outputFile.CommitKeepingPrevious(error))
   {
-    if (options.MetricsPath)
-    {
-      std::remove(options.MetricsPath->c_str()); // no half-finished results either
-    }
     return Fail(progress, error, ExitInputError);
   }
+  if (options.MetricsPath && !metricsFile.Commit(error))
+  {
+    std::string undoError;
+    if (!outputFile.RestorePrevious(undoError))
+    {
+      error += "; " + undoError;
+    }
+    return Fail(progress, "--metrics: " + error, ExitInputError);
+  }
+  outputFile.ForgetPrevious();
 
   progress.Finish();
   if (!options.Quiet)

@@ -85,6 +85,7 @@ std::string Describe(int err)
 AtomicFile::~AtomicFile()
 {
   this->Discard();
+  this->ForgetPrevious();
 }
 
 bool AtomicFile::Create(const std::string& finalPath, std::string& error)
@@ -157,6 +158,69 @@ bool AtomicFile::Commit(std::string& error)
   this->Slot = -1;
   this->Temp.clear();
   return true;
+}
+
+bool AtomicFile::CommitKeepingPrevious(std::string& error)
+{
+  this->ForgetPrevious();
+  if (this->Temp.empty())
+  {
+    error = "internal error: nothing to commit for '" + this->Final + "'";
+    return false;
+  }
+  // The temporary's name is unique in the folder (mkstemps), so is this one.
+  const std::string previous = this->Temp + ".previous";
+  if (::link(this->Final.c_str(), previous.c_str()) == 0)
+  {
+    this->Previous = previous;
+    this->PreviousSlot = RegisterPending(previous);
+  }
+  else if (const int err = errno; err != ENOENT)
+  {
+    error = "cannot keep the previous '" + this->Final + "' while replacing it: " + Describe(err);
+    return false;
+  }
+  if (!this->Commit(error))
+  {
+    this->ForgetPrevious();
+    return false;
+  }
+  this->Undoable = true;
+  return true;
+}
+
+bool AtomicFile::RestorePrevious(std::string& error)
+{
+  if (!this->Undoable)
+  {
+    error = "internal error: nothing to restore for '" + this->Final + "'";
+    return false;
+  }
+  const bool restored = this->Previous.empty()
+    ? ::unlink(this->Final.c_str()) == 0 || errno == ENOENT
+    : std::rename(this->Previous.c_str(), this->Final.c_str()) == 0;
+  if (const int err = errno; !restored)
+  {
+    error = "cannot restore the previous '" + this->Final + "': " + Describe(err);
+    return false;
+  }
+  UnregisterPending(this->PreviousSlot);
+  this->PreviousSlot = -1;
+  this->Previous.clear();
+  this->Undoable = false;
+  return true;
+}
+
+void AtomicFile::ForgetPrevious()
+{
+  if (!this->Previous.empty())
+  {
+    ::unlink(this->Previous.c_str());
+    this->Previous.clear();
+  }
+  UnregisterPending(this->PreviousSlot);
+  this->PreviousSlot = -1;
+  this->Undoable = false;
 }
 
 void AtomicFile::Discard()

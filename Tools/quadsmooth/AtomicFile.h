@@ -36,6 +36,23 @@ public:
   /** Flushes the temporary to disk and renames it to the final path. */
   bool Commit(std::string& error);
 
+  /**
+   * Commit() that can be undone: what FinalPath() held before is kept (a hard link under a
+   * temporary name next to it) until RestorePrevious() puts it back or ForgetPrevious() (or
+   * the destructor) drops it. For a second file that must be committed too: if that fails,
+   * this one is rolled back and neither changes.
+   */
+  bool CommitKeepingPrevious(std::string& error);
+
+  /**
+   * Undoes CommitKeepingPrevious(): the previous file is back under FinalPath(), or
+   * FinalPath() is removed if nothing was there. False (with a reason) if it could not be.
+   */
+  bool RestorePrevious(std::string& error);
+
+  /** Deletes the kept previous file (no-op if none). */
+  void ForgetPrevious();
+
   /** Deletes the temporary file (no-op if already committed or discarded). */
   void Discard();
 
@@ -43,6 +60,12 @@ private:
   std::string Temp;
   std::string Final;
   int Slot = -1; // entry in the signal-cleanup registry
+  ///@{
+  /** After CommitKeepingPrevious(): the hard link to the previous file ("" if there was none). */
+  bool Undoable = false;
+  std::string Previous;
+  int PreviousSlot = -1;
+  ///@}
 };
 
 /** Writes text into target's temporary file (does not commit). */
