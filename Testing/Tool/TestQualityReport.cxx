@@ -1,4 +1,4 @@
-// Unit tests of quadsmooth's table and JSON formatting (no VTK involved).
+// Unit tests of quadsmooth's table and JSON formatting (no file read, no pipeline run).
 #include "QualityReport.h"
 
 #include <gtest/gtest.h>
@@ -107,34 +107,36 @@ TEST(QualityReport, UnknownComponentsArePlainNumbers)
 
 TEST(QualityReport, JsonNumbers)
 {
-  EXPECT_EQ(JsonNumber(0.1), "0.1");
-  EXPECT_EQ(JsonNumber(37), "37");
-  EXPECT_EQ(JsonNumber(-0.0), "0");
-  EXPECT_EQ(JsonNumber(1e-300), "1e-300");
-  EXPECT_EQ(JsonNumber(std::numeric_limits<double>::quiet_NaN()), "null");
-  EXPECT_EQ(JsonNumber(std::numeric_limits<double>::infinity()), "null");
+  EXPECT_EQ(JsonText(JsonNumber(0.1)), "0.1");
+  EXPECT_EQ(JsonText(JsonNumber(37)), "37");
+  EXPECT_EQ(JsonText(JsonNumber(-0.0)), "0");
+  EXPECT_EQ(JsonText(JsonNumber(1e-300)), "1e-300");
+  EXPECT_EQ(JsonText(JsonNumber(std::numeric_limits<double>::quiet_NaN())), "null");
+  EXPECT_EQ(JsonText(JsonNumber(std::numeric_limits<double>::infinity())), "null");
   // Round trip: enough digits to get the same double back.
   const double third = 1.0 / 3.0;
-  EXPECT_EQ(std::stod(JsonNumber(third)), third);
+  EXPECT_EQ(std::stod(JsonText(JsonNumber(third))), third);
   const double awkward = 0.1 + 0.2;
-  EXPECT_EQ(std::stod(JsonNumber(awkward)), awkward);
+  EXPECT_EQ(std::stod(JsonText(JsonNumber(awkward))), awkward);
 }
 
 TEST(QualityReport, JsonStrings)
 {
-  EXPECT_EQ(JsonString("plain"), "\"plain\"");
-  EXPECT_EQ(JsonString("a\"b\\c"), "\"a\\\"b\\\\c\"");
-  EXPECT_EQ(JsonString("line\nnext\ttab"), "\"line\\nnext\\ttab\"");
-  EXPECT_EQ(JsonString(std::string("\x01", 1)), "\"\\u0001\"");
-  EXPECT_EQ(JsonString("caf\xc3\xa9"), "\"caf\xc3\xa9\"");
-  EXPECT_EQ(JsonBool(true), "true");
-  EXPECT_EQ(JsonBool(false), "false");
+  EXPECT_EQ(JsonText("plain"), "\"plain\"");
+  EXPECT_EQ(JsonText("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(JsonText("line\nnext\ttab"), "\"line\\nnext\\ttab\"");
+  EXPECT_EQ(JsonText(std::string("\x01", 1)), "\"\\u0001\"");
+  EXPECT_EQ(JsonText("caf\xc3\xa9"), "\"caf\xc3\xa9\"");
+  // Not UTF-8 (a path may hold any bytes): replaced, so the document stays valid JSON.
+  EXPECT_EQ(JsonText(std::string("a\xff")), "\"a\xef\xbf\xbd\"");
+  EXPECT_EQ(JsonText(true), "true");
+  EXPECT_EQ(JsonText(false), "false");
 }
 
 TEST(QualityReport, JsonDocument)
 {
   MetricsContext context;
-  context.Settings = { { "sweep", JsonString("jacobi") }, { "max_sweeps", JsonNumber(1000) } };
+  context.Settings = Json::object({ { "sweep", "jacobi" }, { "max_sweeps", JsonNumber(1000) } });
   context.InputPath = "in \"quoted\".vtp";
   context.OutputPath = "out.vtp";
   context.WallSeconds = 0.5;

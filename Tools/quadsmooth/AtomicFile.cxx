@@ -1,5 +1,7 @@
 #include "AtomicFile.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -91,16 +93,14 @@ AtomicFile::~AtomicFile()
 bool AtomicFile::Create(const std::string& finalPath, std::string& error)
 {
   this->Discard();
-  const std::size_t slash = finalPath.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string(".") : finalPath.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? finalPath : finalPath.substr(slash + 1);
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(finalPath); // "" for "out.vtp"
+  const std::string name = vtksys::SystemTools::GetFilenameName(finalPath);
   if (name.empty())
   {
     error = "output path '" + finalPath + "' names a folder, not a file";
     return false;
   }
-  struct stat st;
-  if (::stat(finalPath.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  if (vtksys::SystemTools::FileIsDirectory(finalPath))
   {
     error = "output path '" + finalPath + "' is a folder, not a file";
     return false;
@@ -109,7 +109,7 @@ bool AtomicFile::Create(const std::string& finalPath, std::string& error)
   // Keep the extension at the end so the temporary is recognisably the same kind of file.
   const std::size_t dot = name.find_last_of('.');
   const std::string ext = (dot == std::string::npos || dot == 0) ? std::string() : name.substr(dot);
-  std::string pattern = (slash == std::string::npos ? std::string() : dir) + "." + name +
+  std::string pattern = (dir.empty() ? std::string() : dir + "/") + "." + name +
     ".quadsmooth-XXXXXX" + ext;
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');

@@ -14,7 +14,8 @@ endif ()
 # modules used here is cheap (VTK_DIR is already known) and makes this folder independent of
 # the exact ParaView COMPONENTS list.
 find_package(VTK 9.2 REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML)
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML
+             nlohmannjson vtksys)
 
 if (PROJECT_VERSION)
   set(quadsmooth_version "${PROJECT_VERSION}")
@@ -33,6 +34,8 @@ add_library(QuadsmoothCommon STATIC
 target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The filter's public API names the methods and sweep modes (vtkElasticQuadSmoother).
 target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing)
+# The metrics and compare JSON: ParaView's vendored nlohmann json (header only).
+target_link_libraries(QuadsmoothCommon PUBLIC VTK::nlohmannjson PRIVATE VTK::vtksys)
 target_compile_features(QuadsmoothCommon PUBLIC cxx_std_17)
 
 add_executable(quadsmooth
@@ -57,14 +60,19 @@ target_link_libraries(quadsmooth
     VTK::CommonMisc
     VTK::IOLegacy
     VTK::IOXML
+    VTK::vtksys
 )
 target_compile_definitions(quadsmooth PRIVATE "QUADSMOOTH_VERSION=\"${quadsmooth_version}\"")
 include(GNUInstallDirs)
 
-# compare's figures: pvpython scripts copied to share/quadsmooth beside bin/ (the tool looks
-# there first, so an installed tool finds its installed copy), and pvpython's path as found
-# now (the tool falls back to PATH, and QUADSMOOTH_PVPYTHON overrides both).
+# compare's figures: the runner compare_figures.sh (pvpython directly or under xvfb-run) and
+# the pvpython scripts, copied to share/quadsmooth beside bin/ (the tool looks there first,
+# so an installed tool finds its installed copy), and pvpython's path as found now (passed
+# to the runner as QUADSMOOTH_PVPYTHON unless the user set that; the runner falls back to
+# PATH).
+set(quadsmooth_figure_runner "${PROJECT_SOURCE_DIR}/scripts/compare_figures.sh")
 set(quadsmooth_figure_scripts
+  "${quadsmooth_figure_runner}"
   "${PROJECT_SOURCE_DIR}/scripts/compare_figures.py"
   "${PROJECT_SOURCE_DIR}/scripts/render_figure.py"
   "${PROJECT_SOURCE_DIR}/scripts/plot_tradeoff.py")

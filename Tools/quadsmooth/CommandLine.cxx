@@ -2,6 +2,8 @@
 
 #include "FileFormats.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -346,8 +348,7 @@ const std::vector<OptionSpec>& OptionTable()
 // "meshes/plate.vtp" -> "plate-compare" (in the current folder, not next to the input).
 std::string DefaultCompareDir(const std::string& inputPath)
 {
-  const std::size_t slash = inputPath.find_last_of('/');
-  std::string name = slash == std::string::npos ? inputPath : inputPath.substr(slash + 1);
+  std::string name = vtksys::SystemTools::GetFilenameName(inputPath);
   const std::string ext = FileExtension(name);
   name = name.substr(0, name.size() - ext.size());
   return (name.empty() ? std::string("quadsmooth") : name) + "-compare";

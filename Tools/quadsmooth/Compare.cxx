@@ -50,7 +50,7 @@ std::vector<PlannedRun> PlanRuns(const Options& options)
   const std::string elastic = vtkElasticQuadSmoother::GetMethodName(vtkElasticQuadSmoother::ELASTIC);
   for (const double weight : options.TradeoffWeights)
   {
-    PlannedRun run{ elastic + " m_d=" + JsonNumber(weight), options, {}, nullptr };
+    PlannedRun run{ elastic + " m_d=" + JsonText(JsonNumber(weight)), options, {}, nullptr };
     run.Settings.Method = vtkElasticQuadSmoother::ELASTIC;
     run.Settings.DiagonalWeight = weight;
     if (options.TradeoffMaxSweeps)

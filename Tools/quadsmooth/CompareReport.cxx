@@ -1,7 +1,7 @@
 #include "CompareReport.h"
 
 #include <cmath>
-#include <sstream>
+#include <utility>
 
 namespace quadsmooth
 {
@@ -40,30 +40,6 @@ std::string Row(const std::vector<std::string>& cells)
     line += " " + cell + " |";
   }
   return line + "\n";
-}
-
-// Nests a JSON document written for the top level one level deeper.
-std::string Indented(const std::string& json, const std::string& indent)
-{
-  std::string out;
-  for (std::size_t i = 0; i < json.size(); ++i)
-  {
-    out += json[i];
-    if (json[i] == '\n' && i + 1 < json.size())
-    {
-      out += indent;
-    }
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
-  {
-    out.pop_back();
-  }
-  return out;
-}
-
-std::string RunMetrics(const CompareRun& run)
-{
-  return Indented(FormatMetricsJson(run.Summary, run.Context), "      ");
 }
 
 } // namespace
@@ -111,31 +87,24 @@ std::string FormatCompareTable(const CompareReport& report)
 
 std::string FormatCompareJson(const CompareReport& report)
 {
-  std::ostringstream out;
-  out << "{\n";
-  out << "  \"input\": " << JsonString(report.InputPath) << ",\n";
-  out << "  \"version\": " << JsonString(report.Version) << ",\n";
-  out << "  \"runs\": [";
-  for (std::size_t i = 0; i < report.Runs.size(); ++i)
+  Json runs = Json::array();
+  for (const CompareRun& run : report.Runs)
   {
-    const CompareRun& run = report.Runs[i];
-    out << (i ? ",\n" : "\n") << "    {\n"
-        << "      \"method\": " << JsonString(run.Method) << ",\n"
-        << "      \"mesh\": " << JsonString(run.MeshFile) << ",\n"
-        << "      \"metrics\": " << RunMetrics(run) << "\n    }";
+    runs.push_back(Json::object({ { "method", run.Method }, { "mesh", run.MeshFile },
+      { "metrics", MetricsJson(run.Summary, run.Context) } }));
   }
-  out << (report.Runs.empty() ? "],\n" : "\n  ],\n");
-  out << "  \"tradeoff\": [";
-  for (std::size_t i = 0; i < report.Tradeoff.size(); ++i)
+  Json tradeoff = Json::array();
+  for (const CompareRun& run : report.Tradeoff)
   {
-    const CompareRun& run = report.Tradeoff[i];
-    out << (i ? ",\n" : "\n") << "    {\n"
-        << "      \"diagonal_weight\": " << JsonNumber(run.DiagonalWeight) << ",\n"
-        << "      \"metrics\": " << RunMetrics(run) << "\n    }";
+    tradeoff.push_back(Json::object({ { "diagonal_weight", JsonNumber(run.DiagonalWeight) },
+      { "metrics", MetricsJson(run.Summary, run.Context) } }));
   }
-  out << (report.Tradeoff.empty() ? "]\n" : "\n  ]\n");
-  out << "}\n";
-  return out.str();
+  Json d = Json::object();
+  d["input"] = report.InputPath;
+  d["version"] = report.Version;
+  d["runs"] = std::move(runs);
+  d["tradeoff"] = std::move(tradeoff);
+  return JsonDocumentText(d);
 }
 
 std::string FormatTradeoffCsv(const CompareReport& report)
@@ -150,7 +119,7 @@ std::string FormatTradeoffCsv(const CompareReport& report)
   for (const CompareRun& run : report.Tradeoff)
   {
     // JSON numbers are valid CSV numbers too; a missing value (null) becomes an empty field.
-    auto number = [](double v) { return std::isfinite(v) ? JsonNumber(v) : std::string(); };
+    auto number = [](double v) { return std::isfinite(v) ? JsonText(JsonNumber(v)) : std::string(); };
     csv += number(run.DiagonalWeight);
     for (const auto& name : names)
     {

@@ -5,6 +5,7 @@
 #include "FileFormats.h"
 #include "QuadGridConversion.h"
 
+#include "vtkDataReader.h"
 #include "vtkErrorCode.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -16,8 +17,6 @@
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -140,42 +139,53 @@ vtkSmartPointer<OutputOf<Reader>> ReadLegacy(
   return RunReader(reader.GetPointer(), capture, unobserved, path, error);
 }
 
-// The legacy format names its data set type in the header ("DATASET POLYDATA"); reading it
-// ourselves lets a structured grid or garbage get a precise message instead of an empty mesh.
-bool LegacyDataSetType(const std::string& path, std::string& type, std::string& error)
+// The legacy format names its data set type in its header ("DATASET POLYDATA"); asking
+// vtkDataReader which one it is lets a structured grid or garbage get a precise message
+// instead of an empty mesh.
+enum class LegacyKind
 {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line.compare(0, 14, "# vtk DataFile") != 0)
+  PolyData,
+  UnstructuredGrid,
+  Other // error says what the file is
+};
+
+LegacyKind LegacyDataSetKind(const std::string& path, std::string& error)
+{
+  vtkNew<vtkDataReader> header;
+  vtkNew<ErrorCapture> capture; // a file that is not legacy VTK makes ReadHeader complain
+  capture->Observe(header);
+  header->SetFileName(path.c_str());
+  if (header->IsFilePolyData())
   {
-    error = "input " + Quoted(path) + " is not a legacy VTK file (no '# vtk DataFile' header)";
-    return false;
+    return LegacyKind::PolyData;
   }
-  std::string title;
-  std::string encoding;
-  std::getline(in, title);
-  in >> encoding;
-  std::transform(encoding.begin(), encoding.end(), encoding.begin(),
-    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  if (encoding != "ASCII" && encoding != "BINARY")
+  if (header->IsFileUnstructuredGrid())
   {
-    error = "input " + Quoted(path) + " is not a valid legacy VTK file (expected ASCII or " +
-      "BINARY on line 3)";
-    return false;
+    return LegacyKind::UnstructuredGrid;
   }
-  std::string keyword;
-  in >> keyword >> type;
-  std::transform(keyword.begin(), keyword.end(), keyword.begin(),
-    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  std::transform(type.begin(), type.end(), type.begin(),
-    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  if (keyword != "DATASET")
+  if (capture->HasError())
   {
-    error = "input " + Quoted(path) + " holds no data set (legacy VTK keyword '" + keyword +
-      "' instead of DATASET)";
-    return false;
+    error = "input " + Quoted(path) + " is not a legacy VTK file (" + capture->FirstError() + ")";
+    return LegacyKind::Other;
   }
-  return true;
+  const std::pair<const char*, bool> others[] = {
+    { "STRUCTURED_POINTS", header->IsFileStructuredPoints() != 0 },
+    { "STRUCTURED_GRID", header->IsFileStructuredGrid() != 0 },
+    { "RECTILINEAR_GRID", header->IsFileRectilinearGrid() != 0 },
+  };
+  for (const auto& [type, matches] : others)
+  {
+    if (matches)
+    {
+      error = "input " + Quoted(path) + " is a legacy VTK " + type +
+        " data set; expected POLYDATA or UNSTRUCTURED_GRID of quads";
+      return LegacyKind::Other;
+    }
+  }
+  error = "input " + Quoted(path) +
+    " holds no legacy VTK data set of a known type (expected POLYDATA or UNSTRUCTURED_GRID of "
+    "quads)";
+  return LegacyKind::Other;
 }
 
 vtkSmartPointer<vtkPolyData> Convert(
@@ -232,25 +242,16 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
     }
     case MeshFormat::LegacyVTK:
     {
-      std::string type;
-      if (!LegacyDataSetType(path, type, error))
+      switch (LegacyDataSetKind(path, error))
       {
-        return nullptr;
-      }
-      if (type == "POLYDATA")
-      {
-        mesh = ReadLegacy<vtkPolyDataReader>(path, unobserved, error);
-      }
-      else if (type == "UNSTRUCTURED_GRID")
-      {
-        auto grid = ReadLegacy<vtkUnstructuredGridReader>(path, unobserved, error);
-        mesh = Convert(grid, path, error);
-      }
-      else
-      {
-        error = "input " + Quoted(path) + " is a legacy VTK " + type +
-          " data set; expected POLYDATA or UNSTRUCTURED_GRID of quads";
-        return nullptr;
+        case LegacyKind::PolyData:
+          mesh = ReadLegacy<vtkPolyDataReader>(path, unobserved, error);
+          break;
+        case LegacyKind::UnstructuredGrid:
+          mesh = Convert(ReadLegacy<vtkUnstructuredGridReader>(path, unobserved, error), path, error);
+          break;
+        case LegacyKind::Other:
+          return nullptr;
       }
       break;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -95,36 +96,17 @@ double At(const std::vector<double>& values, std::size_t i)
   return i < values.size() ? values[i] : std::nan("");
 }
 
-std::string QualityObject(const QualitySummary& summary, const std::vector<double>& tuple)
+Json QualityObject(const QualitySummary& summary, const std::vector<double>& tuple)
 {
-  std::string out = "{";
-  bool first = true;
+  Json object = Json::object();
   for (std::size_t i = 0; i < summary.Names.size(); ++i)
   {
-    if (IsBookkeepingComponent(summary.Names[i]))
+    if (!IsBookkeepingComponent(summary.Names[i]))
     {
-      continue;
+      object[summary.Names[i]] = JsonNumber(At(tuple, i));
     }
-    out += first ? "\n    " : ",\n    ";
-    first = false;
-    out += JsonString(summary.Names[i]) + ": " + JsonNumber(At(tuple, i));
   }
-  out += first ? "}" : "\n  }";
-  return out;
-}
-
-std::string ObjectOf(const std::vector<std::pair<std::string, std::string>>& members)
-{
-  if (members.empty())
-  {
-    return "{}";
-  }
-  std::string out = "{";
-  for (std::size_t i = 0; i < members.size(); ++i)
-  {
-    out += (i ? ",\n    " : "\n    ") + JsonString(members[i].first) + ": " + members[i].second;
-  }
-  return out + "\n  }";
+  return object;
 }
 
 } // namespace
@@ -196,7 +178,7 @@ std::string FormatQualityTable(const QualitySummary& summary)
   return out.str();
 }
 
-std::string FormatMetricsJson(const QualitySummary& summary, const MetricsContext& context)
+Json MetricsJson(const QualitySummary& summary, const MetricsContext& context)
 {
   auto output = [&](const std::string& name) { return ComponentValue(summary, summary.Output, name); };
   const double sweeps = output("Sweeps");
@@ -207,98 +189,46 @@ std::string FormatMetricsJson(const QualitySummary& summary, const MetricsContex
     seconds = context.WallSeconds; // placeholder filters may not time themselves
   }
 
-  std::ostringstream out;
-  out << "{\n";
-  out << "  \"input\": " << (summary.Present ? QualityObject(summary, summary.Input) : "null")
-      << ",\n";
-  out << "  \"output\": " << (summary.Present ? QualityObject(summary, summary.Output) : "null")
-      << ",\n";
-  out << "  \"sweeps\": " << JsonNumber(sweeps) << ",\n";
-  out << "  \"converged\": " << (std::isfinite(converged) ? JsonBool(converged != 0) : "null")
-      << ",\n";
-  out << "  \"seconds\": " << JsonNumber(seconds) << ",\n";
-  out << "  \"wall_seconds\": " << JsonNumber(context.WallSeconds) << ",\n";
-  out << "  \"settings\": " << ObjectOf(context.Settings) << ",\n";
-  out << "  \"files\": "
-      << ObjectOf({ { "input", JsonString(context.InputPath) },
-           { "output", JsonString(context.OutputPath) } })
-      << ",\n";
-  out << "  \"version\": " << JsonString(context.Version) << "\n";
-  out << "}\n";
-  return out.str();
+  Json d = Json::object();
+  d["input"] = summary.Present ? QualityObject(summary, summary.Input) : Json();
+  d["output"] = summary.Present ? QualityObject(summary, summary.Output) : Json();
+  d["sweeps"] = JsonNumber(sweeps);
+  d["converged"] = std::isfinite(converged) ? Json(converged != 0) : Json();
+  d["seconds"] = JsonNumber(seconds);
+  d["wall_seconds"] = JsonNumber(context.WallSeconds);
+  d["settings"] = context.Settings.is_object() ? context.Settings : Json::object();
+  d["files"] = Json::object({ { "input", context.InputPath }, { "output", context.OutputPath } });
+  d["version"] = context.Version;
+  return d;
 }
 
-std::string JsonString(const std::string& text)
+std::string FormatMetricsJson(const QualitySummary& summary, const MetricsContext& context)
 {
-  std::string out = "\"";
-  for (const char ch : text)
-  {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c)
-    {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20)
-        {
-          char buffer[8];
-          std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
-          out += buffer;
-        }
-        else
-        {
-          out += ch; // UTF-8 bytes pass through unchanged, which JSON allows
-        }
-    }
-  }
-  return out + "\"";
+  return JsonDocumentText(MetricsJson(summary, context));
 }
 
-std::string JsonNumber(double value)
+Json JsonNumber(double value)
 {
   if (!std::isfinite(value))
   {
-    return "null"; // JSON has no NaN/Infinity
+    return Json(); // null
   }
-  if (value == 0)
+  // Integers below 2^53 are exact as doubles; writing them without ".0" keeps counts counts.
+  if (value == std::trunc(value) && std::fabs(value) < 9007199254740992.0)
   {
-    return "0"; // also turns -0 into 0
+    return Json(static_cast<std::int64_t>(value));
   }
-  // The shortest of 15..17 significant digits that reads back as the same double: exact, but
-  // 0.1 stays "0.1". %g never emits a leading '+' or a bare '.', both invalid in JSON.
-  for (const char* format : { "%.15g", "%.16g" })
-  {
-    const std::string text = Printf(format, value);
-    if (std::strtod(text.c_str(), nullptr) == value)
-    {
-      return text;
-    }
-  }
-  return Printf("%.17g", value);
+  return Json(value);
 }
 
-std::string JsonBool(bool value)
+std::string JsonText(const Json& value)
 {
-  return value ? "true" : "false";
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string JsonDocumentText(const Json& value)
+{
+  return value.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 } // namespace quadsmooth

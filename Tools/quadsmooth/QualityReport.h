@@ -6,12 +6,18 @@
 #ifndef quadsmooth_QualityReport_h
 #define quadsmooth_QualityReport_h
 
+#include "vtk_nlohmannjson.h"
+#include VTK_NLOHMANN_JSON(json.hpp)
+
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace quadsmooth
 {
+
+/** JSON values and documents: ParaView's vendored nlohmann json, keys in insertion order. */
+using Json = nlohmann::ordered_json;
 
 /** Copy of the "QualitySummary" field array: tuple 0 = input mesh, tuple 1 = output mesh. */
 struct QualitySummary
@@ -34,10 +40,10 @@ const std::vector<std::string>& DocumentedComponentNames();
  */
 bool IsBookkeepingComponent(const std::string& name);
 
-/** Extra facts for the JSON besides the summary. Values are already JSON-encoded. */
+/** Extra facts for the JSON besides the summary. */
 struct MetricsContext
 {
-  std::vector<std::pair<std::string, std::string>> Settings; // key -> JSON value
+  Json Settings = Json::object(); // setting name -> value, in the order they are listed
   std::string InputPath;
   std::string OutputPath;
   double WallSeconds = 0; // measured around the filter's update; used if the summary lacks it
@@ -65,14 +71,21 @@ double ComponentValue(
  *  "wall_seconds": s, "settings": {...}, "files": {...}, "version": "..."}
  * Non-finite numbers become null so the result is always valid JSON.
  */
+Json MetricsJson(const QualitySummary& summary, const MetricsContext& context);
+
+/** MetricsJson() as the text of the --metrics file (indented by 2, ending in a newline). */
 std::string FormatMetricsJson(const QualitySummary& summary, const MetricsContext& context);
 
-///@{
-/** JSON encoders (RFC 8259): strings escaped, numbers round-trippable (17 digits), NaN -> null. */
-std::string JsonString(const std::string& text);
-std::string JsonNumber(double value);
-std::string JsonBool(bool value);
-///@}
+/**
+ * A double as a JSON value: null if not finite (JSON has no NaN/Infinity), an integer if it
+ * is one (37 stays "37", -0 becomes "0"), else the double (written to round-trip exactly).
+ */
+Json JsonNumber(double value);
+
+/** value on one line (JsonText) or indented by 2 with a final newline (JsonDocumentText);
+ * bytes that are not UTF-8 (a path can hold any) become U+FFFD instead of throwing. */
+std::string JsonText(const Json& value);
+std::string JsonDocumentText(const Json& value);
 
 } // namespace quadsmooth
 

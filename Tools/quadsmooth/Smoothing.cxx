@@ -110,32 +110,31 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
 
 // Read back from the filter, not from the options, so the metrics record what actually ran
 // (including defaults the user did not set).
-std::vector<std::pair<std::string, std::string>> EffectiveSettings(
-  vtkElasticQuadSmoother* s, const Options& options)
+Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options)
 {
-  return {
-    { "size_array", JsonString(options.SizeArray) },
-    { "fixed_array", options.FixedArray ? JsonString(*options.FixedArray) : "null" },
-    { "method", JsonString(vtkElasticQuadSmoother::GetMethodName(s->GetMethod())) },
-    { "sweep", JsonString(vtkElasticQuadSmoother::GetSweepModeName(s->GetSweepMode())) },
-    { "max_sweeps", JsonNumber(s->GetMaximumNumberOfSweeps()) },
+  return Json::object({
+    { "size_array", options.SizeArray },
+    { "fixed_array", options.FixedArray ? Json(*options.FixedArray) : Json() },
+    { "method", vtkElasticQuadSmoother::GetMethodName(s->GetMethod()) },
+    { "sweep", vtkElasticQuadSmoother::GetSweepModeName(s->GetSweepMode()) },
+    { "max_sweeps", s->GetMaximumNumberOfSweeps() },
     { "tolerance", JsonNumber(s->GetConvergenceTolerance()) },
-    { "quality_patience", JsonNumber(s->GetQualityPatience()) },
-    { "oscillation_damping", JsonBool(s->GetOscillationDamping()) },
-    { "threads", JsonNumber(s->GetNumberOfThreads()) },
+    { "quality_patience", s->GetQualityPatience() },
+    { "oscillation_damping", s->GetOscillationDamping() != 0 },
+    { "threads", s->GetNumberOfThreads() },
     { "relaxation", JsonNumber(s->GetRelaxationFactor()) },
     { "diagonal_weight", JsonNumber(s->GetDiagonalWeight()) },
-    { "diagonal_rescaling", JsonBool(s->GetDiagonalRescaling()) },
+    { "diagonal_rescaling", s->GetDiagonalRescaling() != 0 },
     { "distortion_bound", JsonNumber(s->GetDistortionBound()) },
-    { "diagonal_jacobian", JsonString(s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
-          ? "paper-secant"
-          : "active-corner") },
+    { "diagonal_jacobian",
+      s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT ? "paper-secant"
+                                                                       : "active-corner" },
     { "side_stiffness_c", JsonNumber(s->GetSideStiffnessC()) },
     { "side_stiffness_d", JsonNumber(s->GetSideStiffnessD()) },
-    { "max_newton_iterations", JsonNumber(s->GetMaximumNewtonIterations()) },
+    { "max_newton_iterations", s->GetMaximumNewtonIterations() },
     { "newton_residual_tolerance", JsonNumber(s->GetNewtonResidualTolerance()) },
     { "newton_step_tolerance", JsonNumber(s->GetNewtonStepTolerance()) },
-  };
+  });
 }
 
 QualitySummary ExtractSummary(vtkPolyData* output)

@@ -26,8 +26,8 @@ struct SmoothingOutcome
   std::string Error;                 // one line, empty on success
   QualitySummary Summary;
   double WallSeconds = 0;
-  /** The filter's effective settings (defaults included), JSON-encoded, for the metrics. */
-  std::vector<std::pair<std::string, std::string>> Settings;
+  /** The filter's effective settings (defaults included), for the metrics. */
+  Json Settings = Json::object();
   std::vector<std::string> Warnings;
 };
 
