@@ -43,7 +43,7 @@ wait_for_temporaries() {
 }
 
 # A run long enough (a few seconds) to turn a destination into a folder while it smooths.
-long_run=(--quiet --threads 1 --tolerance 0 --quality-patience 0 --max-sweeps 400)
+long_run=(--quiet --threads 1 --tolerance 0 --quality-patience 0 --max-sweeps 150)
 
 # --- 1. OUTPUT's parent is a regular file
 case1=$dir/parent_is_file

@@ -119,7 +119,10 @@ bool AtomicFile::Create(const std::string& finalPath, std::string& error)
   {
     const int err = errno;
     error = "cannot create '" + finalPath + "': " + Describe(err) +
-      (err == ENOENT || err == ENOTDIR ? " (folder '" + dir + "' does not exist)" : "");
+      (err == ENOENT || err == ENOTDIR
+        ? " (folder '" + (dir.empty() ? std::string(".") : dir) + "' " +
+          (vtksys::SystemTools::FileExists(dir, true) ? "is a file" : "does not exist") + ")"
+        : "");
     return false;
   }
   // mkstemps creates mode 0600; give the final file the usual permissions (0666 minus umask)
@@ -177,6 +180,11 @@ bool AtomicFile::CommitKeepingPrevious(std::string& error)
   }
   else if (const int err = errno; err != ENOENT)
   {
+    if (vtksys::SystemTools::FileIsDirectory(this->Final))
+    {
+      error = "output path '" + this->Final + "' is a folder, not a file";
+      return false;
+    }
     error = "cannot keep the previous '" + this->Final + "' while replacing it: " + Describe(err);
     return false;
   }
