@@ -95,7 +95,10 @@ endif ()
 target_compile_definitions(quadsmooth PRIVATE
   "QUADSMOOTH_FIGURE_SCRIPT_DIR=\"${quadsmooth_script_dir}\""
   "QUADSMOOTH_PVPYTHON=\"${QUADSMOOTH_PVPYTHON_EXECUTABLE}\"")
-install(FILES ${quadsmooth_figure_scripts} DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
+set(quadsmooth_figure_python ${quadsmooth_figure_scripts})
+list(REMOVE_ITEM quadsmooth_figure_python "${quadsmooth_figure_runner}")
+install(FILES ${quadsmooth_figure_python} DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
+install(PROGRAMS "${quadsmooth_figure_runner}" DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
 set_target_properties(quadsmooth PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
   # Installed next to the project's libraries (bin/ and lib/ of one prefix): find

@@ -1,15 +1,15 @@
 #include "FigureRunner.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <vector>
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -27,103 +27,51 @@ namespace quadsmooth
 namespace
 {
 
+using vtksys::SystemTools;
+
+constexpr const char* RunnerName = "compare_figures.sh"; // runs ScriptName under pvpython
 constexpr const char* ScriptName = "compare_figures.py";
 constexpr const char* LogName = "figures.log";
-
-bool IsExecutableFile(const std::string& path)
-{
-  struct stat info;
-  return !path.empty() && ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-    ::access(path.c_str(), X_OK) == 0;
-}
-
-bool IsFile(const std::string& path)
-{
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
-}
-
-// The first executable `name` in PATH, or "".
-std::string FindInPath(const std::string& name)
-{
-  const char* path = std::getenv("PATH");
-  std::string list = path ? path : "";
-  std::size_t start = 0;
-  while (start <= list.size())
-  {
-    const std::size_t colon = list.find(':', start);
-    std::string dir = list.substr(start, colon == std::string::npos ? colon : colon - start);
-    const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/" + name;
-    if (IsExecutableFile(candidate))
-    {
-      return candidate;
-    }
-    if (colon == std::string::npos)
-    {
-      break;
-    }
-    start = colon + 1;
-  }
-  return {};
-}
-
-std::string ExecutableDir()
-{
-  std::vector<char> buffer(4096);
-  const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
-  if (n <= 0)
-  {
-    return {};
-  }
-  std::string exe(buffer.data(), static_cast<std::size_t>(n));
-  const std::size_t slash = exe.find_last_of('/');
-  return slash == std::string::npos ? std::string() : exe.substr(0, slash);
-}
+// The runner's status when pvpython or xvfb-run is missing; its log's last line says which.
+constexpr int MissingToolStatus = 127;
 
 // share/quadsmooth beside the executable's bin/ (build tree and installation alike), then the
 // folder configured at build time.
-std::string FindScript()
+std::string FindRunner()
 {
   std::vector<std::string> folders;
-  const std::string exeDir = ExecutableDir();
-  if (!exeDir.empty())
+  const std::string exe = SystemTools::GetRealPath("/proc/self/exe");
+  if (!exe.empty())
   {
-    folders.push_back(exeDir + "/../share/quadsmooth");
+    folders.push_back(SystemTools::GetFilenamePath(exe) + "/../share/quadsmooth");
   }
   folders.emplace_back(QUADSMOOTH_FIGURE_SCRIPT_DIR);
   for (const auto& folder : folders)
   {
-    if (!folder.empty() && IsFile(folder + "/" + ScriptName))
+    if (!folder.empty() && SystemTools::FileExists(folder + "/" + RunnerName, true) &&
+      SystemTools::FileExists(folder + "/" + ScriptName, true))
     {
-      return folder + "/" + ScriptName;
+      return folder + "/" + RunnerName;
     }
   }
   return {};
 }
 
-std::string FindPvpython(std::string& error)
+// The runner's environment: ours, plus QUADSMOOTH_PVPYTHON set to the pvpython found at
+// build time when the user set none (the runner falls back to PATH when it is not given).
+std::vector<std::string> RunnerEnvironment()
 {
-  if (const char* own = std::getenv("QUADSMOOTH_PVPYTHON"))
+  std::vector<std::string> env;
+  for (char** e = environ; e && *e; ++e)
   {
-    if (IsExecutableFile(own))
-    {
-      return own;
-    }
-    error = std::string("QUADSMOOTH_PVPYTHON='") + own +
-      "' is not an executable file (unset it, or pass --no-figures)";
-    return {};
+    env.emplace_back(*e);
   }
-  if (IsExecutableFile(QUADSMOOTH_PVPYTHON))
+  if (!std::getenv("QUADSMOOTH_PVPYTHON") && *QUADSMOOTH_PVPYTHON &&
+    SystemTools::FileIsExecutable(QUADSMOOTH_PVPYTHON))
   {
-    return QUADSMOOTH_PVPYTHON;
+    env.emplace_back(std::string("QUADSMOOTH_PVPYTHON=") + QUADSMOOTH_PVPYTHON);
   }
-  std::string found = FindInPath("pvpython");
-  if (found.empty())
-  {
-    error = "pvpython not found, needed for the figures (apt-get install paraview "
-            "python3-paraview, set QUADSMOOTH_PVPYTHON, or pass --no-figures)";
-  }
-  return found;
+  return env;
 }
 
 std::string LastLine(const std::string& path)
@@ -141,17 +89,9 @@ std::string LastLine(const std::string& path)
   return last;
 }
 
-// True when the file holds `text` (the renderer's log is a few kilobytes).
-bool FileContains(const std::string& path, const std::string& text)
-{
-  std::ifstream in(path);
-  const std::string contents(
-    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return contents.find(text) != std::string::npos;
-}
-
-// Runs argv with stdout and stderr appended to logPath; returns the exit status or -1.
-int Run(const std::vector<std::string>& argv, const std::string& logPath, std::string& error)
+// Runs argv with env, stdout and stderr in logPath; returns the exit status or -1.
+int Run(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+  const std::string& logPath, std::string& error)
 {
   const int log = ::open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log < 0)
@@ -164,14 +104,19 @@ int Run(const std::vector<std::string>& argv, const std::string& logPath, std::s
   posix_spawn_file_actions_adddup2(&actions, log, STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, log, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  std::vector<char*> args;
-  for (const auto& a : argv)
-  {
-    args.push_back(const_cast<char*>(a.c_str()));
-  }
-  args.push_back(nullptr);
+  auto pointers = [](const std::vector<std::string>& strings) {
+    std::vector<char*> out;
+    for (const auto& s : strings)
+    {
+      out.push_back(const_cast<char*>(s.c_str()));
+    }
+    out.push_back(nullptr);
+    return out;
+  };
+  std::vector<char*> args = pointers(argv);
+  std::vector<char*> envp = pointers(env);
   pid_t pid = 0;
-  const int spawned = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int spawned = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   ::close(log);
   if (spawned != 0)
@@ -199,56 +144,26 @@ int Run(const std::vector<std::string>& argv, const std::string& logPath, std::s
 
 bool RenderCompareFigures(const std::string& folder, std::string& error)
 {
-  const std::string script = FindScript();
-  if (script.empty())
+  const std::string runner = FindRunner();
+  if (runner.empty())
   {
-    error = std::string("the figure script ") + ScriptName +
-      " is not in share/quadsmooth next to this quadsmooth (pass --no-figures to skip figures)";
+    error = std::string("the figure scripts ") + RunnerName + " and " + ScriptName +
+      " are not in share/quadsmooth next to this quadsmooth (pass --no-figures to skip figures)";
     return false;
   }
-  const std::string pvpython = FindPvpython(error);
-  if (pvpython.empty())
-  {
-    return false;
-  }
-  const char* display = std::getenv("DISPLAY");
-  const bool ownDisplay = !display || !*display;
-  std::string xvfb;
-  if (ownDisplay)
-  {
-    xvfb = FindInPath("xvfb-run");
-    if (xvfb.empty())
-    {
-      error = "no DISPLAY and xvfb-run not found, needed for the figures (apt-get install xvfb "
-              "xauth, or pass --no-figures)";
-      return false;
-    }
-  }
+  // The runner picks pvpython and the display (xvfb-run, with its retries); see there.
   const std::string logPath = folder + "/" + LogName;
-  // -a picks the first free display from -n on, but two xvfb-runs started together can pick
-  // the same one, and the loser's pvpython aborts with "bad X server connection" (seen under
-  // ctest -j2 even with a search start of each process's own): that failure, and only that,
-  // is tried again from another display, twice at most.
-  constexpr int DisplayAttempts = 3;
-  int code = 0;
-  for (int attempt = 0; attempt < DisplayAttempts; ++attempt)
+  const int code = Run({ "/bin/sh", runner, folder }, RunnerEnvironment(), logPath, error);
+  if (code < 0)
   {
-    std::vector<std::string> argv;
-    if (ownDisplay)
-    {
-      // 24-bit colour: xvfb-run's default screen is 8 bits deep.
-      argv = { xvfb, "-a", "-n", std::to_string(100 + (::getpid() + 269 * attempt) % 800), "-s",
-        "-screen 0 1280x1024x24" };
-    }
-    argv.insert(argv.end(), { pvpython, script, folder });
-    code = Run(argv, logPath, error);
-    if (code < 0)
+    return false;
+  }
+  if (code == MissingToolStatus)
+  {
+    error = LastLine(logPath);
+    if (!error.empty())
     {
       return false;
-    }
-    if (code == 0 || !ownDisplay || !FileContains(logPath, "bad X server connection"))
-    {
-      break;
     }
   }
   if (code != 0)
