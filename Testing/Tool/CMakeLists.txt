@@ -149,7 +149,7 @@ quadsmooth_case(vtu_pixels_to_vtp EXPECT success
   REFERENCE @FIX@/pixels.vtu
   ARGS @FIX@/pixels.vtu @CASE@/out.vtp --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-  JSON_CHECK "d['input'] is None or (d['input']['InvertedCells'] == 0 and d['output']['InvertedCells'] == 0)")
+  JSON_CHECK "d['input']['InvertedCells'] == 0 and d['output']['InvertedCells'] == 0")
 quadsmooth_case(options_before_paths EXPECT success
   ARGS --sweep gauss-seidel --max-sweeps 200 --tolerance 1e-3 --threads 1
        --metrics @CASE@/metrics.json @FIX@/grid.vtp @CASE@/out.vtp
@@ -174,7 +174,7 @@ quadsmooth_case(quiet EXPECT success QUIET
 quadsmooth_case(zero_sweeps EXPECT success
   ARGS --max-sweeps 0 @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
-  JSON_CHECK "d['sweeps'] in (0, None)")
+  JSON_CHECK "d['sweeps'] == 0")
 quadsmooth_case(clockwise_warns EXPECT success FILTER_VALIDATION
   ARGS @FIX@/clockwise.vtp @CASE@/out.vtp
   OUTPUT @CASE@/out.vtp STDERR_MATCH "quadsmooth: warning: [^\n]*clockwise")
@@ -204,7 +204,7 @@ foreach (method elastic laplacian giuliani giuliani-sarrate-huerta product)
   quadsmooth_case(method_${method} EXPECT success
     ARGS --method ${method} @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
     OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-    JSON_CHECK "d['settings']['method'] == '${method}' and d['converged'] in (True, 1)")
+    JSON_CHECK "d['settings']['method'] == '${method}' and d['converged'] is True")
 endforeach ()
 quadsmooth_case(method_default_is_elastic EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
@@ -223,13 +223,13 @@ quadsmooth_case(bad_number EXPECT usage
   ERROR_MATCH "invalid value 'abc' for --tolerance")
 quadsmooth_case(out_of_range EXPECT usage
   ARGS --relaxation 2 @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "--relaxation")
+  ERROR_MATCH "invalid value '2' for --relaxation: expected a number from 0[.]01 to 1")
 quadsmooth_case(bad_method EXPECT usage
   ARGS --method spline @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "invalid value 'spline' for --method: expected one of elastic, laplacian, giuliani, giuliani-sarrate-huerta, product")
 quadsmooth_case(bad_sweep EXPECT usage
   ARGS --sweep fast @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "jacobi")
+  ERROR_MATCH "invalid value 'fast' for --sweep: expected 'jacobi', 'gauss-seidel' or 'colored-gauss-seidel'")
 quadsmooth_case(missing_paths EXPECT usage ARGS --quiet
   ERROR_MATCH "missing INPUT and OUTPUT")
 quadsmooth_case(missing_output EXPECT usage ARGS @FIX@/grid.vtp
@@ -256,19 +256,19 @@ quadsmooth_case(garbage_vtp EXPECT failure
   ERROR_MATCH "garbage[.]vtp' is not a VTK XML PolyData")
 quadsmooth_case(garbage_vtk EXPECT failure
   ARGS @FIX@/garbage.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "not a legacy VTK file")
+  ERROR_MATCH "garbage[.]vtk' is not a legacy VTK file [(]no valid '# vtk DataFile' header[)]")
 quadsmooth_case(garbage_vtu EXPECT failure
   ARGS @FIX@/garbage.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "not a VTK XML UnstructuredGrid")
 quadsmooth_case(truncated_vtp EXPECT failure
   ARGS @FIX@/truncated.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "truncated[.]vtp")
+  ERROR_MATCH "cannot read input '[^']*truncated[.]vtp': Error parsing XML")
 quadsmooth_case(empty_mesh EXPECT failure
   ARGS @FIX@/empty.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "[Pp]oints")
+  ERROR_MATCH "cannot read input '[^']*empty[.]vtp': No Points element")
 quadsmooth_case(legacy_image EXPECT failure
   ARGS @FIX@/image.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "STRUCTURED_POINTS")
+  ERROR_MATCH "image[.]vtk' is a legacy VTK STRUCTURED_POINTS data set. expected POLYDATA or UNSTRUCTURED_GRID of quads")
 quadsmooth_case(vtu_with_triangle EXPECT failure
   ARGS @FIX@/triangle.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "cell 35 is a vtkTriangle")
@@ -283,37 +283,37 @@ quadsmooth_case(missing_fixed_array EXPECT failure
   ERROR_MATCH "no point array 'pinned'")
 quadsmooth_case(unwritable_output EXPECT failure
   ARGS @FIX@/grid.vtp /proc/forbidden/out.vtp OUTPUT /proc/forbidden/out.vtp
-  ERROR_MATCH "/proc/forbidden/out[.]vtp")
+  ERROR_MATCH "cannot create '/proc/forbidden/out[.]vtp': No such file or directory")
 quadsmooth_case(output_is_folder EXPECT failure
   ARGS @FIX@/grid.vtp @FIX@/folder.vtp
   ERROR_MATCH "folder[.]vtp' is a folder")
 quadsmooth_case(unwritable_metrics EXPECT failure
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics /proc/forbidden/m.json
   OUTPUT @CASE@/out.vtp METRICS /proc/forbidden/m.json
-  ERROR_MATCH "--metrics: .*/proc/forbidden/m[.]json")
+  ERROR_MATCH "--metrics: cannot create '/proc/forbidden/m[.]json': No such file or directory")
 
 # --- meshes only the filter can reject (exit 1, filter's message)
 quadsmooth_case(triangle EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/triangle.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "triangle")
+  ERROR_MATCH "the smoother rejected the mesh: cell 35 is a triangle[^\n]*only quads")
 quadsmooth_case(zero_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/zerosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "size")
+  ERROR_MATCH "the size array 'size' has the value 0 at point 24[^\n]*finite and positive")
 quadsmooth_case(negative_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/negsize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "size")
+  ERROR_MATCH "the size array 'size' has the value -1 at point 24[^\n]*finite and positive")
 quadsmooth_case(nan_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/nansize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "size")
+  ERROR_MATCH "the size array 'size' has the value nan at point 24[^\n]*finite and positive")
 quadsmooth_case(nan_coordinates EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/nancoords.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "finite")
+  ERROR_MATCH "the smoother rejected the mesh: point 24 has a non-finite coordinate")
 quadsmooth_case(non_planar EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/nonplanar.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "planar")
+  ERROR_MATCH "the smoother rejected the mesh: the mesh is not planar: a point lies [0-9.e+-]+ off the best plane")
 quadsmooth_case(edge_three_quads EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/threequads.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "edge")
+  ERROR_MATCH "the smoother rejected the mesh: the edge between points 23 and 24 is shared by 3 quads")
 quadsmooth_case(inf_coordinates EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/infcoords.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "point 24 has a non-finite coordinate")

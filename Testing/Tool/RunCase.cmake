@@ -124,11 +124,13 @@ d = json.load(open(sys.argv[1]))
 for k in ("input", "output", "sweeps", "converged", "seconds", "settings"):
     assert k in d, "missing key " + k
 assert isinstance(d["settings"], dict) and d["settings"], "empty settings"
-assert d["input"] is None or isinstance(d["input"], dict)
-if d["output"] is not None:
-    assert isinstance(d["sweeps"], int) and d["sweeps"] >= 0, "sweeps"
-    assert isinstance(d["converged"], bool), "converged"
-    assert set(d["input"]) == set(d["output"]), "input/output keys differ"
+# The filter always reports its QualitySummary, so both meshes' figures must be there (null
+# is only for a filter without one, which the tool then warns about).
+assert isinstance(d["input"], dict) and d["input"], "input quality missing"
+assert isinstance(d["output"], dict) and d["output"], "output quality missing"
+assert isinstance(d["sweeps"], int) and d["sweeps"] >= 0, "sweeps"
+assert isinstance(d["converged"], bool), "converged"
+assert set(d["input"]) == set(d["output"]), "input/output keys differ"
 assert isinstance(d["seconds"], (int, float)) and d["seconds"] >= 0, "seconds"
 assert eval(sys.argv[2]), "JSON_CHECK failed: " + sys.argv[2]
 ]=])

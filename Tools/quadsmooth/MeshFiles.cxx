@@ -165,7 +165,8 @@ LegacyKind LegacyDataSetKind(const std::string& path, std::string& error)
   }
   if (capture->HasError())
   {
-    error = "input " + Quoted(path) + " is not a legacy VTK file (" + capture->FirstError() + ")";
+    // Not VTK's own message: it quotes the offending line, which for garbage is binary.
+    error = "input " + Quoted(path) + " is not a legacy VTK file (no valid '# vtk DataFile' header)";
     return LegacyKind::Other;
   }
   const std::pair<const char*, bool> others[] = {
