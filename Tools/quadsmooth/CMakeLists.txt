@@ -35,7 +35,8 @@ target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
 # The filter's public API names the methods and sweep modes (vtkElasticQuadSmoother).
 target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing)
 # The metrics and compare JSON: ParaView's vendored nlohmann json (header only).
-target_link_libraries(QuadsmoothCommon PUBLIC VTK::nlohmannjson PRIVATE VTK::vtksys)
+# vtksys::SystemTools: the file name parts (FileFormats.h, which the unit tests include too).
+target_link_libraries(QuadsmoothCommon PUBLIC VTK::nlohmannjson VTK::vtksys)
 target_compile_features(QuadsmoothCommon PUBLIC cxx_std_17)
 
 add_executable(quadsmooth

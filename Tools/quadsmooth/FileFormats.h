@@ -1,9 +1,11 @@
 // Which file extensions quadsmooth reads and writes.
 //
-// Kept apart from MeshFiles (which needs VTK) so the command-line parser can reject an
-// unsupported extension up front, before any file is opened, and stay testable without VTK.
+// Kept apart from MeshFiles (which reads and writes) so the command-line parser can reject an
+// unsupported extension up front, before any file is opened, and stay testable on its own.
 #ifndef quadsmooth_FileFormats_h
 #define quadsmooth_FileFormats_h
+
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
@@ -15,15 +17,15 @@ namespace quadsmooth
 /** Lower-cased extension including the dot ("mesh.VTP" -> ".vtp"), "" if none. */
 inline std::string FileExtension(const std::string& path)
 {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  // A dot in a folder name or a leading dot (".vtp", a hidden file) is not an extension.
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) ||
-    dot == (slash == std::string::npos ? 0 : slash + 1))
+  const std::string name = vtksys::SystemTools::GetFilenameName(path);
+  const std::size_t dot = name.find_last_of('.');
+  // A dot in a folder name (not in `name`) or a leading dot (".vtp", a hidden file) is not an
+  // extension.
+  if (dot == std::string::npos || dot == 0)
   {
     return {};
   }
-  std::string ext = path.substr(dot);
+  std::string ext = name.substr(dot);
   std::transform(ext.begin(), ext.end(), ext.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
