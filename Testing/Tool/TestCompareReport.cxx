@@ -1,4 +1,4 @@
-// Unit tests of quadsmooth compare's table, JSON and CSV (no VTK involved). The JSON is
+// Unit tests of quadsmooth compare's table, JSON and CSV (no file read, no pipeline run). The JSON is
 // checked for validity end to end (Testing/Tool/CheckCompare.py); here: content and layout.
 #include "CompareReport.h"
 

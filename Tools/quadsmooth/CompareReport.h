@@ -2,8 +2,8 @@
 // inverted cells, sweeps, convergence and time, one row per method after the raw mesh), the
 // JSON of every run, and the CSV of the m_d trade-off sweep.
 //
-// Plain C++ on copies of the QualitySummary (no VTK), like QualityReport, so the formats are
-// unit tested without running the smoother.
+// Works on copies of the QualitySummary (no data set, no pipeline), like QualityReport, so the
+// formats are unit tested without running the smoother.
 #ifndef quadsmooth_CompareReport_h
 #define quadsmooth_CompareReport_h
 

@@ -1,8 +1,8 @@
 // Formatting of the smoother's "QualitySummary" as a terminal table and as JSON.
 //
 // Works on a plain copy of the array (names + two tuples) rather than on vtkDataArray so it
-// can be unit tested without VTK and so the tool's presentation does not depend on how the
-// filter stores the numbers.
+// can be unit tested without running the smoother and so the tool's presentation does not
+// depend on how the filter stores the numbers. The JSON is VTK's vendored nlohmann json.
 #ifndef quadsmooth_QualityReport_h
 #define quadsmooth_QualityReport_h
 
