@@ -1,5 +1,6 @@
-// Unit tests of quadsmooth compare's table, JSON and CSV (no file read, no pipeline run). The JSON is
-// checked for validity end to end (Testing/Tool/CheckCompare.py); here: content and layout.
+// Unit tests of quadsmooth compare's table, JSON and CSV (no file read, no pipeline run). The
+// JSON is checked for validity end to end (Testing/Tool/TestCompare.py); here: content and
+// layout.
 #include "CompareReport.h"
 
 #include <gtest/gtest.h>
