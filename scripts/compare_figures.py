@@ -2,8 +2,9 @@
 
     xvfb-run -a pvpython scripts/compare_figures.py DIR
 
-`quadsmooth compare` runs this itself (from share/quadsmooth in the build
-tree). DIR holds metrics.json and the meshes it names (raw.vtp, one .vtp per
+`quadsmooth compare` runs this itself through compare_figures.sh beside it (in
+share/quadsmooth), which picks pvpython and the display (xvfb-run without
+DISPLAY, with retries). DIR holds metrics.json and the meshes it names (raw.vtp, one .vtp per
 method, each with the cell arrays OddyDistortion, SideSizeError and
 GrowthError). Writes into DIR:
 
