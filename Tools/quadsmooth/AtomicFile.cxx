@@ -1,5 +1,7 @@
 #include "AtomicFile.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -85,21 +87,20 @@ std::string Describe(int err)
 AtomicFile::~AtomicFile()
 {
   this->Discard();
+  this->ForgetPrevious();
 }
 
 bool AtomicFile::Create(const std::string& finalPath, std::string& error)
 {
   this->Discard();
-  const std::size_t slash = finalPath.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? std::string(".") : finalPath.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? finalPath : finalPath.substr(slash + 1);
+  const std::string dir = vtksys::SystemTools::GetFilenamePath(finalPath); // "" for "out.vtp"
+  const std::string name = vtksys::SystemTools::GetFilenameName(finalPath);
   if (name.empty())
   {
     error = "output path '" + finalPath + "' names a folder, not a file";
     return false;
   }
-  struct stat st;
-  if (::stat(finalPath.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+  if (vtksys::SystemTools::FileIsDirectory(finalPath))
   {
     error = "output path '" + finalPath + "' is a folder, not a file";
     return false;
@@ -108,7 +109,7 @@ bool AtomicFile::Create(const std::string& finalPath, std::string& error)
   // Keep the extension at the end so the temporary is recognisably the same kind of file.
   const std::size_t dot = name.find_last_of('.');
   const std::string ext = (dot == std::string::npos || dot == 0) ? std::string() : name.substr(dot);
-  std::string pattern = (slash == std::string::npos ? std::string() : dir) + "." + name +
+  std::string pattern = (dir.empty() ? std::string() : dir + "/") + "." + name +
     ".quadsmooth-XXXXXX" + ext;
   std::vector<char> buffer(pattern.begin(), pattern.end());
   buffer.push_back('\0');
@@ -118,7 +119,10 @@ bool AtomicFile::Create(const std::string& finalPath, std::string& error)
   {
     const int err = errno;
     error = "cannot create '" + finalPath + "': " + Describe(err) +
-      (err == ENOENT || err == ENOTDIR ? " (folder '" + dir + "' does not exist)" : "");
+      (err == ENOENT || err == ENOTDIR
+        ? " (folder '" + (dir.empty() ? std::string(".") : dir) + "' " +
+          (vtksys::SystemTools::FileExists(dir, true) ? "is a file" : "does not exist") + ")"
+        : "");
     return false;
   }
   // mkstemps creates mode 0600; give the final file the usual permissions (0666 minus umask)
@@ -157,6 +161,74 @@ bool AtomicFile::Commit(std::string& error)
   this->Slot = -1;
   this->Temp.clear();
   return true;
+}
+
+bool AtomicFile::CommitKeepingPrevious(std::string& error)
+{
+  this->ForgetPrevious();
+  if (this->Temp.empty())
+  {
+    error = "internal error: nothing to commit for '" + this->Final + "'";
+    return false;
+  }
+  // The temporary's name is unique in the folder (mkstemps), so is this one.
+  const std::string previous = this->Temp + ".previous";
+  if (::link(this->Final.c_str(), previous.c_str()) == 0)
+  {
+    this->Previous = previous;
+    this->PreviousSlot = RegisterPending(previous);
+  }
+  else if (const int err = errno; err != ENOENT)
+  {
+    if (vtksys::SystemTools::FileIsDirectory(this->Final))
+    {
+      error = "output path '" + this->Final + "' is a folder, not a file";
+      return false;
+    }
+    error = "cannot keep the previous '" + this->Final + "' while replacing it: " + Describe(err);
+    return false;
+  }
+  if (!this->Commit(error))
+  {
+    this->ForgetPrevious();
+    return false;
+  }
+  this->Undoable = true;
+  return true;
+}
+
+bool AtomicFile::RestorePrevious(std::string& error)
+{
+  if (!this->Undoable)
+  {
+    error = "internal error: nothing to restore for '" + this->Final + "'";
+    return false;
+  }
+  const bool restored = this->Previous.empty()
+    ? ::unlink(this->Final.c_str()) == 0 || errno == ENOENT
+    : std::rename(this->Previous.c_str(), this->Final.c_str()) == 0;
+  if (const int err = errno; !restored)
+  {
+    error = "cannot restore the previous '" + this->Final + "': " + Describe(err);
+    return false;
+  }
+  UnregisterPending(this->PreviousSlot);
+  this->PreviousSlot = -1;
+  this->Previous.clear();
+  this->Undoable = false;
+  return true;
+}
+
+void AtomicFile::ForgetPrevious()
+{
+  if (!this->Previous.empty())
+  {
+    ::unlink(this->Previous.c_str());
+    this->Previous.clear();
+  }
+  UnregisterPending(this->PreviousSlot);
+  this->PreviousSlot = -1;
+  this->Undoable = false;
 }
 
 void AtomicFile::Discard()

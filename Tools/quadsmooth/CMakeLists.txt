@@ -14,7 +14,8 @@ endif ()
 # modules used here is cheap (VTK_DIR is already known) and makes this folder independent of
 # the exact ParaView COMPONENTS list.
 find_package(VTK 9.2 REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML)
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMisc IOLegacy IOXML
+             nlohmannjson vtksys)
 
 if (PROJECT_VERSION)
   set(quadsmooth_version "${PROJECT_VERSION}")
@@ -22,8 +23,8 @@ else ()
   set(quadsmooth_version "0.1.0")
 endif ()
 
-# Plain C++ (no VTK): command-line parsing and report formatting. A separate library so the
-# unit tests in Testing/Tool can link it without VTK.
+# Command-line parsing and report formatting (no file, no pipeline). A separate library so the
+# unit tests in Testing/Tool can link it without the rest of the tool.
 add_library(QuadsmoothCommon STATIC
   CommandLine.cxx
   CompareReport.cxx
@@ -31,8 +32,11 @@ add_library(QuadsmoothCommon STATIC
   QualityReport.cxx
 )
 target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-# The core (plain C++, no VTK) names the smoothing methods.
-target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuadCore)
+# The filter's public API names the methods and sweep modes (vtkElasticQuadSmoother).
+target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing)
+# The metrics and compare JSON: ParaView's vendored nlohmann json (header only).
+# vtksys::SystemTools: the file name parts (FileFormats.h, which the unit tests include too).
+target_link_libraries(QuadsmoothCommon PUBLIC VTK::nlohmannjson VTK::vtksys)
 target_compile_features(QuadsmoothCommon PUBLIC cxx_std_17)
 
 add_executable(quadsmooth
@@ -57,14 +61,19 @@ target_link_libraries(quadsmooth
     VTK::CommonMisc
     VTK::IOLegacy
     VTK::IOXML
+    VTK::vtksys
 )
 target_compile_definitions(quadsmooth PRIVATE "QUADSMOOTH_VERSION=\"${quadsmooth_version}\"")
 include(GNUInstallDirs)
 
-# compare's figures: pvpython scripts copied to share/quadsmooth beside bin/ (the tool looks
-# there first, so an installed tool finds its installed copy), and pvpython's path as found
-# now (the tool falls back to PATH, and QUADSMOOTH_PVPYTHON overrides both).
+# compare's figures: the runner compare_figures.sh (pvpython directly or under xvfb-run) and
+# the pvpython scripts, copied to share/quadsmooth beside bin/ (the tool looks there first,
+# so an installed tool finds its installed copy), and pvpython's path as found now (passed
+# to the runner as QUADSMOOTH_PVPYTHON unless the user set that; the runner falls back to
+# PATH).
+set(quadsmooth_figure_runner "${PROJECT_SOURCE_DIR}/scripts/compare_figures.sh")
 set(quadsmooth_figure_scripts
+  "${quadsmooth_figure_runner}"
   "${PROJECT_SOURCE_DIR}/scripts/compare_figures.py"
   "${PROJECT_SOURCE_DIR}/scripts/render_figure.py"
   "${PROJECT_SOURCE_DIR}/scripts/plot_tradeoff.py")
@@ -87,7 +96,10 @@ endif ()
 target_compile_definitions(quadsmooth PRIVATE
   "QUADSMOOTH_FIGURE_SCRIPT_DIR=\"${quadsmooth_script_dir}\""
   "QUADSMOOTH_PVPYTHON=\"${QUADSMOOTH_PVPYTHON_EXECUTABLE}\"")
-install(FILES ${quadsmooth_figure_scripts} DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
+set(quadsmooth_figure_python ${quadsmooth_figure_scripts})
+list(REMOVE_ITEM quadsmooth_figure_python "${quadsmooth_figure_runner}")
+install(FILES ${quadsmooth_figure_python} DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
+install(PROGRAMS "${quadsmooth_figure_runner}" DESTINATION "${CMAKE_INSTALL_DATADIR}/quadsmooth")
 set_target_properties(quadsmooth PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
   # Installed next to the project's libraries (bin/ and lib/ of one prefix): find

@@ -2,6 +2,8 @@
 
 #include "FileFormats.h"
 
+#include <vtksys/SystemTools.hxx>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -103,6 +105,51 @@ bool SplitList(const std::string& text, std::vector<std::string>& items)
   }
 }
 
+// The filter's names of its Methods and SweepModes values: 0, 1, ... until the first value
+// without a name. Parsing and messages both go through these, so the tool knows no name of
+// its own.
+using NameOf = const char* (*)(int); // GetMethodName(int) or GetSweepModeName(int)
+
+bool ParseName(NameOf nameOf, const std::string& text, int& value)
+{
+  for (int v = 0; const char* name = nameOf(v); ++v)
+  {
+    if (text == name)
+    {
+      value = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+// "a, b, c" (separator ", ") or "'a', 'b' or 'c'" (quoted, "or" before the last).
+std::string NameList(NameOf nameOf, bool quotedWithOr)
+{
+  std::vector<std::string> names;
+  for (int v = 0; const char* name = nameOf(v); ++v)
+  {
+    names.emplace_back(quotedWithOr ? "'" + std::string(name) + "'" : std::string(name));
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    list += i == 0 ? "" : (quotedWithOr && i + 1 == names.size() ? " or " : ", ");
+    list += names[i];
+  }
+  return list;
+}
+
+bool ParseMethod(const std::string& text, int& method)
+{
+  return ParseName(&vtkElasticQuadSmoother::GetMethodName, text, method);
+}
+
+std::string MethodNames()
+{
+  return NameList(&vtkElasticQuadSmoother::GetMethodName, false);
+}
+
 std::string BadValue(const std::string& name, const std::string& value, const char* expected)
 {
   return "invalid value '" + value + "' for " + name + ": expected " + expected;
@@ -167,10 +214,10 @@ const std::vector<OptionSpec>& OptionTable()
       } },
     { "--method", true,
       [](Options& o, const std::string& v) -> std::string {
-        ElasticQuad::SmoothingMethod method;
-        if (!ElasticQuad::ParseSmoothingMethod(v, method))
+        int method = 0;
+        if (!ParseMethod(v, method))
         {
-          return BadValue("--method", v, ("one of " + ElasticQuad::SmoothingMethodNames()).c_str());
+          return BadValue("--method", v, ("one of " + MethodNames()).c_str());
         }
         o.Method = method;
         return {};
@@ -178,23 +225,13 @@ const std::vector<OptionSpec>& OptionTable()
       ForSmooth }, // compare runs every method, or those of --methods
     { "--sweep", true,
       [](Options& o, const std::string& v) -> std::string {
-        if (v == "jacobi")
+        int mode = 0;
+        if (!ParseName(&vtkElasticQuadSmoother::GetSweepModeName, v, mode))
         {
-          o.Sweep = SweepMode::Jacobi;
+          return BadValue(
+            "--sweep", v, NameList(&vtkElasticQuadSmoother::GetSweepModeName, true).c_str());
         }
-        else if (v == "gauss-seidel")
-        {
-          o.Sweep = SweepMode::GaussSeidel;
-        }
-        else if (v == "colored-gauss-seidel")
-        {
-          o.Sweep = SweepMode::ColoredGaussSeidel;
-        }
-        else
-        {
-          return BadValue("--sweep", v,
-            "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'");
-        }
+        o.Sweep = mode;
         return {};
       } },
     IntegerOption("--max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::MaxSweeps),
@@ -250,16 +287,15 @@ const std::vector<OptionSpec>& OptionTable()
         if (!SplitList(v, names))
         {
           return BadValue("--methods", v,
-            ("comma-separated method names (" + ElasticQuad::SmoothingMethodNames() + ")").c_str());
+            ("comma-separated method names (" + MethodNames() + ")").c_str());
         }
-        std::vector<ElasticQuad::SmoothingMethod> methods;
+        std::vector<int> methods;
         for (const auto& name : names)
         {
-          ElasticQuad::SmoothingMethod method;
-          if (!ElasticQuad::ParseSmoothingMethod(name, method))
+          int method = 0;
+          if (!ParseMethod(name, method))
           {
-            return "--methods: unknown method '" + name + "' (methods: " +
-              ElasticQuad::SmoothingMethodNames() + ")";
+            return "--methods: unknown method '" + name + "' (methods: " + MethodNames() + ")";
           }
           if (std::find(methods.begin(), methods.end(), method) != methods.end())
           {
@@ -312,8 +348,7 @@ const std::vector<OptionSpec>& OptionTable()
 // "meshes/plate.vtp" -> "plate-compare" (in the current folder, not next to the input).
 std::string DefaultCompareDir(const std::string& inputPath)
 {
-  const std::size_t slash = inputPath.find_last_of('/');
-  std::string name = slash == std::string::npos ? inputPath : inputPath.substr(slash + 1);
+  std::string name = vtksys::SystemTools::GetFilenameName(inputPath);
   const std::string ext = FileExtension(name);
   name = name.substr(0, name.size() - ext.size());
   return (name.empty() ? std::string("quadsmooth") : name) + "-compare";
@@ -569,7 +604,8 @@ Options (before or after the paths; '--name=value' also works):
   --fixed-array NAME      point array marking pinned vertices (non-zero = fixed)
   --method NAME           elastic (default: Blecua & Falco's springs), or a baseline:
                           laplacian, giuliani, giuliani-sarrate-huerta, product (the
-                          last three are reconstructions: README.md, "Smoothing methods")
+                          last three are reconstructions: docs/method.md, "Smoothing
+                          methods"; their comparison on the sample meshes: docs/results.md)
   --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
                           (sequential) or jacobi (parallel, many more sweeps)
   --max-sweeps N          sweep cap (filter default 5000)
