@@ -14,6 +14,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <utility>
 
 namespace
 {
@@ -45,7 +46,7 @@ TEST(BadInput, PolygonIsRejected)
   auto mesh = MakeGrid(3, 3, 0.1);
   const vtkIdType pentagon[5] = { 0, 1, 2, 6, 5 };
   mesh->GetPolys()->InsertNextCell(5, pentagon);
-  ExpectRejected(mesh, "a polygon with 5 points");
+  ExpectRejected(mesh, "cell 9 is a polygon with 5 points; only quads are accepted");
 }
 
 TEST(BadInput, LinesMixedInAreRejected)
@@ -55,7 +56,7 @@ TEST(BadInput, LinesMixedInAreRejected)
   const vtkIdType line[2] = { 0, 1 };
   lines->InsertNextCell(2, line);
   mesh->SetLines(lines);
-  ExpectRejected(mesh, "1 line cells; only quads");
+  ExpectRejected(mesh, "the input has 1 line cells; only quads are accepted");
 }
 
 TEST(BadInput, VertexCellsMixedInAreRejected)
@@ -86,7 +87,8 @@ TEST(BadInput, SizeArrayOfTheWrongLengthIsRejected)
     auto mesh = MakeGrid(3, 3, 0.1);
     vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->SetNumberOfTuples(values);
     vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->Fill(1.0);
-    ExpectRejected(mesh, "has " + std::to_string(values) + " values for 16 points");
+    ExpectRejected(
+      mesh, "the size array 'size' has " + std::to_string(values) + " values for 16 points");
   }
 }
 
@@ -94,13 +96,15 @@ TEST(BadInput, MissingSizeArrayIsRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   mesh->GetPointData()->RemoveArray("size");
-  ExpectRejected(mesh, "no point array named 'size'");
+  ExpectRejected(mesh,
+    "no point array named 'size' holds the desired sizes (choose one with "
+    "SetInputArrayToProcess(0, ...))");
 }
 
 TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
-  ExpectRejected(mesh, "no point array named 'h'", [](vtkElasticQuadSmoother* smoother) {
+  ExpectRejected(mesh, "no point array named 'h' holds the desired sizes", [](vtkElasticQuadSmoother* smoother) {
     smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "h");
   });
   mesh->GetPointData()->GetArray("size")->SetName("h");
@@ -113,13 +117,16 @@ TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
 
 TEST(BadInput, NonPositiveOrNonFiniteSizesAreRejected)
 {
-  for (const double bad : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
-         std::numeric_limits<double>::infinity() })
+  const std::pair<double, const char*> cases[] = { { 0.0, "0" }, { -1.0, "-1" },
+    { std::numeric_limits<double>::quiet_NaN(), "nan" },
+    { std::numeric_limits<double>::infinity(), "inf" } };
+  for (const auto& [bad, printed] : cases)
   {
     auto mesh = MakeGrid(3, 3, 0.1);
     SetSize(mesh, 5, bad);
     SCOPED_TRACE(bad);
-    ExpectRejected(mesh, "at point 5; sizes must be finite and positive");
+    ExpectRejected(mesh, std::string("the size array 'size' has the value ") + printed +
+        " at point 5; sizes must be finite and positive");
   }
 }
 
@@ -132,16 +139,16 @@ TEST(BadInput, MultiComponentSizeIsRejected)
   size->SetNumberOfTuples(mesh->GetNumberOfPoints());
   size->Fill(1.0);
   mesh->GetPointData()->AddArray(size);
-  ExpectRejected(mesh, "has 2 components; it needs exactly 1");
+  ExpectRejected(mesh, "the size array 'size' has 2 components; it needs exactly 1");
 }
 
 TEST(BadInput, NonFiniteCoordinatesAreRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   mesh->GetPoints()->SetPoint(6, std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0);
-  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate (NaN or infinity)");
   mesh->GetPoints()->SetPoint(6, 1.0, std::numeric_limits<double>::infinity(), 0.0);
-  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate (NaN or infinity)");
 }
 
 TEST(BadInput, NonPlanarMeshIsRejected)
@@ -150,7 +157,7 @@ TEST(BadInput, NonPlanarMeshIsRejected)
   double p[3];
   mesh->GetPoint(5, p);
   mesh->GetPoints()->SetPoint(5, p[0], p[1], 0.3);
-  ExpectRejected(mesh, "the mesh is not planar");
+  ExpectRejected(mesh, "the mesh is not planar: a point lies ");
 }
 
 TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)
@@ -163,7 +170,8 @@ TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)
   vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->InsertNextTuple1(1.0);
   const vtkIdType quad[4] = { 1, 4, extra2, extra };
   mesh->GetPolys()->InsertNextCell(4, quad);
-  ExpectRejected(mesh, "is shared by 3 quads");
+  ExpectRejected(
+    mesh, "the edge between points 1 and 4 is shared by 3 quads (at most 2 allowed)");
 }
 
 TEST(BadInput, DegenerateQuadIsRejected)
@@ -171,7 +179,7 @@ TEST(BadInput, DegenerateQuadIsRejected)
   auto mesh = MakeGrid(2, 2, 0.0);
   const vtkIdType quad[4] = { 0, 1, 1, 3 };
   mesh->GetPolys()->InsertNextCell(4, quad);
-  ExpectRejected(mesh, "uses point 1 twice");
+  ExpectRejected(mesh, "cell 4 uses point 1 twice (a degenerate quad)");
 }
 
 TEST(BadInput, MissingFixedPointArrayIsRejected)
