@@ -217,19 +217,55 @@ vtkNew<vtkDoubleArray> NewCellArray(const char* name, vtkIdType numberOfCells)
   return array;
 }
 
-std::string ReadFixedPoints(
-  vtkPolyData* input, const std::string& name, std::vector<std::uint8_t>& pinned)
+// The array the user chose with SetInputArrayToProcess(1, ...), as the algorithm's own
+// lookup found it (so with the association the user set), or none.
+struct FixedPointsArray
 {
-  vtkDataArray* mask = input->GetPointData()->GetArray(name.c_str());
+  std::string Name; ///< "" when no fixed points were asked for
+  vtkDataArray* Array = nullptr;
+  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+};
+
+const char* DescribeAssociation(int association)
+{
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      return "a cell array";
+    case vtkDataObject::FIELD_ASSOCIATION_NONE:
+      return "a field array";
+    default:
+      return "not a point array";
+  }
+}
+
+// The fixed-point mask: a point array of one component and exactly one value per point.
+std::string ReadFixedPoints(
+  const FixedPointsArray& fixed, vtkIdType numberOfPoints, std::vector<std::uint8_t>& pinned)
+{
+  const std::string& name = fixed.Name;
+  vtkDataArray* mask = fixed.Array;
   if (!mask)
   {
     return "no point array named '" + name + "' for the fixed points";
   }
+  if (fixed.Association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return "the fixed-point array '" + name + "' is " +
+      DescribeAssociation(fixed.Association) +
+      "; the fixed points need a point array (one value per point)";
+  }
   if (mask->GetNumberOfComponents() != 1)
   {
-    return "the fixed-point array '" + name + "' must have 1 component";
+    return "the fixed-point array '" + name + "' has " +
+      std::to_string(mask->GetNumberOfComponents()) + " components; it needs exactly 1";
   }
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (mask->GetNumberOfTuples() != numberOfPoints)
+  {
+    return "the fixed-point array '" + name + "' has " +
+      std::to_string(mask->GetNumberOfTuples()) + " values for " +
+      std::to_string(numberOfPoints) + " points";
+  }
   pinned.resize(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
@@ -241,7 +277,7 @@ std::string ReadFixedPoints(
 // Reads and checks the whole input into `prepared`: quads, points in their plane, sizes, the
 // fixed-point mask, and the orientation. An error names what is wrong; nothing is written.
 std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
-  vtkDataArray* sizeArray, PreparedMesh& prepared)
+  vtkDataArray* sizeArray, const FixedPointsArray& fixed, PreparedMesh& prepared)
 {
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
@@ -275,9 +311,8 @@ std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
   {
     return error;
   }
-  const std::string pinnedName = SelectedArrayName(filter, 1);
-  if (!pinnedName.empty() &&
-    !(error = ReadFixedPoints(input, pinnedName, prepared.Pinned)).empty())
+  if (!fixed.Name.empty() &&
+    !(error = ReadFixedPoints(fixed, numberOfPoints, prepared.Pinned)).empty())
   {
     return error;
   }
@@ -513,8 +548,17 @@ int vtkElasticQuadSmoother::RequestData(
   }
 
   // Read and check everything before touching the output, so a bad input leaves it empty.
+  // Both arrays through the algorithm's own lookup, which honours the association the user
+  // set with SetInputArrayToProcess (PrepareMesh checks that the mask is point data).
+  FixedPointsArray fixed;
+  fixed.Name = SelectedArrayName(this, 1);
+  if (!fixed.Name.empty())
+  {
+    fixed.Array = this->GetInputArrayToProcess(1, inputVector, fixed.Association);
+  }
   PreparedMesh prepared;
-  const std::string error = PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), prepared);
+  const std::string error =
+    PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), fixed, prepared);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);

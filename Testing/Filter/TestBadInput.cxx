@@ -4,7 +4,9 @@
 #include "vtkElasticQuadSmoother.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -189,6 +191,95 @@ TEST(BadInput, MissingFixedPointArrayIsRejected)
     [](vtkElasticQuadSmoother* smoother) {
       smoother->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "pins");
     });
+}
+
+// A mask of `tuples` values and `components` components named `name`, in point or cell
+// data, pinning its first value.
+void AddMask(vtkPolyData* mesh, const char* name, vtkIdType tuples, int components = 1,
+  bool cellData = false)
+{
+  vtkNew<vtkIntArray> mask;
+  mask->SetName(name);
+  mask->SetNumberOfComponents(components);
+  mask->SetNumberOfTuples(tuples);
+  mask->Fill(0);
+  if (tuples > 0)
+  {
+    mask->SetComponent(0, 0, 1);
+  }
+  (cellData ? static_cast<vtkDataSetAttributes*>(mesh->GetCellData())
+            : static_cast<vtkDataSetAttributes*>(mesh->GetPointData()))
+    ->AddArray(mask);
+}
+
+void ChoosePins(vtkElasticQuadSmoother* smoother, int association)
+{
+  smoother->SetInputArrayToProcess(1, 0, 0, association, "pins");
+}
+
+TEST(BadInput, FixedPointArrayOfTheWrongLengthIsRejected)
+{
+  // In memory nothing guarantees one value per point (a reader would refuse such a file):
+  // a short mask must not be read past its end, a long one not silently cut.
+  for (const vtkIdType values : { vtkIdType(0), vtkIdType(1), vtkIdType(15), vtkIdType(17) })
+  {
+    auto mesh = MakeGrid(3, 3, 0.1); // 16 points
+    AddMask(mesh, "pins", values);
+    SCOPED_TRACE(values);
+    ExpectRejected(mesh,
+      "the fixed-point array 'pins' has " + std::to_string(values) + " values for 16 points",
+      [](vtkElasticQuadSmoother* smoother) {
+        ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      });
+  }
+}
+
+TEST(BadInput, MultiComponentFixedPointArrayIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  AddMask(mesh, "pins", mesh->GetNumberOfPoints(), 3);
+  ExpectRejected(mesh, "the fixed-point array 'pins' has 3 components; it needs exactly 1",
+    [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    });
+}
+
+TEST(BadInput, CellDataFixedPointArrayIsNotTaken)
+{
+  const std::string notPointData = "the fixed-point array 'pins' is a cell array; the fixed "
+                                   "points need a point array (one value per point)";
+  // Only a cell array of that name: asked for in cell data (or points-then-cells, which falls
+  // back on it), it is named as the wrong kind; asked for in point data, it is not found.
+  {
+    auto mesh = MakeGrid(3, 3, 0.1);
+    AddMask(mesh, "pins", mesh->GetNumberOfCells(), 1, true);
+    for (const int association :
+      { vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS })
+    {
+      SCOPED_TRACE(association);
+      ExpectRejected(mesh, notPointData,
+        [association](vtkElasticQuadSmoother* smoother) { ChoosePins(smoother, association); });
+    }
+    ExpectRejected(mesh, "no point array named 'pins' for the fixed points",
+      [](vtkElasticQuadSmoother* smoother) {
+        ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      });
+  }
+  // A point and a cell array of that name: the user's choice of the cell one is not
+  // silently replaced by the point one.
+  {
+    auto mesh = MakeGrid(3, 3, 0.1);
+    AddMask(mesh, "pins", mesh->GetNumberOfPoints());
+    AddMask(mesh, "pins", mesh->GetNumberOfCells(), 1, true);
+    ExpectRejected(mesh, notPointData, [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    });
+    const Outcome points = Smooth(mesh, [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    });
+    EXPECT_TRUE(points.Errors.empty());
+    EXPECT_EQ(points.Output->GetNumberOfCells(), 9);
+  }
 }
 
 TEST(FixableInput, ClockwiseCellIsReorientedWithAWarning)
