@@ -5,7 +5,8 @@ set(classes
 # Plain C++ helpers of the module (not VTK classes, never wrapped, not
 # installed): add their .cxx to `private_sources` and .h to `private_headers`.
 set(private_sources)
-set(private_headers)
+set(private_headers
+  ElasticQuadSMPFor.h)
 
 vtk_module_add_module(ElasticQuad::Smoothing
   CLASSES         ${classes}

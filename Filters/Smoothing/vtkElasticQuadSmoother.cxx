@@ -3,6 +3,8 @@
 // Filters/Core (no VTK there).
 #include "vtkElasticQuadSmoother.h"
 
+#include "ElasticQuadSMPFor.h"
+
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Quality/OddyDistortion.h"
@@ -28,6 +30,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkElasticQuadSmoother);
@@ -188,14 +192,11 @@ std::string SelectedArrayName(vtkAlgorithm* algorithm, int index)
   return name == "None" ? std::string() : name;
 }
 
-// Turns the core's range loop into vtkSMPTools::For.
+// Turns the core's range loop into vtkSMPTools::For; an exception in a worker is carried
+// to the calling thread (ElasticQuadSMPFor.h).
 void SMPFor(Index n, const std::function<void(Index, Index)>& body)
 {
-  if (n > 0)
-  {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-      [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  }
+  ElasticQuadSMP::For<Index>(n, body);
 }
 
 void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
@@ -534,6 +535,40 @@ double vtkElasticQuadSmoother::InvertedCornerDistortion()
 int vtkElasticQuadSmoother::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Nothing may be thrown into the executive: it has no handler, so an exception would end
+  // the caller (ParaView, pvserver, a script) or, from a worker thread, the process. Every
+  // error is one message and an empty output, as for a bad input.
+  const char* stage = "reading the input";
+  std::string failure;
+  try
+  {
+    return this->SmoothInput(inputVector, outputVector, stage);
+  }
+  catch (const std::bad_alloc&)
+  {
+    failure = std::string("out of memory while ") + stage;
+  }
+  catch (const std::exception& exception)
+  {
+    failure = std::string("failed while ") + stage + ": " + exception.what();
+  }
+  catch (...)
+  {
+    failure = std::string("failed while ") + stage + ": an unknown exception";
+  }
+  if (vtkPolyData* output = vtkPolyData::GetData(outputVector))
+  {
+    output->Initialize();
+  }
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkErrorMacro(<< failure << " (" << (input ? input->GetNumberOfPoints() : 0) << " points, "
+                << (input ? input->GetNumberOfCells() : 0) << " cells); the output is empty");
+  return 0;
+}
+
+int vtkElasticQuadSmoother::SmoothInput(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, const char*& stage)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !output)
@@ -570,6 +605,7 @@ int vtkElasticQuadSmoother::RequestData(
                     << " quads were clockwise and have been re-oriented counter-clockwise");
   }
 
+  stage = "smoothing";
   const SmoothingSettings settings = SettingsOf(this);
   const QualitySummary before =
     SummarizeQuality(prepared.Mesh, prepared.Positions, prepared.Size);
@@ -590,6 +626,7 @@ int vtkElasticQuadSmoother::RequestData(
                     << " of the local size (tolerance " << settings.Tolerance << ")");
   }
 
+  stage = "writing the output";
   WriteOutput(input, movable, before, run, seconds, prepared, output);
   this->UpdateProgress(1.0);
   return 1;

@@ -286,7 +286,19 @@ protected:
   vtkElasticQuadSmoother();
   ~vtkElasticQuadSmoother() override;
 
+  /**
+   * The exception barrier: runs SmoothInput() and turns any exception (std::bad_alloc from
+   * the core's or Eigen's allocations above all) into an error and an empty output, so that
+   * none escapes through the executive into the caller (ParaView, pvserver).
+   */
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Reads and checks the input, smooths and writes the output; keeps `stage` ("reading the
+   * input", "smoothing", "writing the output") up to date for RequestData's messages.
+   */
+  int SmoothInput(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    const char*& stage);
 
   int Method = ELASTIC;
   int SweepMode = COLORED_GAUSS_SEIDEL;

@@ -3,6 +3,7 @@
 add_executable(ElasticQuadFilterTests
   FilterTestUtilities.cxx
   TestBadInput.cxx
+  TestExceptionBarrier.cxx
   TestFilterMethods.cxx
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
@@ -11,6 +12,9 @@ target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersVerdict VTK::IOXML
   GTest::gtest_main)
+# ElasticQuadSMPFor.h, the module's internal SMP adapter, is tested directly.
+target_include_directories(ElasticQuadFilterTests PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
 target_compile_definitions(ElasticQuadFilterTests PRIVATE
   ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadFilterTests
