@@ -7,7 +7,8 @@ add_executable(ElasticQuadFilterTests
   TestFilterMethods.cxx
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
-  TestFilterSettings.cxx)
+  TestFilterSettings.cxx
+  TestSMPBackend.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersVerdict VTK::IOXML
@@ -21,3 +22,14 @@ vtk_module_autoinit(TARGETS ElasticQuadFilterTests
   MODULES ElasticQuad::Smoothing VTK::CommonCore VTK::FiltersVerdict VTK::IOXML)
 include(GoogleTest)
 gtest_discover_tests(ElasticQuadFilterTests TEST_PREFIX "filter." DISCOVERY_TIMEOUT 60)
+
+# The SMP backend the smoothing runs on, with the user's choice set in the environment
+# before the program starts (TestSMPBackend.cxx), and with none.
+add_test(NAME filter.SMPBackend.Sequential
+  COMMAND ElasticQuadFilterTests --gtest_filter=SMPBackend.*)
+set_tests_properties(filter.SMPBackend.Sequential PROPERTIES
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=Sequential")
+add_test(NAME filter.SMPBackend.Unset
+  COMMAND ElasticQuadFilterTests --gtest_filter=SMPBackend.*)
+set_tests_properties(filter.SMPBackend.Unset PROPERTIES
+  ENVIRONMENT_MODIFICATION "VTK_SMP_BACKEND_IN_USE=unset:")
