@@ -121,6 +121,8 @@ if smoother is not None:
         checks.check("%s has %d components" % (eqtest.FIELD_ARRAY, eqtest.SUMMARY_COMPONENTS),
                      summary.GetNumberOfComponents() == eqtest.SUMMARY_COMPONENTS,
                      summary.GetNumberOfComponents())
+    # The points moved as a smoother moves them (the file holds make_mesh()'s mesh).
+    eqtest.check_smoothed(checks, *eqtest.make_mesh(), algo.GetOutput())
 
 status = checks.summary()
 if marker:

@@ -78,5 +78,6 @@ if cls is not None:
                  summary is not None and summary.GetNumberOfTuples() == 2, "missing")
     name0 = cls.GetQualitySummaryComponentName(0)
     checks.check("component 0 is named MeanOddyDistortion", name0 == "MeanOddyDistortion", name0)
+    eqtest.check_smoothed(checks, mesh, moved, out)
 
 sys.exit(checks.summary())

@@ -7,7 +7,7 @@ import os
 import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 # Spec of vtkElasticQuadSmoother's output (see vtkElasticQuadSmoother.h).
@@ -47,6 +47,63 @@ def make_mesh(n=6):
     mesh.GetPointData().AddArray(fixed)
     mesh.GetPointData().AddArray(size)
     return mesh, k
+
+
+def boundary_points(mesh):
+    """Ids of the points on edges that exactly one cell uses."""
+    uses = {}
+    polys = mesh.GetPolys()
+    ids = vtkIdList()
+    polys.InitTraversal()
+    while polys.GetNextCell(ids):
+        n = ids.GetNumberOfIds()
+        for i in range(n):
+            a, b = ids.GetId(i), ids.GetId((i + 1) % n)
+            edge = (min(a, b), max(a, b))
+            uses[edge] = uses.get(edge, 0) + 1
+    return sorted({p for edge, count in uses.items() if count == 1 for p in edge})
+
+
+def summary_value(mesh, row, component):
+    """Component `component` (a name) of tuple `row` (0 input, 1 output) of QualitySummary."""
+    array = mesh.GetFieldData().GetArray(FIELD_ARRAY)
+    if array is None:
+        return None
+    for c in range(array.GetNumberOfComponents()):
+        if array.GetComponentName(c) == component:
+            return array.GetComponent(row, c)
+    return None
+
+
+def check_smoothed(checks, before, displaced, after):
+    """Check that `after` is `before` (make_mesh()'s mesh, whose interior point `displaced`
+    was pulled off its grid place) smoothed, not passed through: the same number of points,
+    every boundary point where it was bit for bit, interior points moved, the displaced one
+    back towards its place, and the mean Oddy distortion of QualitySummary lower after
+    (tuple 1) than before (tuple 0)."""
+    n = before.GetNumberOfPoints()
+    if not checks.check("smoothed output has the input's %d points" % n,
+                        after is not None and after.GetNumberOfPoints() == n,
+                        after.GetNumberOfPoints() if after is not None else None):
+        return
+    boundary = set(boundary_points(before))
+    fixed_moved = [v for v in boundary if before.GetPoint(v) != after.GetPoint(v)]
+    checks.check("boundary points did not move", not fixed_moved, "moved: %s" % fixed_moved)
+    interior = [v for v in range(n) if v not in boundary]
+    moved = [v for v in interior if before.GetPoint(v) != after.GetPoint(v)]
+    checks.check("interior points moved", moved, "none of %d moved" % len(interior))
+    grid = (float(displaced % round(n ** 0.5)), float(displaced // round(n ** 0.5)))
+
+    def off(point):
+        return ((point[0] - grid[0]) ** 2 + (point[1] - grid[1]) ** 2) ** 0.5
+
+    off_before, off_after = off(before.GetPoint(displaced)), off(after.GetPoint(displaced))
+    checks.check("the displaced point moved back towards its place",
+                 off_after < 0.9 * off_before,
+                 "%.4g from it before, %.4g after" % (off_before, off_after))
+    mean = [summary_value(after, row, "MeanOddyDistortion") for row in (0, 1)]
+    checks.check("mean Oddy distortion improved (QualitySummary tuple 1 < tuple 0)",
+                 None not in mean and mean[1] < mean[0], mean)
 
 
 def write_mesh(directory=None):
