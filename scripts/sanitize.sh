@@ -13,7 +13,8 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DELASTICQUAD_SANITIZE=address,undefined -DELASTICQUAD_FUZZ=ON
 cmake --build "$build_dir" -j"${JOBS:-2}" --target \
   ElasticQuadCoreTests ElasticQuadFilterTests QuadsmoothUnitTests \
-  quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh ElasticQuadFuzzCore
+  quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh ElasticQuadFuzzCore \
+  ElasticQuadFuzzFilter
 
 source scripts/sanitizer-options.sh
 # Instrumented code runs many times slower (over 20x for the numeric loops), so this run

@@ -1,5 +1,6 @@
-# libFuzzer targets (ELASTICQUAD_FUZZ=ON, clang). scripts/fuzz.sh builds and runs them for a
-# bounded time from the seed corpus in corpus/.
+# libFuzzer targets (ELASTICQUAD_FUZZ=ON, clang), built by scripts/sanitize.sh. scripts/fuzz.sh
+# runs them for a bounded time from their seed corpora, corpus/ (ElasticQuadFuzzCore) and
+# corpus-filter/ (ElasticQuadFuzzFilter).
 #
 # The fuzz target compiles the core's sources itself, with libFuzzer's coverage
 # instrumentation: the ElasticQuadCore library that the unit tests link stays without it,
@@ -12,3 +13,16 @@ target_include_directories(ElasticQuadFuzzCore PRIVATE "${core_dir}")
 target_link_libraries(ElasticQuadFuzzCore PRIVATE Eigen3::Eigen)
 target_compile_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
 target_link_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
+
+# The filter through VTK (FuzzFilter.cxx): the filter's source and the core's compiled in
+# with the same instrumentation, linked with VTK itself rather than the
+# ElasticQuad::Smoothing library, so libFuzzer sees the coverage of the filter's code too.
+add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx MeshBytes.cxx
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing/vtkElasticQuadSmoother.cxx" ${core_sources})
+target_include_directories(ElasticQuadFuzzFilter PRIVATE "${core_dir}"
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing"
+  "${PROJECT_BINARY_DIR}/Filters/Smoothing") # ElasticQuadSmoothingModule.h, generated
+target_link_libraries(ElasticQuadFuzzFilter PRIVATE
+  Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)
+target_link_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)

@@ -1,7 +1,11 @@
 #!/usr/bin/env python3
-"""Writes the fuzzers' seed corpus (corpus/*.bin): small valid meshes in MeshBytes.h's
-encoding, one per sweep mode, plain, tilted, pinned, clockwise and with an extreme scale,
-so the fuzzer starts from inputs that reach the smoother. Rerun after changing MeshBytes."""
+"""Writes the fuzzers' seed corpora: corpus/*.bin (ElasticQuadFuzzCore) holds small valid
+meshes in MeshBytes.h's encoding, one per sweep mode, plain, tilted, pinned, clockwise and
+with an extreme scale, so the fuzzer starts from inputs that reach the smoother;
+corpus-filter/*.bin (ElasticQuadFuzzFilter) holds the same meshes behind FuzzFilter.cxx's
+option byte, plus a few with that byte's VTK-side oddities (a fixed-point mask of the right
+and of the wrong length, in cell data, line cells, float arrays). Rerun after changing
+MeshBytes or the option byte."""
 import os
 import random
 
@@ -42,6 +46,24 @@ def main():
         "rough": mesh(5, 6, mode=2, jitter=120, seed=3),
     }
     for name, data in cases.items():
+        with open(os.path.join(folder, name + ".bin"), "wb") as f:
+            f.write(data)
+
+    # FuzzFilter.cxx: byte 0 = options (bits 0-1 mask mode, 2 long mask, 3 lines,
+    # 4 float points, 5 float sizes, 6 a vertex cell, 7 two-component sizes).
+    filter_cases = {name: bytes([0]) + data for name, data in cases.items()}
+    filter_cases.update({
+        "mask": bytes([1]) + cases["pinned"],
+        "mask_short": bytes([2]) + cases["pinned"],
+        "mask_long": bytes([2 | 4]) + cases["pinned"],
+        "mask_cells": bytes([3]) + cases["colored"],
+        "lines": bytes([8]) + cases["jacobi"],
+        "float_arrays": bytes([16 | 32]) + cases["rough"],
+        "vertex": bytes([64]) + cases["gauss_seidel"],
+    })
+    folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus-filter")
+    os.makedirs(folder, exist_ok=True)
+    for name, data in filter_cases.items():
         with open(os.path.join(folder, name + ".bin"), "wb") as f:
             f.write(data)
 

@@ -1,0 +1,302 @@
+// libFuzzer target: arbitrary bytes -> a vtkPolyData -> vtkElasticQuadSmoother::Update().
+// Where FuzzCore replays the filter's checks without VTK, this one runs the filter itself:
+// the VTK-side reading of cells, points and arrays, the array lookups, the exception
+// barrier and the output.
+//
+// Input: byte 0 chooses the VTK-side oddities (below); the rest is a mesh in MeshBytes.h's
+// encoding (points, polys of 3-6 points with possibly bad ids, a size array possibly of the
+// wrong length, pins, method, sweep mode, sweep cap). Byte 0:
+//   bits 0-1  fixed-point mask: 0 none; 1 the pins as a point array of one value per point;
+//             2 the same but one value short (bit 2 clear) or one too many (bit 2 set);
+//             3 a cell array of one value per cell
+//   bit 3     one or two line cells as well        bit 4  float points (else double)
+//   bit 5     the sizes as a float array           bit 6  a vertex cell as well
+//   bit 7     a second component in the size array
+//
+// A finding (abort) is a crash, a sanitizer report, an exception out of Update(), or a broken
+// promise: an error must leave the output empty; a run without one must give as many points
+// and cells as the input, boundary, pinned and unused points bit for bit as they came, finite
+// coordinates, no more inverted cells than the input (QualitySummary InvertedCells); an input
+// that is bad on the VTK side (wrong mask, lines, vertices, wrong sizes) must be an error.
+#include "MeshBytes.h"
+
+#include "vtkElasticQuadSmoother.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace
+{
+void Finding(const char* what)
+{
+  std::fprintf(stderr, "FuzzFilter: %s\n", what);
+  std::abort();
+}
+
+// Counts the errors the filter reports (an observed event is not printed).
+class ErrorCounter : public vtkCommand
+{
+public:
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long event, void*) override
+  {
+    if (event == vtkCommand::ErrorEvent)
+    {
+      ++this->Errors;
+    }
+  }
+  int Errors = 0;
+};
+
+double SummaryInvertedCells(vtkPolyData* output, int row)
+{
+  vtkDataArray* summary = output->GetFieldData()->GetArray("QualitySummary");
+  if (!summary || summary->GetNumberOfTuples() != 2)
+  {
+    Finding("a successful run without a two-tuple QualitySummary");
+  }
+  for (int c = 0; c < summary->GetNumberOfComponents(); ++c)
+  {
+    const char* name = summary->GetComponentName(c);
+    if (name && std::strcmp(name, "InvertedCells") == 0)
+    {
+      return summary->GetComponent(row, c);
+    }
+  }
+  Finding("QualitySummary has no InvertedCells component");
+  return 0.0;
+}
+
+bool SameBits(const double a[3], const double b[3])
+{
+  return std::memcmp(a, b, 3 * sizeof(double)) == 0;
+}
+} // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***)
+{
+  // One thread, deterministic: the filter honours an explicit backend choice.
+  setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 1);
+  // The executive's "returned failure" and any other VTK message: not on stderr (VTK logs
+  // an unobserved error both through vtkLogger and the output window).
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  if (size == 0)
+  {
+    return 0;
+  }
+  const std::uint8_t options = data[0];
+  const ElasticQuadFuzz::DecodedMesh decoded = ElasticQuadFuzz::DecodeMesh(data + 1, size - 1);
+  const vtkIdType numberOfPoints = static_cast<vtkIdType>(decoded.Points.size());
+  const int maskMode = options & 3;
+  const bool maskTooLong = options & 4;
+  const bool withLines = options & 8;
+  const bool floatPoints = options & 16;
+  const bool floatSizes = options & 32;
+  const bool withVertex = options & 64;
+  const bool twoComponentSizes = options & 128;
+
+  vtkNew<vtkPolyData> input;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(floatPoints ? VTK_FLOAT : VTK_DOUBLE);
+  for (const auto& p : decoded.Points)
+  {
+    points->InsertNextPoint(p.x(), p.y(), p.z());
+  }
+  input->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  bool allQuads = true;
+  for (const auto& cell : decoded.Cells)
+  {
+    std::vector<vtkIdType> ids(cell.begin(), cell.end());
+    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    allQuads = allQuads && ids.size() == 4;
+  }
+  input->SetPolys(polys);
+  const vtkIdType numberOfPolys = polys->GetNumberOfCells();
+  if (withLines)
+  {
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType line[2] = { 0, numberOfPoints - 1 };
+    lines->InsertNextCell(2, line);
+    if (numberOfPoints > 2)
+    {
+      const vtkIdType other[3] = { 0, 1, 2 };
+      lines->InsertNextCell(3, other);
+    }
+    input->SetLines(lines);
+  }
+  if (withVertex)
+  {
+    vtkNew<vtkCellArray> verts;
+    const vtkIdType vertex[1] = { 0 };
+    verts->InsertNextCell(1, vertex);
+    input->SetVerts(verts);
+  }
+  vtkSmartPointer<vtkDataArray> sizes;
+  if (floatSizes)
+  {
+    sizes = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  else
+  {
+    sizes = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  sizes->SetName("size");
+  sizes->SetNumberOfComponents(twoComponentSizes ? 2 : 1);
+  sizes->SetNumberOfTuples(static_cast<vtkIdType>(decoded.Sizes.size()));
+  for (std::size_t i = 0; i < decoded.Sizes.size(); ++i)
+  {
+    for (int c = 0; c < sizes->GetNumberOfComponents(); ++c)
+    {
+      sizes->SetComponent(static_cast<vtkIdType>(i), c, decoded.Sizes[i]);
+    }
+  }
+  input->GetPointData()->AddArray(sizes);
+  std::vector<std::uint8_t> pinned(numberOfPoints, 0);
+  if (maskMode != 0)
+  {
+    vtkNew<vtkIntArray> mask;
+    mask->SetName("pins");
+    const vtkIdType tuples = maskMode == 3 ? input->GetNumberOfCells()
+      : maskMode == 2                      ? numberOfPoints + (maskTooLong ? 1 : -1)
+                                           : numberOfPoints;
+    mask->SetNumberOfTuples(tuples);
+    for (vtkIdType i = 0; i < tuples; ++i)
+    {
+      const std::uint8_t pin = i < static_cast<vtkIdType>(decoded.Pinned.size())
+        ? decoded.Pinned[static_cast<std::size_t>(i)]
+        : static_cast<std::uint8_t>(i % 3 == 0);
+      mask->SetValue(i, pin);
+      if (maskMode == 1)
+      {
+        pinned[static_cast<std::size_t>(i)] = pin;
+      }
+    }
+    (maskMode == 3 ? static_cast<vtkDataSetAttributes*>(input->GetCellData())
+                   : static_cast<vtkDataSetAttributes*>(input->GetPointData()))
+      ->AddArray(mask);
+  }
+
+  vtkNew<ErrorCounter> errors;
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->AddObserver(vtkCommand::ErrorEvent, errors);
+  smoother->AddObserver(vtkCommand::WarningEvent, errors);
+  smoother->SetInputData(input);
+  if (maskMode != 0)
+  {
+    // Points-then-cells: a cell array of that name is found, and must be refused.
+    smoother->SetInputArrayToProcess(
+      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, "pins");
+  }
+  smoother->SetMethod(static_cast<int>(decoded.Method));
+  smoother->SetSweepMode(static_cast<int>(decoded.Mode));
+  smoother->SetMaximumNumberOfSweeps(decoded.MaximumSweeps < 5 ? decoded.MaximumSweeps : 5);
+  smoother->SetNumberOfThreads(1);
+  try
+  {
+    smoother->Update();
+  }
+  catch (...)
+  {
+    Finding("an exception left Update()");
+  }
+  vtkPolyData* output = smoother->GetOutput();
+
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  if (errors->Errors > 0)
+  {
+    if (output->GetNumberOfPoints() != 0 || output->GetNumberOfCells() != 0)
+    {
+      Finding("an error left a non-empty output");
+    }
+    return 0;
+  }
+  if (numberOfCells > 0)
+  {
+    const bool badOnTheVTKSide = maskMode >= 2 || withLines || withVertex || twoComponentSizes ||
+      static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints || !allQuads;
+    if (badOnTheVTKSide)
+    {
+      Finding("a bad mask, size array or cell type was accepted without an error");
+    }
+  }
+  if (output->GetNumberOfPoints() != numberOfPoints || output->GetNumberOfCells() != numberOfCells)
+  {
+    Finding("a run without an error changed the number of points or cells");
+  }
+  if (numberOfCells == 0)
+  {
+    return 0;
+  }
+
+  // Which points may move: interior points of the quads that are not pinned.
+  std::vector<int> uses(static_cast<std::size_t>(numberOfPoints), 0);
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edgeUses;
+  for (const auto& cell : decoded.Cells)
+  {
+    for (std::size_t i = 0; i < cell.size(); ++i)
+    {
+      const vtkIdType a = cell[i];
+      const vtkIdType b = cell[(i + 1) % cell.size()];
+      ++uses[static_cast<std::size_t>(a)];
+      ++edgeUses[{ a < b ? a : b, a < b ? b : a }];
+    }
+  }
+  std::vector<std::uint8_t> fixed(static_cast<std::size_t>(numberOfPoints), 0);
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    fixed[v] = uses[v] == 0 || pinned[v];
+  }
+  for (const auto& [edge, count] : edgeUses)
+  {
+    if (count == 1)
+    {
+      fixed[edge.first] = fixed[edge.second] = 1;
+    }
+  }
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    double before[3], after[3];
+    input->GetPoint(v, before);
+    output->GetPoint(v, after);
+    if (fixed[v] && !SameBits(before, after))
+    {
+      Finding("a boundary, pinned or unused point moved");
+    }
+    if (uses[v] > 0 && !(std::isfinite(after[0]) && std::isfinite(after[1]) && std::isfinite(after[2])))
+    {
+      Finding("a coordinate became non-finite");
+    }
+  }
+  if (SummaryInvertedCells(output, 1) > SummaryInvertedCells(output, 0))
+  {
+    Finding("the number of inverted cells rose");
+  }
+  return 0;
+}
