@@ -21,8 +21,10 @@
  * per vertex comes from the point-data array selected with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name)
  * (default: "size"). An optional point-data mask selected with index 1 pins vertices
- * (non-zero = fixed). Vertices on the boundary (edges used by exactly one quad) never move:
- * their coordinates are copied bit for bit.
+ * (non-zero = fixed; one component and one value per point; a cell or field array chosen
+ * there is an error, never replaced by a point array of the same name). Vertices on the
+ * boundary (edges used by exactly one quad) never move: their coordinates are copied bit
+ * for bit.
  *
  * Output: the input with moved points, its point and cell data passed through, and
  * - cell array "OddyDistortion": max over the 4 corners of 2(Q^2-1), Q=(|a|^2+|b|^2)/(2 a x b)
@@ -39,7 +41,9 @@
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
  * (non-quad cells, missing or non-positive or non-finite sizes, non-finite coordinates,
  * a non-planar mesh, an edge shared by more than two quads) is an error and the output is
- * empty. An empty input gives an empty output.
+ * empty; so is running out of memory (or any other exception) while smoothing: nothing is
+ * thrown out of Update(), not from a vtkSMPTools worker either. An empty input gives an
+ * empty output.
  *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
