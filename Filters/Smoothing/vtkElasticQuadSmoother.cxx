@@ -3,6 +3,8 @@
 // Filters/Core (no VTK there).
 #include "vtkElasticQuadSmoother.h"
 
+#include "ElasticQuadSMPFor.h"
+
 #include "Mesh/LocalSize.h"
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
@@ -30,6 +32,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <sstream>
 
 vtkStandardNewMacro(vtkElasticQuadSmoother);
@@ -220,14 +224,11 @@ std::string SelectedArrayName(vtkAlgorithm* algorithm, int index)
   return name == "None" ? std::string() : name;
 }
 
-// Turns the core's range loop into vtkSMPTools::For.
+// Turns the core's range loop into vtkSMPTools::For; an exception in a worker is carried
+// to the calling thread (ElasticQuadSMPFor.h).
 void SMPFor(Index n, const std::function<void(Index, Index)>& body)
 {
-  if (n > 0)
-  {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-      [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  }
+  ElasticQuadSMP::For<Index>(n, body);
 }
 
 void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
@@ -249,19 +250,55 @@ vtkNew<vtkDoubleArray> NewCellArray(const char* name, vtkIdType numberOfCells)
   return array;
 }
 
-std::string ReadFixedPoints(
-  vtkPolyData* input, const std::string& name, std::vector<std::uint8_t>& pinned)
+// The array the user chose with SetInputArrayToProcess(1, ...), as the algorithm's own
+// lookup found it (so with the association the user set), or none.
+struct FixedPointsArray
 {
-  vtkDataArray* mask = input->GetPointData()->GetArray(name.c_str());
+  std::string Name; ///< "" when no fixed points were asked for
+  vtkDataArray* Array = nullptr;
+  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+};
+
+const char* DescribeAssociation(int association)
+{
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      return "a cell array";
+    case vtkDataObject::FIELD_ASSOCIATION_NONE:
+      return "a field array";
+    default:
+      return "not a point array";
+  }
+}
+
+// The fixed-point mask: a point array of one component and exactly one value per point.
+std::string ReadFixedPoints(
+  const FixedPointsArray& fixed, vtkIdType numberOfPoints, std::vector<std::uint8_t>& pinned)
+{
+  const std::string& name = fixed.Name;
+  vtkDataArray* mask = fixed.Array;
   if (!mask)
   {
     return "no point array named '" + name + "' for the fixed points";
   }
+  if (fixed.Association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    return "the fixed-point array '" + name + "' is " +
+      DescribeAssociation(fixed.Association) +
+      "; the fixed points need a point array (one value per point)";
+  }
   if (mask->GetNumberOfComponents() != 1)
   {
-    return "the fixed-point array '" + name + "' must have 1 component";
+    return "the fixed-point array '" + name + "' has " +
+      std::to_string(mask->GetNumberOfComponents()) + " components; it needs exactly 1";
   }
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (mask->GetNumberOfTuples() != numberOfPoints)
+  {
+    return "the fixed-point array '" + name + "' has " +
+      std::to_string(mask->GetNumberOfTuples()) + " values for " +
+      std::to_string(numberOfPoints) + " points";
+  }
   pinned.resize(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
@@ -273,7 +310,7 @@ std::string ReadFixedPoints(
 // Reads and checks the whole input into `prepared`: quads, points in their plane, sizes, the
 // fixed-point mask, and the orientation. An error names what is wrong; nothing is written.
 std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
-  vtkDataArray* sizeArray, PreparedMesh& prepared)
+  vtkDataArray* sizeArray, const FixedPointsArray& fixed, PreparedMesh& prepared)
 {
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
@@ -314,9 +351,8 @@ std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
     }
     prepared.SizeDescription = "point array '" + (sizeName.empty() ? "size" : sizeName) + "'";
   }
-  const std::string pinnedName = SelectedArrayName(filter, 1);
-  if (!pinnedName.empty() &&
-    !(error = ReadFixedPoints(input, pinnedName, prepared.Pinned)).empty())
+  if (!fixed.Name.empty() &&
+    !(error = ReadFixedPoints(fixed, numberOfPoints, prepared.Pinned)).empty())
   {
     return error;
   }
@@ -582,6 +618,40 @@ double vtkElasticQuadSmoother::InvertedCornerDistortion()
 int vtkElasticQuadSmoother::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Nothing may be thrown into the executive: it has no handler, so an exception would end
+  // the caller (ParaView, pvserver, a script) or, from a worker thread, the process. Every
+  // error is one message and an empty output, as for a bad input.
+  const char* stage = "reading the input";
+  std::string failure;
+  try
+  {
+    return this->SmoothInput(inputVector, outputVector, stage);
+  }
+  catch (const std::bad_alloc&)
+  {
+    failure = std::string("out of memory while ") + stage;
+  }
+  catch (const std::exception& exception)
+  {
+    failure = std::string("failed while ") + stage + ": " + exception.what();
+  }
+  catch (...)
+  {
+    failure = std::string("failed while ") + stage + ": an unknown exception";
+  }
+  if (vtkPolyData* output = vtkPolyData::GetData(outputVector))
+  {
+    output->Initialize();
+  }
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkErrorMacro(<< failure << " (" << (input ? input->GetNumberOfPoints() : 0) << " points, "
+                << (input ? input->GetNumberOfCells() : 0) << " cells); the output is empty");
+  return 0;
+}
+
+int vtkElasticQuadSmoother::SmoothInput(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, const char*& stage)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !output)
@@ -596,8 +666,17 @@ int vtkElasticQuadSmoother::RequestData(
   }
 
   // Read and check everything before touching the output, so a bad input leaves it empty.
+  // Both arrays through the algorithm's own lookup, which honours the association the user
+  // set with SetInputArrayToProcess (PrepareMesh checks that the mask is point data).
+  FixedPointsArray fixed;
+  fixed.Name = SelectedArrayName(this, 1);
+  if (!fixed.Name.empty())
+  {
+    fixed.Array = this->GetInputArrayToProcess(1, inputVector, fixed.Association);
+  }
   PreparedMesh prepared;
-  const std::string error = PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), prepared);
+  const std::string error =
+    PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), fixed, prepared);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
@@ -609,6 +688,7 @@ int vtkElasticQuadSmoother::RequestData(
                     << " quads were clockwise and have been re-oriented counter-clockwise");
   }
 
+  stage = "smoothing";
   const SmoothingSettings settings = SettingsOf(this);
   const QualitySummary before =
     SummarizeQuality(prepared.Mesh, prepared.Positions, prepared.Size);
@@ -629,6 +709,7 @@ int vtkElasticQuadSmoother::RequestData(
                     << " of the local size (tolerance " << settings.Tolerance << ")");
   }
 
+  stage = "writing the output";
   WriteOutput(input, movable, before, run, seconds, prepared, output);
   this->UpdateProgress(1.0);
   return 1;

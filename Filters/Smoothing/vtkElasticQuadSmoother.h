@@ -24,9 +24,10 @@
  * point-data array selected with
  * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name)
  * (default: "size") or, where the input has none, from the mesh itself (SizeSource). An
- * optional point-data mask selected with index 1 pins vertices (non-zero = fixed). Vertices
- * on the boundary (edges used by exactly one quad) never move: their coordinates are copied
- * bit for bit.
+ * optional point-data mask selected with index 1 pins vertices (non-zero = fixed; one
+ * component and one value per point; a cell or field array chosen there is an error, never
+ * replaced by a point array of the same name). Vertices on the boundary (edges used by
+ * exactly one quad) never move: their coordinates are copied bit for bit.
  *
  * Output: the input with moved points, its point and cell data passed through, and
  * - cell array "OddyDistortion": max over the 4 corners of 2(Q^2-1), Q=(|a|^2+|b|^2)/(2 a x b)
@@ -45,7 +46,9 @@
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
  * (polygons other than quads, triangle strips, a missing size array where one is required,
  * non-positive or non-finite sizes, non-finite coordinates, a non-planar mesh, an edge
- * shared by more than two quads) is an error and the output is empty. An empty input gives an empty output.
+ * shared by more than two quads) is an error and the output is empty; so is running out of
+ * memory (or any other exception) while smoothing: nothing is thrown out of Update(), not
+ * from a vtkSMPTools worker either. An empty input gives an empty output.
  *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
@@ -339,7 +342,19 @@ protected:
   vtkElasticQuadSmoother();
   ~vtkElasticQuadSmoother() override;
 
+  /**
+   * The exception barrier: runs SmoothInput() and turns any exception (std::bad_alloc from
+   * the core's or Eigen's allocations above all) into an error and an empty output, so that
+   * none escapes through the executive into the caller (ParaView, pvserver).
+   */
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Reads and checks the input, smooths and writes the output; keeps `stage` ("reading the
+   * input", "smoothing", "writing the output") up to date for RequestData's messages.
+   */
+  int SmoothInput(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    const char*& stage);
 
   int Method = ELASTIC;
   int SweepMode = COLORED_GAUSS_SEIDEL;

@@ -3,16 +3,21 @@
 add_executable(ElasticQuadFilterTests
   FilterTestUtilities.cxx
   TestBadInput.cxx
+  TestExceptionBarrier.cxx
   TestFilterMethods.cxx
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
   TestFilterSettings.cxx
-  TestGmshInput.cxx)
+  TestGmshInput.cxx
+  TestSMPBackend.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
   VTK::IOXML
   GTest::gtest_main)
+# ElasticQuadSMPFor.h, the module's internal SMP adapter, is tested directly.
+target_include_directories(ElasticQuadFilterTests PRIVATE
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
 target_compile_definitions(ElasticQuadFilterTests PRIVATE
   ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadFilterTests
@@ -20,3 +25,14 @@ vtk_module_autoinit(TARGETS ElasticQuadFilterTests
   VTK::IOLegacy VTK::IOXML)
 include(GoogleTest)
 gtest_discover_tests(ElasticQuadFilterTests TEST_PREFIX "filter." DISCOVERY_TIMEOUT 60)
+
+# The SMP backend the smoothing runs on, with the user's choice set in the environment
+# before the program starts (TestSMPBackend.cxx), and with none.
+add_test(NAME filter.SMPBackend.Sequential
+  COMMAND ElasticQuadFilterTests --gtest_filter=SMPBackend.*)
+set_tests_properties(filter.SMPBackend.Sequential PROPERTIES
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=Sequential")
+add_test(NAME filter.SMPBackend.Unset
+  COMMAND ElasticQuadFilterTests --gtest_filter=SMPBackend.*)
+set_tests_properties(filter.SMPBackend.Unset PROPERTIES
+  ENVIRONMENT_MODIFICATION "VTK_SMP_BACKEND_IN_USE=unset:")

@@ -4,7 +4,9 @@
 #include "vtkElasticQuadSmoother.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -14,6 +16,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <utility>
 
 namespace
 {
@@ -45,7 +48,7 @@ TEST(BadInput, PolygonIsRejected)
   auto mesh = MakeGrid(3, 3, 0.1);
   const vtkIdType pentagon[5] = { 0, 1, 2, 6, 5 };
   mesh->GetPolys()->InsertNextCell(5, pentagon);
-  ExpectRejected(mesh, "a polygon with 5 points");
+  ExpectRejected(mesh, "cell 9 is a polygon with 5 points; only quads are accepted");
 }
 
 TEST(BadInput, TriangleStripsAreRejected)
@@ -65,7 +68,8 @@ TEST(BadInput, SizeArrayOfTheWrongLengthIsRejected)
     auto mesh = MakeGrid(3, 3, 0.1);
     vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->SetNumberOfTuples(values);
     vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->Fill(1.0);
-    ExpectRejected(mesh, "has " + std::to_string(values) + " values for 16 points");
+    ExpectRejected(
+      mesh, "the size array 'size' has " + std::to_string(values) + " values for 16 points");
   }
 }
 
@@ -75,14 +79,16 @@ TEST(BadInput, MissingSizeArrayIsRejected)
   mesh->GetPointData()->RemoveArray("size");
   // Required only when asked for: by default a mesh without one gets its own local size
   // (TestGmshInput.cxx).
-  ExpectRejected(mesh, "no point array named 'size'",
+  ExpectRejected(mesh,
+    "no point array named 'size' holds the desired sizes (choose one with "
+    "SetInputArrayToProcess(0, ...))",
     [](vtkElasticQuadSmoother* smoother) { smoother->SetSizeSourceToPointArray(); });
 }
 
 TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
-  ExpectRejected(mesh, "no point array named 'h'", [](vtkElasticQuadSmoother* smoother) {
+  ExpectRejected(mesh, "no point array named 'h' holds the desired sizes", [](vtkElasticQuadSmoother* smoother) {
     smoother->SetSizeSourceToPointArray();
     smoother->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "h");
   });
@@ -96,13 +102,16 @@ TEST(BadInput, OtherSizeArrayNameIsUsedAndChecked)
 
 TEST(BadInput, NonPositiveOrNonFiniteSizesAreRejected)
 {
-  for (const double bad : { 0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
-         std::numeric_limits<double>::infinity() })
+  const std::pair<double, const char*> cases[] = { { 0.0, "0" }, { -1.0, "-1" },
+    { std::numeric_limits<double>::quiet_NaN(), "nan" },
+    { std::numeric_limits<double>::infinity(), "inf" } };
+  for (const auto& [bad, printed] : cases)
   {
     auto mesh = MakeGrid(3, 3, 0.1);
     SetSize(mesh, 5, bad);
     SCOPED_TRACE(bad);
-    ExpectRejected(mesh, "at point 5; sizes must be finite and positive");
+    ExpectRejected(mesh, std::string("the size array 'size' has the value ") + printed +
+        " at point 5; sizes must be finite and positive");
   }
 }
 
@@ -115,16 +124,16 @@ TEST(BadInput, MultiComponentSizeIsRejected)
   size->SetNumberOfTuples(mesh->GetNumberOfPoints());
   size->Fill(1.0);
   mesh->GetPointData()->AddArray(size);
-  ExpectRejected(mesh, "has 2 components; it needs exactly 1");
+  ExpectRejected(mesh, "the size array 'size' has 2 components; it needs exactly 1");
 }
 
 TEST(BadInput, NonFiniteCoordinatesAreRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   mesh->GetPoints()->SetPoint(6, std::numeric_limits<double>::quiet_NaN(), 1.0, 0.0);
-  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate (NaN or infinity)");
   mesh->GetPoints()->SetPoint(6, 1.0, std::numeric_limits<double>::infinity(), 0.0);
-  ExpectRejected(mesh, "point 6 has a non-finite coordinate");
+  ExpectRejected(mesh, "point 6 has a non-finite coordinate (NaN or infinity)");
 }
 
 TEST(BadInput, NonPlanarMeshIsRejected)
@@ -133,7 +142,7 @@ TEST(BadInput, NonPlanarMeshIsRejected)
   double p[3];
   mesh->GetPoint(5, p);
   mesh->GetPoints()->SetPoint(5, p[0], p[1], 0.3);
-  ExpectRejected(mesh, "the mesh is not planar");
+  ExpectRejected(mesh, "the mesh is not planar: a point lies ");
 }
 
 TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)
@@ -146,7 +155,8 @@ TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)
   vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->InsertNextTuple1(1.0);
   const vtkIdType quad[4] = { 1, 4, extra2, extra };
   mesh->GetPolys()->InsertNextCell(4, quad);
-  ExpectRejected(mesh, "is shared by 3 quads");
+  ExpectRejected(
+    mesh, "the edge between points 1 and 4 is shared by 3 quads (at most 2 allowed)");
 }
 
 TEST(BadInput, DegenerateQuadIsRejected)
@@ -154,7 +164,7 @@ TEST(BadInput, DegenerateQuadIsRejected)
   auto mesh = MakeGrid(2, 2, 0.0);
   const vtkIdType quad[4] = { 0, 1, 1, 3 };
   mesh->GetPolys()->InsertNextCell(4, quad);
-  ExpectRejected(mesh, "uses point 1 twice");
+  ExpectRejected(mesh, "cell 4 uses point 1 twice (a degenerate quad)");
 }
 
 TEST(BadInput, MissingFixedPointArrayIsRejected)
@@ -164,6 +174,95 @@ TEST(BadInput, MissingFixedPointArrayIsRejected)
     [](vtkElasticQuadSmoother* smoother) {
       smoother->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "pins");
     });
+}
+
+// A mask of `tuples` values and `components` components named `name`, in point or cell
+// data, pinning its first value.
+void AddMask(vtkPolyData* mesh, const char* name, vtkIdType tuples, int components = 1,
+  bool cellData = false)
+{
+  vtkNew<vtkIntArray> mask;
+  mask->SetName(name);
+  mask->SetNumberOfComponents(components);
+  mask->SetNumberOfTuples(tuples);
+  mask->Fill(0);
+  if (tuples > 0)
+  {
+    mask->SetComponent(0, 0, 1);
+  }
+  (cellData ? static_cast<vtkDataSetAttributes*>(mesh->GetCellData())
+            : static_cast<vtkDataSetAttributes*>(mesh->GetPointData()))
+    ->AddArray(mask);
+}
+
+void ChoosePins(vtkElasticQuadSmoother* smoother, int association)
+{
+  smoother->SetInputArrayToProcess(1, 0, 0, association, "pins");
+}
+
+TEST(BadInput, FixedPointArrayOfTheWrongLengthIsRejected)
+{
+  // In memory nothing guarantees one value per point (a reader would refuse such a file):
+  // a short mask must not be read past its end, a long one not silently cut.
+  for (const vtkIdType values : { vtkIdType(0), vtkIdType(1), vtkIdType(15), vtkIdType(17) })
+  {
+    auto mesh = MakeGrid(3, 3, 0.1); // 16 points
+    AddMask(mesh, "pins", values);
+    SCOPED_TRACE(values);
+    ExpectRejected(mesh,
+      "the fixed-point array 'pins' has " + std::to_string(values) + " values for 16 points",
+      [](vtkElasticQuadSmoother* smoother) {
+        ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      });
+  }
+}
+
+TEST(BadInput, MultiComponentFixedPointArrayIsRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.1);
+  AddMask(mesh, "pins", mesh->GetNumberOfPoints(), 3);
+  ExpectRejected(mesh, "the fixed-point array 'pins' has 3 components; it needs exactly 1",
+    [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    });
+}
+
+TEST(BadInput, CellDataFixedPointArrayIsNotTaken)
+{
+  const std::string notPointData = "the fixed-point array 'pins' is a cell array; the fixed "
+                                   "points need a point array (one value per point)";
+  // Only a cell array of that name: asked for in cell data (or points-then-cells, which falls
+  // back on it), it is named as the wrong kind; asked for in point data, it is not found.
+  {
+    auto mesh = MakeGrid(3, 3, 0.1);
+    AddMask(mesh, "pins", mesh->GetNumberOfCells(), 1, true);
+    for (const int association :
+      { vtkDataObject::FIELD_ASSOCIATION_CELLS, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS })
+    {
+      SCOPED_TRACE(association);
+      ExpectRejected(mesh, notPointData,
+        [association](vtkElasticQuadSmoother* smoother) { ChoosePins(smoother, association); });
+    }
+    ExpectRejected(mesh, "no point array named 'pins' for the fixed points",
+      [](vtkElasticQuadSmoother* smoother) {
+        ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      });
+  }
+  // A point and a cell array of that name: the user's choice of the cell one is not
+  // silently replaced by the point one.
+  {
+    auto mesh = MakeGrid(3, 3, 0.1);
+    AddMask(mesh, "pins", mesh->GetNumberOfPoints());
+    AddMask(mesh, "pins", mesh->GetNumberOfCells(), 1, true);
+    ExpectRejected(mesh, notPointData, [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    });
+    const Outcome points = Smooth(mesh, [](vtkElasticQuadSmoother* smoother) {
+      ChoosePins(smoother, vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    });
+    EXPECT_TRUE(points.Errors.empty());
+    EXPECT_EQ(points.Output->GetNumberOfCells(), 9);
+  }
 }
 
 TEST(FixableInput, ClockwiseCellIsReorientedWithAWarning)

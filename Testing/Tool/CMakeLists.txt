@@ -320,12 +320,11 @@ quadsmooth_case(inf_coordinates EXPECT failure FILTER_VALIDATION
 quadsmooth_case(inf_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/infsize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "value inf at point 24[^\n]*finite and positive")
-quadsmooth_case(lines_mixed_in EXPECT failure FILTER_VALIDATION
-  ARGS @FIX@/lines.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "1 line cells[^\n]*only quads")
-quadsmooth_case(vertices_mixed_in EXPECT failure FILTER_VALIDATION
-  ARGS @FIX@/verts.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "1 vertex cells[^\n]*only quads")
+# Vertex and line cells (gmsh writes them with the mesh) pass through and pin their points.
+quadsmooth_case(lines_mixed_in EXPECT success REFERENCE @FIX@/lines.vtp
+  ARGS @FIX@/lines.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+quadsmooth_case(vertices_mixed_in EXPECT success REFERENCE @FIX@/verts.vtp
+  ARGS @FIX@/verts.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
 quadsmooth_case(vector_size_array EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/vectorsize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "'size' has 3 components[^\n]*exactly 1")
