@@ -25,3 +25,17 @@ vtk_module_autoinit(TARGETS ElasticQuadGmshTests
 include(GoogleTest)
 gtest_discover_tests(ElasticQuadGmshTests TEST_PREFIX "gmsh." DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED gmsh_meshes LABELS gmsh)
+
+# quadsmooth in.msh out.msh with no option (no size array in a .msh: the mesh's own size),
+# and the written .msh read back; a .msh output from a non-.msh input is a usage error.
+set(msh "${gmsh_dir}/channel_with_groups-binary.msh")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/cli")
+add_test(NAME gmsh.quadsmooth_msh_to_msh
+  COMMAND sh -c "mkdir -p '${out}' && rm -f '${out}/out.msh' && \"$0\" '${msh}' '${out}/out.msh' -q \
+    && \"$0\" '${out}/out.msh' '${out}/again.vtp' -q" "$<TARGET_FILE:quadsmooth>")
+add_test(NAME gmsh.quadsmooth_msh_needs_a_msh_input
+  COMMAND sh -c "\"$0\" '${PROJECT_SOURCE_DIR}/Data/l_shape.vtp' '${out}/no.msh' 2>&1; test $? -eq 2" "$<TARGET_FILE:quadsmooth>")
+set_tests_properties(gmsh.quadsmooth_msh_to_msh gmsh.quadsmooth_msh_needs_a_msh_input PROPERTIES
+  FIXTURES_REQUIRED gmsh_meshes LABELS gmsh)
+set_tests_properties(gmsh.quadsmooth_msh_needs_a_msh_input PROPERTIES
+  PASS_REGULAR_EXPRESSION "output '[^']*no[.]msh' is a [.]msh, which is written back into the input's [.]msh structure: the input must be a [.]msh too")

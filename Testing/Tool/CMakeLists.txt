@@ -272,8 +272,12 @@ quadsmooth_case(legacy_image EXPECT failure
 quadsmooth_case(vtu_with_triangle EXPECT failure
   ARGS @FIX@/triangle.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "cell 35 is a vtkTriangle")
+# Without --size-array a mesh with no "size" array gets its own local size ...
+quadsmooth_case(no_size_array_uses_the_mesh_size EXPECT success
+  ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+# ... and with it the array is required.
 quadsmooth_case(missing_size_array EXPECT failure
-  ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ARGS --size-array size @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "no point array 'size'")
 quadsmooth_case(wrong_size_array_name EXPECT failure
   ARGS --size-array spacing @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp

@@ -168,9 +168,11 @@ int main(int argc, char* argv[])
     return Fail(path + " has " + std::to_string(mesh->GetNumberOfPolys()) +
       " polys (or not all quads), expected " + std::to_string(quads) + " quads");
   }
-  if (!mesh->GetPointData()->GetArray("size"))
+  // The input's size array passes through; a mesh without one gets its own local size,
+  // which the output carries as DesiredSize.
+  if (!mesh->GetPointData()->GetArray("size") && !mesh->GetPointData()->GetArray("DesiredSize"))
   {
-    return Fail(path + " lost the 'size' point array");
+    return Fail(path + " has neither the input's 'size' point array nor a DesiredSize one");
   }
   if (mesh->GetFieldData()->GetArray("QualitySummary"))
   {

@@ -33,7 +33,7 @@ add_library(QuadsmoothCommon STATIC
 )
 target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 # The filter's public API names the methods and sweep modes (vtkElasticQuadSmoother).
-target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing)
+target_link_libraries(QuadsmoothCommon PUBLIC ElasticQuad::Smoothing ElasticQuad::IOGmsh)
 # The metrics and compare JSON: ParaView's vendored nlohmann json (header only).
 # vtksys::SystemTools: the file name parts (FileFormats.h, which the unit tests include too).
 target_link_libraries(QuadsmoothCommon PUBLIC VTK::nlohmannjson VTK::vtksys)

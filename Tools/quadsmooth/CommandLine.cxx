@@ -201,6 +201,7 @@ const std::vector<OptionSpec>& OptionTable()
           return BadValue("--size-array", v, "a point array name");
         }
         o.SizeArray = v;
+        o.SizeArrayGiven = true;
         return {};
       } },
     { "--fixed-array", true,
@@ -425,6 +426,12 @@ std::string CheckPaths(const Options& o, const std::vector<std::string>& positio
       (outExt.empty() ? std::string("no extension") : "unsupported extension '" + outExt + "'") +
       " (writable: " + WritableExtensions + ")";
   }
+  if (FormatFromExtension(outExt) == MeshFormat::GmshMsh &&
+    FormatFromExtension(FileExtension(o.InputPath)) != MeshFormat::GmshMsh)
+  {
+    return "output '" + o.OutputPath + "' is a .msh, which is written back into the input's "
+      ".msh structure: the input must be a .msh too";
+  }
   if (o.MetricsPath && (*o.MetricsPath == o.OutputPath || *o.MetricsPath == o.InputPath))
   {
     return "--metrics file '" + *o.MetricsPath + "' must differ from INPUT and OUTPUT";
@@ -595,12 +602,16 @@ std::string UsageText()
 Smooths a planar quadrilateral mesh with elastic springs (vtkElasticQuadSmoother) and prints
 the mesh quality before and after.
 
-  INPUT                   .vtp or legacy .vtk poly data, or a .vtu/.vtk unstructured grid
-                          of quads
-  OUTPUT                  .vtp or legacy .vtk poly data (written atomically)
+  INPUT                   .vtp or legacy .vtk poly data, a .vtu/.vtk unstructured grid
+                          of quads, or a gmsh .msh (vertex and line cells pass through,
+                          their points stay fixed)
+  OUTPUT                  .vtp or legacy .vtk poly data, or a .msh from a .msh INPUT:
+                          its nodes moved, all else kept (written atomically)
 
 Options (before or after the paths; '--name=value' also works):
-  --size-array NAME       point array with the desired element sizes (default: size)
+  --size-array NAME       point array with the desired element sizes, required when
+                          given (default: "size" if the input has it, else the mesh's
+                          own local size: mean side length, averaged over 2 rings)
   --fixed-array NAME      point array marking pinned vertices (non-zero = fixed)
   --method NAME           elastic (default: Blecua & Falco's springs), or a baseline:
                           laplacian, giuliani, giuliani-sarrate-huerta, product (the

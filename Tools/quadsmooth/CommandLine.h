@@ -46,6 +46,9 @@ struct Options
   std::string InputPath;
   std::string OutputPath;
   std::string SizeArray = "size";
+  /// --size-array given: that array is required. Otherwise the filter takes "size" if the
+  /// input has it, else the mesh's own local size (a gmsh file has no size array).
+  bool SizeArrayGiven = false;
   std::optional<std::string> FixedArray;
   std::optional<int> Method; // a vtkElasticQuadSmoother::Methods value
   std::optional<int> Sweep;  // a vtkElasticQuadSmoother::SweepModes value

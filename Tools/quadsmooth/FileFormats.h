@@ -36,7 +36,8 @@ enum class MeshFormat
   Unknown,
   XMLPolyData,         // .vtp
   LegacyVTK,           // .vtk (poly data, or an unstructured grid of quads on input)
-  XMLUnstructuredGrid  // .vtu (input only: converted to poly data)
+  XMLUnstructuredGrid, // .vtu (input only: converted to poly data)
+  GmshMsh              // .msh (gmsh's API; written back into the input .msh's structure)
 };
 
 /** Format from a lower-cased extension with its dot (see FileExtension()). */
@@ -54,6 +55,10 @@ inline MeshFormat FormatFromExtension(const std::string& ext)
   {
     return MeshFormat::XMLUnstructuredGrid;
   }
+  if (ext == ".msh")
+  {
+    return MeshFormat::GmshMsh;
+  }
   return MeshFormat::Unknown;
 }
 
@@ -65,11 +70,11 @@ inline bool CanReadFormat(MeshFormat f)
 /** The smoother outputs vtkPolyData; writing a .vtu would only re-wrap it, so it is not offered. */
 inline bool CanWriteFormat(MeshFormat f)
 {
-  return f == MeshFormat::XMLPolyData || f == MeshFormat::LegacyVTK;
+  return f == MeshFormat::XMLPolyData || f == MeshFormat::LegacyVTK || f == MeshFormat::GmshMsh;
 }
 
-constexpr const char* ReadableExtensions = ".vtp, .vtk or .vtu";
-constexpr const char* WritableExtensions = ".vtp or .vtk";
+constexpr const char* ReadableExtensions = ".vtp, .vtk, .vtu or .msh";
+constexpr const char* WritableExtensions = ".vtp, .vtk or .msh (from a .msh input)";
 
 } // namespace quadsmooth
 

@@ -5,6 +5,8 @@
 #include "FileFormats.h"
 #include "QuadGridConversion.h"
 
+#include "vtkGmshReader.h"
+#include "vtkGmshWriter.h"
 #include "vtkDataReader.h"
 #include "vtkErrorCode.h"
 #include "vtkNew.h"
@@ -256,6 +258,15 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
       }
       break;
     }
+    case MeshFormat::GmshMsh:
+    {
+      vtkNew<vtkGmshReader> reader;
+      vtkNew<ErrorCapture> capture;
+      capture->Observe(reader);
+      reader->SetFileName(path.c_str());
+      mesh = RunReader(reader.Get(), capture.Get(), unobserved, path, error);
+      break;
+    }
     case MeshFormat::Unknown:
     default:
       error = "input " + Quoted(path) + " has an unsupported extension (readable: " +
@@ -311,6 +322,18 @@ bool WriteMesh(vtkPolyData* mesh, const AtomicFile& target, std::string& error)
       // Binary, because ASCII legacy output rounds coordinates; boundary points must stay
       // bit-identical to the input.
       writer->SetFileTypeToBinary();
+      ok = writer->Write();
+      code = writer->GetErrorCode();
+      break;
+    }
+    case MeshFormat::GmshMsh:
+    {
+      // The input .msh (the reader's field array GmshFileName) is the template: its nodes
+      // get the smoothed coordinates, everything else is kept.
+      vtkNew<vtkGmshWriter> writer;
+      capture->Observe(writer);
+      writer->SetFileName(tempPath.c_str());
+      writer->SetInputData(mesh);
       ok = writer->Write();
       code = writer->GetErrorCode();
       break;

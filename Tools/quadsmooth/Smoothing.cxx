@@ -39,7 +39,7 @@ std::string PointArrayList(vtkPolyData* mesh)
 std::string CheckArrays(vtkPolyData* mesh, const Options& options)
 {
   vtkPointData* pd = mesh->GetPointData();
-  if (!pd->GetAbstractArray(options.SizeArray.c_str()))
+  if (options.SizeArrayGiven && !pd->GetAbstractArray(options.SizeArray.c_str()))
   {
     return "the input has no point array '" + options.SizeArray +
       "' with the desired sizes (choose one with --size-array; point arrays: " +
@@ -57,6 +57,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
 {
   smoother->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, options.SizeArray.c_str());
+  if (options.SizeArrayGiven)
+  {
+    smoother->SetSizeSourceToPointArray();
+  }
   if (options.FixedArray)
   {
     smoother->SetInputArrayToProcess(
