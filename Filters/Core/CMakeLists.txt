@@ -5,9 +5,12 @@
 #   Quality/    Oddy distortion, the quality measures of Table 1, the quality stopping rule
 #   Elastic/    the paper's springs, ideal diagonals and per-vertex semi-smooth Newton solve
 #   Baselines/  the methods of Table 1 the paper compares against
+#   Untangle/   the untangling stage SmoothMesh runs first on a tangled input (regularised
+#               distortion, per-vertex minimiser, colored sweeps)
 #   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping
 # (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
-# which reads only Elastic/VertexSprings.h.)
+# which reads only Elastic/VertexSprings.h; Untangle/Untangling.cxx uses Solve/'s ParallelFor
+# and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
 add_library(ElasticQuadCore STATIC
   Mesh/LocalSize.cxx
   Mesh/Orientation.cxx
@@ -34,6 +37,8 @@ add_library(ElasticQuadCore STATIC
   Solve/Sweeps.cxx
   Solve/SweepMode.cxx
   Solve/VertexStep.cxx
+  Untangle/RegularisedDistortion.cxx
+  Untangle/Untangling.cxx
 )
 target_include_directories(ElasticQuadCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ElasticQuadCore PUBLIC Eigen3::Eigen)

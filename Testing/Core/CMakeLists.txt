@@ -24,6 +24,7 @@ add_executable(ElasticQuadCoreTests
   StoppingRuleTest.cxx
   SweepsTest.cxx
   SweepReferenceTest.cxx
+  UntangleTest.cxx
   VertexSolverTest.cxx
 )
 target_link_libraries(ElasticQuadCoreTests PRIVATE ElasticQuadCore ElasticQuadBenchmarkMeshes GTest::gtest_main Threads::Threads)

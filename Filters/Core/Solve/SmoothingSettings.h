@@ -7,6 +7,7 @@
 #include "Solve/OscillationDamping.h"
 #include "Solve/SmoothingMethod.h"
 #include "Solve/SweepMode.h"
+#include "Untangle/Untangling.h"
 
 namespace ElasticQuad
 {
@@ -31,6 +32,11 @@ struct SmoothingSettings
   /// Under-relaxation of vertices that swing back and forth (OscillationDamping.h; not in the
   /// paper, on by default).
   DampingSettings Damping;
+  /// Untangle first (Untangle/Untangling.h; not in the paper, on by default): when the input
+  /// has inverted cells, SmoothMesh runs the untangling stage before the sweeps. A mesh
+  /// without inverted cells is not touched by it.
+  bool Untangle = true;
+  UntangleSettings Untangling;
   SpringParameters Springs;
   NewtonSettings Newton;
 };

@@ -190,6 +190,11 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
 {
   SmoothingResult result;
+  if (settings.Untangle) // does nothing on a mesh without inverted cells
+  {
+    result.UntanglingSweeps =
+      UntangleMesh(mesh, movable, settings.Untangling, parallelFor, positions).Sweeps;
+  }
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
   std::vector<Index> movableList;

@@ -36,6 +36,8 @@ struct SmoothingResult
   int BestSweep = 0;
   /// True when the quality stopping rule ended the run.
   bool StoppedOnQuality = false;
+  /// Sweeps of the untangling stage run before the smoothing sweeps (0: none were needed).
+  int UntanglingSweeps = 0;
 };
 
 /// Moves the Movable vertices of `positions` in place. The observer sees every sweep; with

@@ -1,0 +1,224 @@
+#include "Untangle/Untangling.h"
+
+#include "Baselines/VertexStar.h"
+#include "Quality/OddyDistortion.h"
+#include "Solve/Sweeps.h"
+#include "Untangle/RegularisedDistortion.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ElasticQuad
+{
+namespace
+{
+// Halvings of a step before the vertex gives up for this visit.
+constexpr int MaximumStepHalvings = 30;
+// No step is longer than this many star length scales.
+constexpr double MaximumStepInScales = 0.5;
+// Steepest-descent steps (indefinite Hessian) start this many star length scales long.
+constexpr double DescentStepInScales = 0.1;
+// Central-difference step of the Hessian, in star length scales.
+constexpr double HessianStepInScales = 1e-5;
+constexpr double SufficientDecrease = 1e-4;
+// A visit ends when a step is below this many length scales, or the gradient times the
+// length scale (eta is dimensionless) below the second.
+constexpr double StepTolerance = 1e-8;
+constexpr double GradientTolerance = 1e-10;
+
+Matrix2 DifferencedHessian(const VertexSprings& star, const Vector2& p, double delta, double h, bool& finite)
+{
+  Matrix2 hessian;
+  finite = true;
+  for (int k = 0; k < 2; ++k)
+  {
+    const Vector2 e = Vector2::Unit(k) * h;
+    const ObjectiveValue plus = RegularisedStarDistortion(star, p + e, delta);
+    const ObjectiveValue minus = RegularisedStarDistortion(star, p - e, delta);
+    finite = finite && std::isfinite(plus.Value) && std::isfinite(minus.Value);
+    hessian.col(k) = (plus.Gradient - minus.Gradient) / (2.0 * h);
+  }
+  return 0.5 * (hessian + hessian.transpose());
+}
+} // namespace
+
+Index CountInvertedQuads(const QuadMesh& mesh, const std::vector<Vector2>& positions)
+{
+  Index count = 0;
+  for (const Quad& quad : mesh.Quads)
+  {
+    count += IsInvertedQuad(QuadCorners(positions, quad)) ? 1 : 0;
+  }
+  return count;
+}
+
+int InvertedQuadsAround(const VertexSprings& star, const Vector2& p)
+{
+  int count = 0;
+  for (const DiagonalSpringInput& q : star.Diagonals)
+  {
+    count += IsInvertedQuad({ p, q.J, q.Pi, q.K }) ? 1 : 0;
+  }
+  return count;
+}
+
+VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings& settings)
+{
+  VertexSolution solution;
+  const StarAreas areas = MovingCornerAreas(star, star.Position);
+  const double scale = std::sqrt(areas.AreaScale);
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    return solution;
+  }
+  const double delta = StarRegularisation(areas, settings.EpsilonFactor);
+  Vector2 p = star.Position;
+  ObjectiveValue current = RegularisedStarDistortion(star, p, delta);
+  if (!std::isfinite(current.Value))
+  {
+    return solution;
+  }
+  int inverted = InvertedQuadsAround(star, p);
+  const double maximumStep = MaximumStepInScales * scale;
+  for (int iteration = 0; iteration < settings.MaximumIterations; ++iteration)
+  {
+    const Vector2 gradient = current.Gradient;
+    if (!(gradient.norm() * scale > GradientTolerance))
+    {
+      break;
+    }
+    bool finite = false;
+    const Matrix2 hessian = DifferencedHessian(star, p, delta, HessianStepInScales * scale, finite);
+    Vector2 step = Vector2::Zero();
+    const Eigen::SelfAdjointEigenSolver<Matrix2> eigen(hessian);
+    if (finite && eigen.info() == Eigen::Success && eigen.eigenvalues().minCoeff() > 0.0)
+    {
+      step = -hessian.ldlt().solve(gradient);
+    }
+    if (!(gradient.dot(step) < 0.0) || !step.allFinite())
+    {
+      step = -gradient * (DescentStepInScales * scale / gradient.norm());
+    }
+    if (step.norm() > maximumStep)
+    {
+      step *= maximumStep / step.norm();
+    }
+    bool accepted = false;
+    double fraction = 1.0;
+    for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
+    {
+      const Vector2 trial = p + fraction * step;
+      const int invertedAtTrial = InvertedQuadsAround(star, trial);
+      if (invertedAtTrial > inverted)
+      {
+        continue;
+      }
+      const ObjectiveValue next = RegularisedStarDistortion(star, trial, delta);
+      if (next.Value <= current.Value + SufficientDecrease * fraction * gradient.dot(step))
+      {
+        p = trial;
+        current = next;
+        inverted = invertedAtTrial;
+        accepted = true;
+        break;
+      }
+    }
+    ++solution.Iterations;
+    if (!accepted || fraction * step.norm() <= StepTolerance * scale)
+    {
+      break;
+    }
+  }
+  solution.Displacement = p - star.Position;
+  solution.Residual = current.Gradient.norm() * scale;
+  return solution;
+}
+
+UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
+  const UntangleSettings& settings, const ParallelFor& parallelFor,
+  std::vector<Vector2>& positions)
+{
+  UntangleResult result;
+  result.InvertedBefore = CountInvertedQuads(mesh, positions);
+  result.InvertedAfter = result.InvertedBefore;
+  if (result.InvertedBefore == 0)
+  {
+    return result;
+  }
+  // The star gathers sizes too; the stage reads none of them (eta is scale-free).
+  const std::vector<double> unitSize(mesh.NumberOfPoints, 1.0);
+  Index lowest = result.InvertedBefore;
+  int sweepsWithoutProgress = 0;
+  std::vector<std::uint8_t> active(mesh.NumberOfPoints, 0);
+  for (int sweep = 1; sweep <= settings.MaximumSweeps && result.InvertedAfter > 0; ++sweep)
+  {
+    // The movable vertices of the quads that touch an inverted quad's vertices.
+    std::fill(active.begin(), active.end(), 0);
+    bool anyActive = false;
+    for (const Quad& quad : mesh.Quads)
+    {
+      if (!IsInvertedQuad(QuadCorners(positions, quad)))
+      {
+        continue;
+      }
+      for (const Index u : quad)
+      {
+        for (Index n = mesh.VertexQuadOffsets[u]; n < mesh.VertexQuadOffsets[u + 1]; ++n)
+        {
+          for (const Index w : mesh.Quads[mesh.VertexQuads[n]])
+          {
+            if (movable[w])
+            {
+              active[w] = 1;
+              anyActive = true;
+            }
+          }
+        }
+      }
+    }
+    if (!anyActive)
+    {
+      break; // every inverted quad is made of fixed vertices only
+    }
+    const std::vector<int> color = ColorMovableVertices(mesh, active);
+    std::vector<std::vector<Index>> classes;
+    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+    {
+      if (color[v] >= 0)
+      {
+        if (static_cast<std::size_t>(color[v]) >= classes.size())
+        {
+          classes.resize(color[v] + 1);
+        }
+        classes[color[v]].push_back(v);
+      }
+    }
+    for (const std::vector<Index>& members : classes)
+    {
+      parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
+        VertexSprings star;
+        for (Index n = begin; n < end; ++n)
+        {
+          const Index v = members[n];
+          GatherVertexStar(mesh, positions, unitSize, v, star);
+          positions[v] += UntangleVertex(star, settings).Displacement;
+        }
+      });
+    }
+    result.Sweeps = sweep;
+    result.InvertedAfter = CountInvertedQuads(mesh, positions);
+    if (result.InvertedAfter < lowest)
+    {
+      lowest = result.InvertedAfter;
+      sweepsWithoutProgress = 0;
+    }
+    else if (++sweepsWithoutProgress >= settings.Patience)
+    {
+      break;
+    }
+  }
+  return result;
+}
+} // namespace ElasticQuad
