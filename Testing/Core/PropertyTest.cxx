@@ -60,6 +60,7 @@ const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
     { "giuliani-sarrate-huerta/colored-gauss-seidel", [](SmoothingSettings& s) { s.Method = SmoothingMethod::GiulianiSarrateHuerta; s.Mode = SweepMode::ColoredGaussSeidel; } },
     { "product/jacobi", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Product; s.Mode = SweepMode::Jacobi; } },
     { "product/colored-gauss-seidel", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Product; s.Mode = SweepMode::ColoredGaussSeidel; } },
+    { "colored-gauss-seidel/no-untangling", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; s.Untangle = false; } },
   };
   return configurations;
 }
@@ -147,6 +148,11 @@ std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
 {
   SmoothingSettings settings;
   configuration.Apply(settings);
+  // ELASTICQUAD_PROPERTY_NO_UNTANGLING=1 measures every line without the untangling stage.
+  if (EnvironmentNumber("ELASTICQUAD_PROPERTY_NO_UNTANGLING", 0) != 0)
+  {
+    settings.Untangle = false;
+  }
   settings.MaximumSweeps = sweepCap;
   const RunOutcome one = Run(mesh, random, settings, 1);
   const RunOutcome two = Run(mesh, random, settings, 2);
@@ -203,11 +209,33 @@ struct Totals
   long Failures = 0;
   std::vector<Index> InvertedBefore = std::vector<Index>(SmoothingConfigurations().size(), 0);
   std::vector<Index> InvertedAfter = std::vector<Index>(SmoothingConfigurations().size(), 0);
+  /// The same over the fixable tangles only: meshes whose thrown vertices are all movable,
+  /// so that the valid original is a solution with the same fixed vertices.
+  long FixableMeshes = 0;
+  std::vector<Index> FixableBefore = std::vector<Index>(SmoothingConfigurations().size(), 0);
+  std::vector<Index> FixableAfter = std::vector<Index>(SmoothingConfigurations().size(), 0);
+  std::vector<long> FixableLeftTangled = std::vector<long>(SmoothingConfigurations().size(), 0);
 };
 
+// True when every vertex the tangling moved (those where `tangled` and `original` differ) is
+// free to move back: then the original is a valid mesh with the same fixed vertices.
+bool TangleIsFixable(const RandomMesh& tangled, const RandomMesh& original)
+{
+  const std::vector<std::uint8_t> fixed = FixedVertices(tangled);
+  for (std::size_t v = 0; v < tangled.Mesh.Positions.size(); ++v)
+  {
+    if (fixed[v] && tangled.Mesh.Positions[v] != original.Mesh.Positions[v])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 // Runs every configuration on the mesh of every seed; stops after 20 failures.
+// `original`, for a tangled generator, makes the mesh before the tangling.
 Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long defaultCount,
-  bool wantInverted)
+  bool wantInverted, const std::function<RandomMesh(std::uint64_t)>& original = nullptr)
 {
   Totals totals;
   for (const std::uint64_t seed : Seeds(defaultCount))
@@ -231,6 +259,8 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
       continue;
     }
     ++totals.Meshes;
+    const bool fixable = original && TangleIsFixable(random, original(seed));
+    totals.FixableMeshes += fixable ? 1 : 0;
     for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
     {
       Index before = 0;
@@ -240,6 +270,12 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
       ++totals.Runs;
       totals.InvertedBefore[c] += before;
       totals.InvertedAfter[c] += after;
+      if (fixable)
+      {
+        totals.FixableBefore[c] += before;
+        totals.FixableAfter[c] += after;
+        totals.FixableLeftTangled[c] += after > 0 ? 1 : 0;
+      }
       if (!problems.empty())
       {
         ReportFailure(seed, random, SmoothingConfigurations()[c].Name, problems);
@@ -277,18 +313,29 @@ TEST(Property, ValidMeshesStayValidAndFixedVerticesStayPut)
 TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
 {
   const auto start = std::chrono::steady_clock::now();
-  const Totals totals = Search(RandomTangledMesh, 50, true);
+  const Totals totals = Search(RandomTangledMesh, 50, true, RandomValidMesh);
   PrintTotals("tangled meshes", totals, SecondsSince(start));
+  std::cout << "property: " << totals.FixableMeshes << " of the " << totals.Meshes
+            << " tangled meshes are fixable (every thrown vertex movable)\n";
   for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
   {
     std::cout << "property: " << SmoothingConfigurations()[c].Name << ": inverted cells "
-              << totals.InvertedBefore[c] << " -> " << totals.InvertedAfter[c] << "\n";
+              << totals.InvertedBefore[c] << " -> " << totals.InvertedAfter[c]
+              << "; fixable meshes " << totals.FixableBefore[c] << " -> "
+              << totals.FixableAfter[c] << " (" << totals.FixableLeftTangled[c]
+              << " meshes left tangled)\n";
   }
   EXPECT_GT(totals.Meshes, 0);
   // Item 2 of the robustness promise: the default smoother untangles, not only "does not
   // tangle more". Index 3 is the default, colored Gauss-Seidel.
   ASSERT_STREQ(SmoothingConfigurations()[3].Name, "colored-gauss-seidel");
   EXPECT_LT(totals.InvertedAfter[3], totals.InvertedBefore[3]);
+  // With the untangling stage (on by default) every fixable tangle comes out untangled.
+  if (EnvironmentNumber("ELASTICQUAD_PROPERTY_NO_UNTANGLING", 0) == 0)
+  {
+    EXPECT_EQ(totals.FixableAfter[3], 0) << "of " << totals.FixableBefore[3]
+                                         << " inverted cells in fixable tangles";
+  }
 }
 
 // The generators themselves: the families they claim, valid meshes valid, tangled ones not.
