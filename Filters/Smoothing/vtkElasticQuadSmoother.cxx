@@ -374,6 +374,7 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Tolerance = filter->GetConvergenceTolerance();
   settings.QualityPatience = filter->GetQualityPatience();
   settings.Damping.Enabled = filter->GetOscillationDamping();
+  settings.Untangle = filter->GetUntangling();
   settings.Springs.SideStiffnessC = filter->GetSideStiffnessC();
   settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
   settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();

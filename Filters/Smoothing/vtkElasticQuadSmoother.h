@@ -248,6 +248,19 @@ public:
   vtkGetMacro(OscillationDamping, bool);
   vtkBooleanMacro(OscillationDamping, bool);
   ///@}
+
+  ///@{
+  /**
+   * Untangle first (not in the paper): when the input has inverted cells, the vertices
+   * around them are first moved to lower a regularised distortion that stays finite through
+   * a fold (Escobar et al. 2003), until no inverted cell is left that a move can fix; then
+   * the smoothing runs as usual. A mesh without inverted cells is not touched by this stage.
+   * Default on.
+   */
+  vtkSetMacro(Untangling, bool);
+  vtkGetMacro(Untangling, bool);
+  vtkBooleanMacro(Untangling, bool);
+  ///@}
   ///@{
   /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
   vtkSetMacro(SideStiffnessC, double);
@@ -345,6 +358,7 @@ protected:
   double ConvergenceTolerance = 1e-4;
   int QualityPatience = 20;
   bool OscillationDamping = true;
+  bool Untangling = true;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;

@@ -7,7 +7,8 @@ add_executable(ElasticQuadFilterTests
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
   TestFilterSettings.cxx
-  TestGmshInput.cxx)
+  TestGmshInput.cxx
+  TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
