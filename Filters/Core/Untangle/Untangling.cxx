@@ -110,6 +110,10 @@ VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings&
     for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
     {
       const Vector2 trial = p + fraction * step;
+      if (!trial.allFinite())
+      {
+        continue; // overflow on coordinates near the largest double
+      }
       const int invertedAtTrial = InvertedQuadsAround(star, trial);
       if (invertedAtTrial > inverted)
       {
