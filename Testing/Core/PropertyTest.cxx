@@ -144,7 +144,7 @@ RunOutcome Run(const QuadMesh& mesh, const RandomMesh& random, const SmoothingSe
 // Every property of one run; returns what broke ("" when nothing did).
 std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
   const SmoothingConfiguration& configuration, int sweepCap, Index& invertedBefore,
-  Index& invertedAfter)
+  Index& invertedAfter, Index& reachableAfter)
 {
   SmoothingSettings settings;
   configuration.Apply(settings);
@@ -181,6 +181,13 @@ std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
   }
   invertedBefore = CountInvertedCells(input, random.Mesh.Quads);
   invertedAfter = CountInvertedCells(one.Positions, random.Mesh.Quads);
+  // The inverted cells left that have a vertex some move could still fix.
+  reachableAfter = 0;
+  for (const Quad& quad : random.Mesh.Quads)
+  {
+    const bool allFixed = fixed[quad[0]] && fixed[quad[1]] && fixed[quad[2]] && fixed[quad[3]];
+    reachableAfter += !allFixed && InvalidCornerCount(CornersOf(one.Positions, quad)) > 0 ? 1 : 0;
+  }
   if (invertedAfter > invertedBefore)
   {
     problems << "inverted cells rose from " << invertedBefore << " to " << invertedAfter << "; ";
@@ -209,6 +216,8 @@ struct Totals
   long Failures = 0;
   std::vector<Index> InvertedBefore = std::vector<Index>(SmoothingConfigurations().size(), 0);
   std::vector<Index> InvertedAfter = std::vector<Index>(SmoothingConfigurations().size(), 0);
+  /// The inverted cells left with a vertex that is not fixed.
+  std::vector<Index> ReachableAfter = std::vector<Index>(SmoothingConfigurations().size(), 0);
   /// The same over the fixable tangles only: meshes whose thrown vertices are all movable,
   /// so that the valid original is a solution with the same fixed vertices.
   long FixableMeshes = 0;
@@ -265,8 +274,10 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
     {
       Index before = 0;
       Index after = 0;
-      const std::string problems = CheckRun(
-        built.Mesh, random, SmoothingConfigurations()[c], SweepCap(seed), before, after);
+      Index reachable = 0;
+      const std::string problems = CheckRun(built.Mesh, random, SmoothingConfigurations()[c],
+        SweepCap(seed), before, after, reachable);
+      totals.ReachableAfter[c] += reachable;
       ++totals.Runs;
       totals.InvertedBefore[c] += before;
       totals.InvertedAfter[c] += after;
@@ -320,8 +331,9 @@ TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
   for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
   {
     std::cout << "property: " << SmoothingConfigurations()[c].Name << ": inverted cells "
-              << totals.InvertedBefore[c] << " -> " << totals.InvertedAfter[c]
-              << "; fixable meshes " << totals.FixableBefore[c] << " -> "
+              << totals.InvertedBefore[c] << " -> " << totals.InvertedAfter[c] << " ("
+              << totals.InvertedAfter[c] - totals.ReachableAfter[c]
+              << " of them with every vertex fixed); fixable meshes " << totals.FixableBefore[c] << " -> "
               << totals.FixableAfter[c] << " (" << totals.FixableLeftTangled[c]
               << " meshes left tangled)\n";
   }
