@@ -178,6 +178,20 @@
         still tested on the full step. Off gives the paper's iteration.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Untangling"
+                         label="Untangling"
+                         command="SetUntangling"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Untangle first (not in the paper): when the input has inverted cells,
+        the points around them are first moved to lower a regularised distortion that stays
+        finite through a fold (Escobar et al. 2003), until no inverted cell is left that a
+        move can fix; then the smoothing runs as usual. A mesh without inverted cells is not
+        touched by this stage.</Documentation>
+      </IntVectorProperty>
+
       <DoubleVectorProperty name="SideStiffnessC"
                             label="Side Stiffness C"
                             command="SetSideStiffnessC"

@@ -60,6 +60,7 @@ if smoother is not None:
         "ConvergenceTolerance": (1e-5, "GetConvergenceTolerance", 1e-5),
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
+        "Untangling": (0, "GetUntangling", False),
         "SideStiffnessC": (1.5, "GetSideStiffnessC", 1.5),
         "SideStiffnessD": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),
