@@ -321,3 +321,30 @@ TEST(Untangle, SmoothMeshUntanglesFirstOnlyWhenAsked)
   std::vector<Vector2> off = grid.Positions;
   EXPECT_EQ(SmoothMesh(mesh, grid.Size, movable, settings, ThreadedFor(2), nullptr, off).UntanglingSweeps, 0);
 }
+
+TEST(Untangle, ScaleInvariantBitForBitForPowersOfTwo)
+{
+  const int n = 8;
+  PlanarMesh grid = UniformGrid(n, n, 1.0);
+  PerturbGridInterior(grid, n, n, 1.0, 0.2, 9);
+  grid.Positions[GridIndex(n, 2, 5)] += Vector2(1.7, -1.1);
+  grid.Positions[GridIndex(n, 6, 3)] += Vector2(-2.3, 0.4);
+  const QuadMesh mesh = BuildMeshOrFail(grid);
+  const std::vector<std::uint8_t> movable = MovableVertices(mesh, {});
+  std::vector<Vector2> reference = grid.Positions;
+  ASSERT_GT(UntangleMesh(mesh, movable, UntangleSettings{}, ThreadedFor(1), reference).InvertedBefore, 0);
+  for (const int exponent : { -40, -3, 7, 40 })
+  {
+    SCOPED_TRACE(exponent);
+    std::vector<Vector2> scaled = grid.Positions;
+    for (Vector2& x : scaled)
+    {
+      x = std::ldexp(1.0, exponent) * x;
+    }
+    UntangleMesh(mesh, movable, UntangleSettings{}, ThreadedFor(2), scaled);
+    for (std::size_t v = 0; v < scaled.size(); ++v)
+    {
+      ASSERT_EQ(scaled[v], Vector2(std::ldexp(1.0, exponent) * reference[v])) << v;
+    }
+  }
+}

@@ -163,7 +163,7 @@ TEST(TangledSampleMeshes, Report)
   for (const char* name :
     { "plate_with_hole.vtp", "l_shape.vtp", "rectangle_circle.vtp", "holdout_channel.vtp", "two_holes.vtp" })
   {
-    for (const int count : { 6, 20 })
+    for (const int count : { 6, 20, 50 })
     {
       const auto original = ReadSampleMesh(name);
       const auto tangled = ThrowInteriorPoints(original, count);
