@@ -4,7 +4,8 @@
 //
 // ELASTICQUAD_UNTANGLING_REPORT=1 runs TangledSampleMeshes.Report too: every sample mesh of
 // Data/, tangled as below, smoothed with the defaults (and with Untangling off), one line
-// each (the table of ROBUSTNESS.md section 2).
+// each (the table of ROBUSTNESS.md section 2); ELASTICQUAD_UNTANGLING_REPORT=on skips the
+// slow runs with Untangling off.
 #include "FilterTestUtilities.h"
 #include "vtkElasticQuadSmoother.h"
 
@@ -19,6 +20,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -169,7 +171,8 @@ TEST(TangledSampleMeshes, Report)
       const auto tangled = ThrowInteriorPoints(original, count);
       const Measured reference = SmoothAndMeasure(original, true);
       const Measured on = SmoothAndMeasure(tangled, true);
-      const Measured off = SmoothAndMeasure(tangled, false);
+      const bool withOff = std::string(wanted) != "on";
+      const Measured off = withOff ? SmoothAndMeasure(tangled, false) : Measured{ 0, -1, -1, 0 };
       std::cout << "| " << name << " | " << count << " | " << on.InvertedBefore << " | "
                 << reference.P99Oddy << ", " << reference.Seconds << " | " << on.InvertedAfter
                 << ", " << on.P99Oddy << ", " << on.Seconds << " | " << off.InvertedAfter << ", "

@@ -44,6 +44,47 @@ Matrix2 DifferencedHessian(const VertexSprings& star, const Vector2& p, double d
 }
 } // namespace
 
+// One colored Gauss-Seidel sweep of UntangleVertex over `classes`.
+static void UntangleSweep(const QuadMesh& mesh, const std::vector<std::vector<Index>>& classes,
+  const std::vector<double>& unitSize, const UntangleSettings& settings,
+  const ParallelFor& parallelFor, std::vector<Vector2>& positions)
+{
+  for (const std::vector<Index>& members : classes)
+  {
+    // No two members share a quad: each reads only resting neighbours and writes only its
+    // own position, so the result does not depend on how the range is split.
+    parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
+      VertexSprings star;
+      for (Index n = begin; n < end; ++n)
+      {
+        const Index v = members[n];
+        GatherVertexStar(mesh, positions, unitSize, v, star);
+        positions[v] += UntangleVertex(star, settings).Displacement;
+      }
+    });
+  }
+}
+
+// The vertices of `mask` grouped by a colouring in which no two of one quad share a colour.
+static std::vector<std::vector<Index>> ColorClasses(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& mask)
+{
+  const std::vector<int> color = ColorMovableVertices(mesh, mask);
+  std::vector<std::vector<Index>> classes;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (color[v] >= 0)
+    {
+      if (static_cast<std::size_t>(color[v]) >= classes.size())
+      {
+        classes.resize(color[v] + 1);
+      }
+      classes[color[v]].push_back(v);
+    }
+  }
+  return classes;
+}
+
 Index CountInvertedQuads(const QuadMesh& mesh, const std::vector<Vector2>& positions)
 {
   Index count = 0;
@@ -156,6 +197,7 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
   Index lowest = result.InvertedBefore;
   int sweepsWithoutProgress = 0;
   std::vector<std::uint8_t> active(mesh.NumberOfPoints, 0);
+  std::vector<std::uint8_t> visited(mesh.NumberOfPoints, 0);
   for (int sweep = 1; sweep <= settings.MaximumSweeps && result.InvertedAfter > 0; ++sweep)
   {
     // The movable vertices of the quads that touch an inverted quad's vertices.
@@ -176,6 +218,7 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
             if (movable[w])
             {
               active[w] = 1;
+              visited[w] = 1;
               anyActive = true;
             }
           }
@@ -186,31 +229,7 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
     {
       break; // every inverted quad is made of fixed vertices only
     }
-    const std::vector<int> color = ColorMovableVertices(mesh, active);
-    std::vector<std::vector<Index>> classes;
-    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
-    {
-      if (color[v] >= 0)
-      {
-        if (static_cast<std::size_t>(color[v]) >= classes.size())
-        {
-          classes.resize(color[v] + 1);
-        }
-        classes[color[v]].push_back(v);
-      }
-    }
-    for (const std::vector<Index>& members : classes)
-    {
-      parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
-        VertexSprings star;
-        for (Index n = begin; n < end; ++n)
-        {
-          const Index v = members[n];
-          GatherVertexStar(mesh, positions, unitSize, v, star);
-          positions[v] += UntangleVertex(star, settings).Displacement;
-        }
-      });
-    }
+    UntangleSweep(mesh, ColorClasses(mesh, active), unitSize, settings, parallelFor, positions);
     result.Sweeps = sweep;
     result.InvertedAfter = CountInvertedQuads(mesh, positions);
     if (result.InvertedAfter < lowest)
@@ -222,6 +241,16 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
     {
       break;
     }
+  }
+  if (result.Sweeps > 0 && settings.ShapeSweeps > 0)
+  {
+    const std::vector<std::vector<Index>> classes = ColorClasses(mesh, visited);
+    for (int sweep = 1; sweep <= settings.ShapeSweeps; ++sweep)
+    {
+      UntangleSweep(mesh, classes, unitSize, settings, parallelFor, positions);
+      result.ShapeSweeps = sweep;
+    }
+    result.InvertedAfter = CountInvertedQuads(mesh, positions);
   }
   return result;
 }

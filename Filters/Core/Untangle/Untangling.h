@@ -38,11 +38,17 @@ struct UntangleSettings
   double EpsilonFactor = 1e-3;
   /// Per-vertex Newton iterations at most, per visit.
   int MaximumIterations = 10;
+  /// Sweeps over every vertex the stage has visited, once the tangle is undone (or out of
+  /// reach), in which the same visits go on lowering the distortion, now in its barrier form
+  /// (delta = 0 where the star is valid): the thrown points get a good shape before the
+  /// smoothing starts from them ("simultaneous untangling and smoothing").
+  int ShapeSweeps = 10;
 };
 
 struct UntangleResult
 {
-  int Sweeps = 0;
+  int Sweeps = 0; ///< untangling sweeps, without the ShapeSweeps
+  int ShapeSweeps = 0;
   Index InvertedBefore = 0;
   Index InvertedAfter = 0;
 };
