@@ -396,6 +396,20 @@
         regardless.</Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="Untangling"
+                         label="Untangling"
+                         command="SetUntangling"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Untangle first (not in the paper): when the input has inverted cells,
+        the points around them are first moved to lower a regularised distortion that stays
+        finite through a fold (Escobar et al. 2003), until no inverted cell is left that a
+        move can fix; then the smoothing runs as usual. A mesh without inverted cells is not
+        touched by this stage.</Documentation>
+      </IntVectorProperty>
+
       <!-- ============================= Per-Vertex Solve ============================= -->
 
       <IntVectorProperty name="MaximumNewtonIterations"
@@ -485,6 +499,7 @@
       </PropertyGroup>
       <PropertyGroup label="Safeguards">
         <Property name="DistortionBound" />
+        <Property name="Untangling" />
       </PropertyGroup>
       <PropertyGroup label="Per-Vertex Solve">
         <Property name="MaximumNewtonIterations" />

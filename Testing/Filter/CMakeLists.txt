@@ -9,7 +9,8 @@ add_executable(ElasticQuadFilterTests
   TestFilterOnSampleMeshes.cxx
   TestFilterSettings.cxx
   TestGmshInput.cxx
-  TestSMPBackend.cxx)
+  TestSMPBackend.cxx
+  TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
