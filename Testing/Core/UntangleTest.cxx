@@ -274,6 +274,7 @@ TEST(Untangle, SweepsUntangleAGridWithThrownVerticesTheSameOnAnyThreadCount)
       EXPECT_EQ(result.InvertedAfter, 0);
       EXPECT_EQ(CountInvertedCells(positions, grid.Quads), 0);
       EXPECT_GT(result.Sweeps, 0);
+      EXPECT_EQ(result.ShapeSweeps, UntangleSettings{}.ShapeSweeps);
       ExpectOnlyMovableVerticesMoved(grid.Positions, positions, movable);
       results.push_back(positions);
     }

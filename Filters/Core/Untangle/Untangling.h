@@ -69,7 +69,7 @@ int InvertedQuadsAround(const VertexSprings& star, const Vector2& p);
 VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings& settings);
 
 /// The stage: sweeps until no inverted cell is left, MaximumSweeps, or Patience sweeps
-/// without progress. Only `movable` vertices move. Returns at once, without touching
+/// without progress, then ShapeSweeps over every vertex visited. Only `movable` vertices move. Returns at once, without touching
 /// `positions`, when no cell is inverted.
 UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   const UntangleSettings& settings, const ParallelFor& parallelFor,
