@@ -4,8 +4,6 @@
 #ifndef ElasticQuad_SmoothingMethod_h
 #define ElasticQuad_SmoothingMethod_h
 
-#include <string>
-
 namespace ElasticQuad
 {
 enum class SmoothingMethod
@@ -29,12 +27,6 @@ enum class SmoothingMethod
 /// The command-line spelling: "elastic", "laplacian", "giuliani", "giuliani-sarrate-huerta",
 /// "product".
 const char* SmoothingMethodName(SmoothingMethod method);
-
-/// The method spelled `name` (as SmoothingMethodName gives it); false for an unknown name.
-bool ParseSmoothingMethod(const std::string& name, SmoothingMethod& method);
-
-/// "elastic, laplacian, ..." for messages.
-std::string SmoothingMethodNames();
 } // namespace ElasticQuad
 
 #endif

@@ -4,8 +4,6 @@
 #ifndef ElasticQuad_SweepMode_h
 #define ElasticQuad_SweepMode_h
 
-#include <string>
-
 namespace ElasticQuad
 {
 enum class SweepMode
@@ -24,12 +22,6 @@ enum class SweepMode
 
 /// The command-line spelling: "jacobi", "gauss-seidel", "colored-gauss-seidel".
 const char* SweepModeName(SweepMode mode);
-
-/// The mode spelled `name` (as SweepModeName gives it); false for an unknown name.
-bool ParseSweepMode(const std::string& name, SweepMode& mode);
-
-/// "'colored-gauss-seidel', 'gauss-seidel' or 'jacobi'" for messages (the default first).
-std::string SweepModeNames();
 } // namespace ElasticQuad
 
 #endif
