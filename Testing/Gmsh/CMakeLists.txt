@@ -39,3 +39,10 @@ set_tests_properties(gmsh.quadsmooth_msh_to_msh gmsh.quadsmooth_msh_needs_a_msh_
   FIXTURES_REQUIRED gmsh_meshes LABELS gmsh)
 set_tests_properties(gmsh.quadsmooth_msh_needs_a_msh_input PROPERTIES
   PASS_REGULAR_EXPRESSION "output '[^']*no[.]msh' is a [.]msh, which is written back into the input's [.]msh structure: the input must be a [.]msh too")
+
+# gmsh's legacy .vtk with every element saved (point, line and quad cells; Data/README.md)
+# through quadsmooth: the vertex and line cells pass through, the mesh's own size is used.
+add_test(NAME gmsh.quadsmooth_save_all_vtk
+  COMMAND sh -c "mkdir -p '${out}' && \"$0\" '${PROJECT_SOURCE_DIR}/Data/gmsh/l_shape_save_all.vtk' '${out}/save_all.vtp'" "$<TARGET_FILE:quadsmooth>")
+set_tests_properties(gmsh.quadsmooth_save_all_vtk PROPERTIES LABELS gmsh
+  PASS_REGULAR_EXPRESSION "l_shape_save_all[.]vtk -> [^\n]*save_all[.]vtp [(]1627 points, 1546 quads[)]")

@@ -11,6 +11,8 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <vector>
+
 namespace quadsmooth
 {
 
@@ -22,8 +24,11 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
     return nullptr;
   }
   const vtkIdType numCells = grid->GetNumberOfCells();
-  vtkNew<vtkCellArray> polys;
+  // A vtkPolyData keeps its cells in the order verts, lines, polys: `order` lists the grid's
+  // cells in that order, so the cell data can follow them.
+  vtkNew<vtkCellArray> verts, lines, polys;
   polys->AllocateExact(numCells, 4 * numCells);
+  std::vector<vtkIdType> vertCells, lineCells, polyCells;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
@@ -38,21 +43,55 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
         std::swap(quad[2], quad[3]);
       }
       polys->InsertNextCell(4, quad);
+      polyCells.push_back(c);
+      continue;
+    }
+    // gmsh writes its point and boundary line elements with the mesh: they pass through
+    // (the smoother keeps their points where they are).
+    if (type == VTK_VERTEX && ids->GetNumberOfIds() == 1)
+    {
+      verts->InsertNextCell(ids);
+      vertCells.push_back(c);
+      continue;
+    }
+    if (type == VTK_LINE && ids->GetNumberOfIds() == 2)
+    {
+      lines->InsertNextCell(ids);
+      lineCells.push_back(c);
       continue;
     }
     const char* typeName = vtkCellTypes::GetClassNameFromTypeId(type);
     error = "cell " + std::to_string(c) + " is a " +
       (typeName && *typeName ? std::string(typeName) : "cell") + " (VTK cell type " +
-      std::to_string(type) + "); only quads (vtkQuad) can be smoothed";
+      std::to_string(type) + "); only quads (vtkQuad), with vertex and line cells, can be smoothed";
     return nullptr;
   }
 
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(grid->GetPoints());
+  poly->SetVerts(verts);
+  poly->SetLines(lines);
   poly->SetPolys(polys);
   poly->GetPointData()->ShallowCopy(grid->GetPointData());
-  // Every cell became exactly one poly, in order, so cell data rows still line up.
-  poly->GetCellData()->ShallowCopy(grid->GetCellData());
+  if (vertCells.empty() && lineCells.empty())
+  {
+    // Every cell became exactly one poly, in order, so cell data rows still line up.
+    poly->GetCellData()->ShallowCopy(grid->GetCellData());
+  }
+  else
+  {
+    vtkCellData* in = grid->GetCellData();
+    vtkCellData* out = poly->GetCellData();
+    out->CopyAllocate(in, numCells);
+    vtkIdType next = 0;
+    for (const std::vector<vtkIdType>* cells : { &vertCells, &lineCells, &polyCells })
+    {
+      for (const vtkIdType c : *cells)
+      {
+        out->CopyData(in, c, next++);
+      }
+    }
+  }
   poly->GetFieldData()->ShallowCopy(grid->GetFieldData());
   return poly;
 }

@@ -13,9 +13,11 @@ namespace quadsmooth
 {
 
 /**
- * Points, point data, cell data and field data are passed through unchanged (cell order is
- * kept, so cell data stays aligned). Each VTK_QUAD becomes one poly; a VTK_PIXEL (a quad with
- * VTK's raster point order) becomes a poly with the corners reordered counter-clockwise.
+ * Points, point data and field data are passed through unchanged. Each VTK_QUAD becomes one
+ * poly; a VTK_PIXEL (a quad with VTK's raster point order) becomes a poly with the corners
+ * reordered counter-clockwise; VTK_VERTEX and VTK_LINE cells (gmsh's point and boundary
+ * elements) become verts and lines. Cell data follows its cells: in the grid's order when
+ * all are quads, else in vtkPolyData's order (verts, lines, polys; each in the grid's order).
  * Any other cell type is refused here with a message naming the type and the cell, instead
  * of being silently dropped: the conversion would otherwise change the mesh being smoothed.
  * Returns null and sets error on failure.
