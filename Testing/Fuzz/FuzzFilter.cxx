@@ -239,7 +239,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (numberOfCells > 0)
   {
-    const bool badOnTheVTKSide = maskMode >= 2 || withLines || withVertex || twoComponentSizes ||
+    // Vertex and line cells are accepted (they pass through and pin their points).
+    const bool badOnTheVTKSide = maskMode >= 2 || twoComponentSizes ||
       static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints || !allQuads;
     if (badOnTheVTKSide)
     {
@@ -272,6 +273,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
     fixed[v] = uses[v] == 0 || pinned[v];
+  }
+  // The points of vertex and line cells never move.
+  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines() })
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    for (cells->InitTraversal(); cells->GetNextCell(size, ids);)
+    {
+      for (vtkIdType i = 0; i < size; ++i)
+      {
+        if (ids[i] >= 0 && ids[i] < numberOfPoints)
+        {
+          fixed[ids[i]] = 1;
+        }
+      }
+    }
   }
   for (const auto& [edge, count] : edgeUses)
   {
