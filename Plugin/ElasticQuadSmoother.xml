@@ -57,6 +57,7 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkUnstructuredGrid" />
         </DataTypeDomain>
         <!-- The size field is optional (a bare mesh gets its own local size), so its domain
              must not make the filter unavailable. -->

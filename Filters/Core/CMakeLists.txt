@@ -13,6 +13,7 @@
 # and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
 add_library(ElasticQuadCore STATIC
   Mesh/LocalSize.cxx
+  Mesh/MergePieces.cxx
   Mesh/Orientation.cxx
   Mesh/PlanarFrame.cxx
   Mesh/QuadMesh.cxx

@@ -4,9 +4,13 @@ set(classes
 
 # Plain C++ helpers of the module (not VTK classes, never wrapped, not
 # installed): add their .cxx to `private_sources` and .h to `private_headers`.
-set(private_sources)
+set(private_sources
+  PieceExchange.cxx
+  PieceInput.cxx)
 set(private_headers
-  ElasticQuadSMPFor.h)
+  ElasticQuadSMPFor.h
+  PieceExchange.h
+  PieceInput.h)
 
 vtk_module_add_module(ElasticQuad::Smoothing
   CLASSES         ${classes}

@@ -5,7 +5,11 @@
 
 #include "ElasticQuadSMPFor.h"
 
+#include "PieceExchange.h"
+#include "PieceInput.h"
+
 #include "Mesh/LocalSize.h"
+#include "Mesh/MergePieces.h"
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Quality/OddyDistortion.h"
@@ -13,20 +17,22 @@
 #include "Solve/Sweeps.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <chrono>
@@ -41,169 +47,13 @@ vtkStandardNewMacro(vtkElasticQuadSmoother);
 namespace
 {
 using namespace ElasticQuad;
+using namespace ElasticQuadPiece;
 
 const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDistortion",
   "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
   "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
 constexpr int NumberOfSummaryComponents =
   static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
-
-// Everything the core needs, read and checked from the input once, before the output is
-// touched.
-struct PreparedMesh
-{
-  QuadMesh Mesh;
-  std::vector<Vector2> Positions; ///< in the mesh's plane (Frame)
-  PlanarFrame Frame;
-  std::vector<double> Size;
-  std::vector<std::uint8_t> Pinned;
-  Index FlippedQuads = 0; ///< clockwise quads re-oriented in Mesh
-  /// Where Size came from, for the output's "SizeSource" field array; SizeComputed when it
-  /// is not a point array of the input (the output then gets it as "DesiredSize").
-  std::string SizeDescription;
-  bool SizeComputed = false;
-};
-
-std::string DescribeCellSize(vtkIdType size)
-{
-  switch (size)
-  {
-    case 3:
-      return "a triangle";
-    case 4:
-      return "a quad";
-    default:
-      return "a polygon with " + std::to_string(size) + " points";
-  }
-}
-
-// The polys as quads; an error names the first cell that is not one (by its cell id: vertex
-// and line cells come first in a vtkPolyData).
-std::string ReadQuads(vtkPolyData* input, std::vector<Quad>& quads)
-{
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  if (numberOfPoints > MaximumIndex || input->GetNumberOfPolys() > MaximumQuads)
-  {
-    return "the input has " + std::to_string(numberOfPoints) + " points and " +
-      std::to_string(input->GetNumberOfPolys()) + " cells; at most " +
-      std::to_string(MaximumIndex) + " points and " + std::to_string(MaximumQuads) +
-      " cells are supported (32-bit indices)";
-  }
-  if (input->GetNumberOfStrips() > 0)
-  {
-    return "the input has " + std::to_string(input->GetNumberOfStrips()) +
-      " triangle strips; only quads are accepted (with vertex and line cells, which pass through)";
-  }
-  quads.clear();
-  quads.reserve(input->GetNumberOfPolys());
-  auto iterator = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
-       iterator->GoToNextCell(), ++cellId)
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    iterator->GetCurrentCell(size, ids);
-    if (size != 4)
-    {
-      return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-        "; only quads are accepted";
-    }
-    Quad quad;
-    for (int i = 0; i < 4; ++i)
-    {
-      if (ids[i] < 0 || ids[i] >= numberOfPoints)
-      {
-        return MissingPointMessage(cellId, ids[i]); // before it is narrowed to an Index
-      }
-      quad[i] = static_cast<Index>(ids[i]);
-    }
-    quads.push_back(quad);
-  }
-  return {};
-}
-
-// Vertex and line cells pass through unchanged, and their points stay where they are: a
-// gmsh line element marks a boundary or an embedded curve, a point element a geometric
-// point. Sets those points in `pinned` (sized to the points when any is set).
-std::string PinPointsOfVertexAndLineCells(vtkPolyData* input, std::vector<std::uint8_t>& pinned)
-{
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  vtkIdType cellId = 0;
-  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines() })
-  {
-    if (!cells)
-    {
-      continue;
-    }
-    auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
-    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
-         iterator->GoToNextCell(), ++cellId)
-    {
-      vtkIdType size;
-      const vtkIdType* ids;
-      iterator->GetCurrentCell(size, ids);
-      for (vtkIdType i = 0; i < size; ++i)
-      {
-        if (ids[i] < 0 || ids[i] >= numberOfPoints)
-        {
-          return MissingPointMessage(cellId, ids[i]);
-        }
-        pinned.resize(numberOfPoints, 0);
-        pinned[ids[i]] = 1;
-      }
-    }
-  }
-  return {};
-}
-
-std::string ReadPoints(vtkPolyData* input, const QuadMesh& mesh, std::vector<Vector3>& points)
-{
-  const vtkIdType count = input->GetNumberOfPoints();
-  points.resize(count);
-  for (vtkIdType v = 0; v < count; ++v)
-  {
-    input->GetPoint(v, points[v].data());
-    if (mesh.IsUsed(static_cast<Index>(v)) && !points[v].allFinite())
-    {
-      return "point " + std::to_string(v) + " has a non-finite coordinate (NaN or infinity)";
-    }
-  }
-  return {};
-}
-
-std::string ReadSizes(vtkDataArray* array, const std::string& name, vtkIdType numberOfPoints,
-  const QuadMesh& mesh, std::vector<double>& size)
-{
-  if (!array)
-  {
-    return "no point array named '" + name +
-      "' holds the desired sizes (choose one with SetInputArrayToProcess(0, ...))";
-  }
-  if (array->GetNumberOfComponents() != 1)
-  {
-    return "the size array '" + name + "' has " + std::to_string(array->GetNumberOfComponents()) +
-      " components; it needs exactly 1";
-  }
-  if (array->GetNumberOfTuples() != numberOfPoints)
-  {
-    return "the size array '" + name + "' has " + std::to_string(array->GetNumberOfTuples()) +
-      " values for " + std::to_string(numberOfPoints) + " points";
-  }
-  size.resize(numberOfPoints);
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    size[v] = array->GetComponent(v, 0);
-    if (mesh.IsUsed(static_cast<Index>(v)) && !(std::isfinite(size[v]) && size[v] > 0.0))
-    {
-      std::ostringstream message;
-      message << "the size array '" << name << "' has the value " << size[v] << " at point " << v
-              << "; sizes must be finite and positive";
-      return message.str();
-    }
-  }
-  return {};
-}
 
 // The name the user chose for input array `index`, or "" if none was set (or "None", which
 // is what ParaView's array chooser sends for "no array").
@@ -231,173 +81,12 @@ void SMPFor(Index n, const std::function<void(Index, Index)>& body)
   ElasticQuadSMP::For<Index>(n, body);
 }
 
-void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
-  const SmoothingResult* run, double seconds)
-{
-  const double values[NumberOfSummaryComponents] = { quality.MeanOddyDistortion,
-    quality.P99OddyDistortion, quality.MeanSideSizeError, quality.SidesWithin10Percent,
-    quality.MaxGrowthError, quality.MeanAbsGrowthError,
-    static_cast<double>(quality.InvertedCells), run ? static_cast<double>(run->Sweeps) : 0.0,
-    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0 };
-  array->InsertNextTuple(values);
-}
-
 vtkNew<vtkDoubleArray> NewCellArray(const char* name, vtkIdType numberOfCells)
 {
   vtkNew<vtkDoubleArray> array;
   array->SetName(name);
   array->SetNumberOfTuples(numberOfCells);
   return array;
-}
-
-// The array the user chose with SetInputArrayToProcess(1, ...), as the algorithm's own
-// lookup found it (so with the association the user set), or none.
-struct FixedPointsArray
-{
-  std::string Name; ///< "" when no fixed points were asked for
-  vtkDataArray* Array = nullptr;
-  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-};
-
-const char* DescribeAssociation(int association)
-{
-  switch (association)
-  {
-    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
-      return "a cell array";
-    case vtkDataObject::FIELD_ASSOCIATION_NONE:
-      return "a field array";
-    default:
-      return "not a point array";
-  }
-}
-
-// The fixed-point mask: a point array of one component and exactly one value per point.
-std::string ReadFixedPoints(
-  const FixedPointsArray& fixed, vtkIdType numberOfPoints, std::vector<std::uint8_t>& pinned)
-{
-  const std::string& name = fixed.Name;
-  vtkDataArray* mask = fixed.Array;
-  if (!mask)
-  {
-    return "no point array named '" + name + "' for the fixed points";
-  }
-  if (fixed.Association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    return "the fixed-point array '" + name + "' is " +
-      DescribeAssociation(fixed.Association) +
-      "; the fixed points need a point array (one value per point)";
-  }
-  if (mask->GetNumberOfComponents() != 1)
-  {
-    return "the fixed-point array '" + name + "' has " +
-      std::to_string(mask->GetNumberOfComponents()) + " components; it needs exactly 1";
-  }
-  if (mask->GetNumberOfTuples() != numberOfPoints)
-  {
-    return "the fixed-point array '" + name + "' has " +
-      std::to_string(mask->GetNumberOfTuples()) + " values for " +
-      std::to_string(numberOfPoints) + " points";
-  }
-  pinned.resize(numberOfPoints);
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    pinned[v] = mask->GetComponent(v, 0) != 0.0 ? 1 : 0;
-  }
-  return {};
-}
-
-// Reads and checks the whole input into `prepared`: quads, points in their plane, sizes, the
-// fixed-point mask, and the orientation. An error names what is wrong; nothing is written.
-std::string PrepareMesh(vtkElasticQuadSmoother* filter, vtkPolyData* input,
-  vtkDataArray* sizeArray, const FixedPointsArray& fixed, PreparedMesh& prepared)
-{
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  // Memory: the quads live only in the mesh (moved in), the 3D points only until they are
-  // projected; the peak is what the sweeps keep beside the input (BENCHMARKS.md, memory).
-  QuadMeshOrError built;
-  {
-    std::vector<Quad> quads;
-    std::string error = ReadQuads(input, quads);
-    if (!error.empty())
-    {
-      return error;
-    }
-    built = BuildQuadMesh(static_cast<Index>(numberOfPoints), std::move(quads));
-  }
-  if (!built.Error.empty())
-  {
-    return built.Error;
-  }
-  prepared.Mesh = std::move(built.Mesh);
-  QuadMesh& mesh = prepared.Mesh;
-  std::vector<Vector3> points;
-  std::string error = ReadPoints(input, mesh, points);
-  if (!error.empty())
-  {
-    return error;
-  }
-  const std::string sizeName = SelectedArrayName(filter, 0);
-  const int sizeSource = filter->GetSizeSource();
-  const bool sizeFromArray = sizeSource == vtkElasticQuadSmoother::SIZE_FROM_POINT_ARRAY ||
-    (sizeSource == vtkElasticQuadSmoother::SIZE_AUTOMATIC && sizeArray);
-  if (sizeFromArray)
-  {
-    error = ReadSizes(
-      sizeArray, sizeName.empty() ? "size" : sizeName, numberOfPoints, mesh, prepared.Size);
-    if (!error.empty())
-    {
-      return error;
-    }
-    prepared.SizeDescription = "point array '" + (sizeName.empty() ? "size" : sizeName) + "'";
-  }
-  if (!fixed.Name.empty() &&
-    !(error = ReadFixedPoints(fixed, numberOfPoints, prepared.Pinned)).empty())
-  {
-    return error;
-  }
-  if (!(error = PinPointsOfVertexAndLineCells(input, prepared.Pinned)).empty())
-  {
-    return error;
-  }
-  const PlanarFrameOrError frame = FitPlanarFrame(points, mesh.Quads);
-  if (!frame.Error.empty())
-  {
-    return frame.Error;
-  }
-  prepared.Frame = frame.Frame;
-  prepared.Positions.assign(numberOfPoints, Vector2::Zero());
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    if (mesh.IsUsed(static_cast<Index>(v)))
-    {
-      prepared.Positions[v] = frame.Frame.ToPlane(points[v]);
-    }
-  }
-  std::vector<Vector3>().swap(points); // the output re-reads the input's points
-  const OrientationResult orientation = OrientQuadsCounterClockwise(mesh, prepared.Positions);
-  if (!orientation.Error.empty())
-  {
-    return orientation.Error;
-  }
-  prepared.FlippedQuads = orientation.FlippedQuads;
-  if (!sizeFromArray)
-  {
-    if (sizeSource == vtkElasticQuadSmoother::SIZE_CONSTANT)
-    {
-      prepared.Size.assign(numberOfPoints, filter->GetConstantSize());
-      prepared.SizeDescription = "constant " + std::to_string(filter->GetConstantSize());
-    }
-    else
-    {
-      const int rings = filter->GetSizeSmoothingRings();
-      prepared.Size = MeshLocalSize(mesh, prepared.Positions, rings);
-      prepared.SizeDescription = "the mesh's own local size (mean side length at each point, "
-                                 "averaged over " + std::to_string(rings) + " rings)";
-    }
-    prepared.SizeComputed = true;
-  }
-  return {};
 }
 
 SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
@@ -437,128 +126,19 @@ vtkSMPTools::Config SMPConfiguration(int requestedThreads)
   return vtkSMPTools::Config{ requestedThreads, backend, false };
 }
 
-// The output: the input with the moved points (same precision as the input's points; the
-// points that did not move are copied untouched), re-oriented quads if any were flipped, the
-// quality cell arrays and the QualitySummary field array. Frees the prepared mesh on the
-// way.
-void WriteOutput(vtkPolyData* input, const std::vector<std::uint8_t>& movable,
-  const QualitySummary& before, const SmoothingResult& run, double seconds,
-  PreparedMesh& prepared, vtkPolyData* output)
+// One QualitySummary tuple.
+std::vector<double> SummaryRow(const QualitySummary& quality, const SmoothingResult* run, double seconds)
 {
-  QuadMesh& mesh = prepared.Mesh;
-  const std::vector<Vector2>& positions = prepared.Positions;
-  const PlanarFrame& frame = prepared.Frame;
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  // Measure what the user gets: each moved point as the output will store it (float points
-  // round), done before the output points exist so the mesh can be freed first (the output
-  // beside the whole mesh set the filter's peak memory; BENCHMARKS.md, memory).
-  const int pointType = input->GetPoints()->GetDataType();
-  vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
-  storage->SetDataType(pointType);
-  storage->SetNumberOfPoints(1);
-  auto smoothedPoint = [&](vtkIdType v) {
-    Vector3 original;
-    input->GetPoint(v, original.data());
-    return frame.FromPlane(positions[v], original);
-  };
-  // One value per output cell: NaN for the vertex and line cells, which come first.
-  const vtkIdType numberOfCells = input->GetNumberOfCells();
-  const vtkIdType firstQuad = input->GetNumberOfVerts() + input->GetNumberOfLines();
-  vtkNew<vtkDoubleArray> oddy = NewCellArray("OddyDistortion", numberOfCells);
-  vtkNew<vtkDoubleArray> sideSize = NewCellArray("SideSizeError", numberOfCells);
-  vtkNew<vtkDoubleArray> growth = NewCellArray("GrowthError", numberOfCells);
-  for (vtkDoubleArray* array : { oddy.Get(), sideSize.Get(), growth.Get() })
-  {
-    std::fill_n(array->GetPointer(0), firstQuad, std::nan(""));
-  }
-  QualitySummary after;
-  {
-    std::vector<Vector2> measured = positions;
-    for (vtkIdType v = 0; v < numberOfPoints; ++v)
-    {
-      if (movable[v])
-      {
-        storage->SetPoint(0, smoothedPoint(v).data());
-        Vector3 stored;
-        storage->GetPoint(0, stored.data());
-        measured[v] = frame.ToPlane(stored);
-      }
-    }
-    MeasureCellsInto(mesh, measured, prepared.Size,
-      { oddy->GetPointer(firstQuad), sideSize->GetPointer(firstQuad),
-        growth->GetPointer(firstQuad) });
-    after = SummarizeQuality(mesh, measured, prepared.Size);
-  }
-  std::vector<Quad> quads;
-  if (prepared.FlippedQuads > 0)
-  {
-    quads = std::move(mesh.Quads);
-  }
-  mesh = QuadMesh(); // all the output needs now is the points and any re-oriented quads
-  vtkNew<vtkDoubleArray> desiredSize;
-  if (prepared.SizeComputed)
-  {
-    desiredSize->SetName("DesiredSize");
-    desiredSize->SetNumberOfTuples(numberOfPoints);
-    std::copy(prepared.Size.begin(), prepared.Size.end(), desiredSize->GetPointer(0));
-  }
-  std::vector<double>().swap(prepared.Size);
-
-  output->ShallowCopy(input);
-  vtkNew<vtkPoints> outputPoints;
-  outputPoints->SetDataType(pointType);
-  outputPoints->DeepCopy(input->GetPoints());
-  for (vtkIdType v = 0; v < numberOfPoints; ++v)
-  {
-    if (movable[v])
-    {
-      outputPoints->SetPoint(v, smoothedPoint(v).data());
-    }
-  }
-  output->SetPoints(outputPoints);
-  if (!quads.empty())
-  {
-    vtkNew<vtkCellArray> polys;
-    const vtkIdType numberOfQuads = static_cast<vtkIdType>(quads.size());
-    polys->AllocateExact(numberOfQuads, 4 * numberOfQuads);
-    for (const Quad& quad : quads)
-    {
-      const vtkIdType ids[4] = { quad[0], quad[1], quad[2], quad[3] };
-      polys->InsertNextCell(4, ids);
-    }
-    output->SetPolys(polys);
-  }
-  if (prepared.SizeComputed)
-  {
-    output->GetPointData()->AddArray(desiredSize);
-  }
-  vtkCellData* cellData = output->GetCellData();
-  cellData->AddArray(oddy);
-  cellData->AddArray(sideSize);
-  cellData->AddArray(growth);
-
-  vtkNew<vtkDoubleArray> summary;
-  summary->SetName("QualitySummary");
-  summary->SetNumberOfComponents(NumberOfSummaryComponents);
-  for (int c = 0; c < NumberOfSummaryComponents; ++c)
-  {
-    summary->SetComponentName(c, SummaryComponentNames[c]);
-  }
-  AppendSummary(summary, before, nullptr, 0.0);
-  AppendSummary(summary, after, &run, seconds);
-  vtkNew<vtkFieldData> fieldData;
-  fieldData->ShallowCopy(input->GetFieldData());
-  fieldData->AddArray(summary);
-  vtkNew<vtkStringArray> sizeSource;
-  sizeSource->SetName("SizeSource");
-  sizeSource->InsertNextValue(prepared.SizeDescription);
-  fieldData->AddArray(sizeSource);
-  output->SetFieldData(fieldData);
+  return { quality.MeanOddyDistortion, quality.P99OddyDistortion, quality.MeanSideSizeError,
+    quality.SidesWithin10Percent, quality.MaxGrowthError, quality.MeanAbsGrowthError,
+    static_cast<double>(quality.InvertedCells), run ? static_cast<double>(run->Sweeps) : 0.0,
+    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0 };
 }
 
 // Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort.
-SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, PreparedMesh& prepared,
-  const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings)
+SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, const QuadMesh& mesh,
+  const std::vector<double>& size, const std::vector<std::uint8_t>& movable,
+  const SmoothingSettings& settings, std::vector<Vector2>& positions)
 {
   // Progress: the largest of the share of the sweep cap used, how far the largest move has
   // come down (on a log scale) from the first sweep towards the tolerance, and how far the
@@ -584,20 +164,293 @@ SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, PreparedMesh& prepar
   };
   SmoothingResult run;
   vtkSMPTools::LocalScope(SMPConfiguration(filter->GetNumberOfThreads()), [&]() {
-    run = SmoothMesh(prepared.Mesh, prepared.Size, movable, settings, SMPFor, observer,
-      prepared.Positions);
+    run = SmoothMesh(mesh, size, movable, settings, SMPFor, observer, positions);
   });
   return run;
 }
 
+// The desired sizes of the merged mesh: the pieces' point array if they gave one, else the
+// constant or the mesh's own local size. Sets `description` for the "SizeSource" array.
+std::vector<double> DesiredSizes(vtkElasticQuadSmoother* filter, const MergedMesh& merged,
+  const QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& description)
+{
+  if (!merged.Size.empty())
+  {
+    const std::string name = SelectedArrayName(filter, 0);
+    description = "point array '" + (name.empty() ? std::string("size") : name) + "'";
+    return merged.Size;
+  }
+  if (filter->GetSizeSource() == vtkElasticQuadSmoother::SIZE_CONSTANT)
+  {
+    description = "constant " + std::to_string(filter->GetConstantSize());
+    return std::vector<double>(merged.Points.size(), filter->GetConstantSize());
+  }
+  const int rings = filter->GetSizeSmoothingRings();
+  description = "the mesh's own local size (mean side length at each point, averaged over " +
+    std::to_string(rings) + " rings)";
+  return MeshLocalSize(mesh, positions, rings);
+}
+
+// Merges the pieces, smooths the whole mesh and gives each piece its share of the result (an
+// empty Summary when no piece has a quad: nothing to smooth). Returns an error, or "".
+std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>& pieces,
+  int pointType, std::vector<PieceResult>& results, const char*& stage)
+{
+  const bool distributed = pieces.size() > 1;
+  const std::string where = distributed ? "in the mesh merged from all ranks: " : "";
+  MergedMesh merged = MergePieces(pieces);
+  if (!merged.Error.empty())
+  {
+    return where + merged.Error;
+  }
+  std::vector<MeshPiece>().swap(pieces); // the merged mesh has all it needs
+  results.assign(merged.PointOf.size(), PieceResult());
+  for (std::size_t p = 0; p < results.size(); ++p)
+  {
+    results[p].Moved.assign(merged.PointOf[p].size(), 0);
+  }
+  if (merged.Quads.empty())
+  {
+    return {};
+  }
+  const Index numberOfPoints = static_cast<Index>(merged.Points.size());
+  QuadMeshOrError built = BuildQuadMesh(numberOfPoints, merged.Quads);
+  if (!built.Error.empty())
+  {
+    return where + built.Error;
+  }
+  QuadMesh& mesh = built.Mesh;
+  const PlanarFrameOrError frame = FitPlanarFrame(merged.Points, mesh.Quads);
+  if (!frame.Error.empty())
+  {
+    return where + frame.Error;
+  }
+  std::vector<Vector2> positions(numberOfPoints);
+  for (Index v = 0; v < numberOfPoints; ++v)
+  {
+    positions[v] = frame.Frame.ToPlane(merged.Points[v]);
+  }
+  const OrientationResult orientation = OrientQuadsCounterClockwise(mesh, positions);
+  if (!orientation.Error.empty())
+  {
+    return where + orientation.Error;
+  }
+  if (orientation.FlippedQuads > 0)
+  {
+    vtkWarningWithObjectMacro(filter, << orientation.FlippedQuads << " of " << mesh.Quads.size()
+                                      << " quads were clockwise and have been re-oriented "
+                                         "counter-clockwise");
+  }
+  std::string sizeDescription;
+  const std::vector<double> size = DesiredSizes(filter, merged, mesh, positions, sizeDescription);
+
+  stage = "smoothing";
+  const SmoothingSettings settings = SettingsOf(filter);
+  const QualitySummary before = SummarizeQuality(mesh, positions, size);
+  const std::vector<std::uint8_t> movable = MovableVertices(mesh, merged.Pinned);
+  const auto start = std::chrono::steady_clock::now();
+  const SmoothingResult run = SmoothOnSMP(filter, mesh, size, movable, settings, positions);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (run.Aborted)
+  {
+    vtkWarningWithObjectMacro(filter, << "smoothing aborted after " << run.Sweeps << " sweeps");
+  }
+  else if (!run.Converged && !run.StoppedOnQuality && settings.MaximumSweeps > 0 &&
+    std::find(movable.begin(), movable.end(), 1) != movable.end())
+  {
+    vtkWarningWithObjectMacro(filter, << "not converged after " << run.Sweeps
+                                      << " sweeps: the largest move is "
+                                      << run.LargestRelativeMove << " of the local size (tolerance "
+                                      << settings.Tolerance << ")");
+  }
+
+  stage = "writing the output";
+  // Measure what the user gets: each moved point as the output will store it (float points
+  // round).
+  vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
+  storage->SetDataType(pointType);
+  storage->SetNumberOfPoints(1);
+  std::vector<Vector3> smoothed(numberOfPoints);
+  std::vector<Vector2> measured = positions;
+  for (Index v = 0; v < numberOfPoints; ++v)
+  {
+    if (movable[v])
+    {
+      smoothed[v] = frame.Frame.FromPlane(positions[v], merged.Points[v]);
+      storage->SetPoint(0, smoothed[v].data());
+      Vector3 stored;
+      storage->GetPoint(0, stored.data());
+      measured[v] = frame.Frame.ToPlane(stored);
+    }
+  }
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  std::vector<double> oddy(numberOfQuads), sideSize(numberOfQuads), growth(numberOfQuads);
+  MeasureCellsInto(mesh, measured, size, { oddy.data(), sideSize.data(), growth.data() });
+  const QualitySummary after = SummarizeQuality(mesh, measured, size);
+  std::vector<double> summary = SummaryRow(before, nullptr, 0.0);
+  const std::vector<double> afterRow = SummaryRow(after, &run, seconds);
+  summary.insert(summary.end(), afterRow.begin(), afterRow.end());
+
+  for (std::size_t p = 0; p < results.size(); ++p)
+  {
+    PieceResult& result = results[p];
+    const std::vector<Index>& pointOf = merged.PointOf[p];
+    const std::vector<Index>& quadOf = merged.QuadOf[p];
+    result.Points.assign(3 * pointOf.size(), 0.0);
+    if (merged.Size.empty())
+    {
+      result.DesiredSize.assign(pointOf.size(), std::nan(""));
+    }
+    for (std::size_t i = 0; i < pointOf.size(); ++i)
+    {
+      const Index m = pointOf[i];
+      if (m < 0)
+      {
+        continue;
+      }
+      result.Moved[i] = movable[m];
+      if (movable[m])
+      {
+        std::copy_n(smoothed[m].data(), 3, &result.Points[3 * i]);
+      }
+      if (!result.DesiredSize.empty())
+      {
+        result.DesiredSize[i] = size[m];
+      }
+    }
+    if (!result.DesiredSize.empty() &&
+      filter->GetSizeSource() == vtkElasticQuadSmoother::SIZE_CONSTANT)
+    {
+      std::fill(result.DesiredSize.begin(), result.DesiredSize.end(), filter->GetConstantSize());
+    }
+    result.CellValues.resize(3 * quadOf.size());
+    result.Flipped.resize(quadOf.size());
+    for (std::size_t q = 0; q < quadOf.size(); ++q)
+    {
+      const Index k = quadOf[q];
+      result.CellValues[3 * q] = oddy[k];
+      result.CellValues[3 * q + 1] = sideSize[k];
+      result.CellValues[3 * q + 2] = growth[k];
+      // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b}.
+      result.Flipped[q] = mesh.Quads[k][1] != merged.Quads[k][1] ? 1 : 0;
+    }
+    result.Summary = summary;
+    result.SizeDescription = sizeDescription;
+  }
+  return {};
+}
+
+// The output: the input with the moved points (same precision as the input's points; the
+// points that did not move are copied untouched), re-oriented quads if any were flipped, the
+// quality cell arrays (NaN on the cells that are not quads), DesiredSize when the size was
+// computed, and the QualitySummary and SizeSource field arrays.
+void WriteOutput(vtkPointSet* input, const InputPiece& piece, const PieceResult& result,
+  vtkPointSet* output)
+{
+  output->ShallowCopy(input);
+  if (result.Summary.empty())
+  {
+    return; // nothing was smoothed
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (std::find(result.Moved.begin(), result.Moved.end(), 1) != result.Moved.end())
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataType(input->GetPoints()->GetDataType());
+    points->DeepCopy(input->GetPoints());
+    for (vtkIdType v = 0; v < numberOfPoints; ++v)
+    {
+      if (result.Moved[v])
+      {
+        points->SetPoint(v, &result.Points[3 * v]);
+      }
+    }
+    output->SetPoints(points);
+  }
+
+  if (std::find(result.Flipped.begin(), result.Flipped.end(), 1) != result.Flipped.end())
+  {
+    auto* polyData = vtkPolyData::SafeDownCast(output);
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(output);
+    vtkNew<vtkCellArray> cells;
+    cells->DeepCopy(polyData ? polyData->GetPolys() : grid->GetCells());
+    // Poly cell ids come after the vertex and line cells.
+    const vtkIdType offset = polyData ? polyData->GetNumberOfVerts() + polyData->GetNumberOfLines() : 0;
+    for (std::size_t q = 0; q < result.Flipped.size(); ++q)
+    {
+      if (result.Flipped[q])
+      {
+        vtkIdType size;
+        const vtkIdType* quad;
+        cells->GetCellAtId(piece.QuadCells[q] - offset, size, quad);
+        const vtkIdType reversed[4] = { quad[0], quad[3], quad[2], quad[1] };
+        cells->ReplaceCellAtId(piece.QuadCells[q] - offset, 4, reversed);
+      }
+    }
+    if (polyData)
+    {
+      polyData->SetPolys(cells);
+    }
+    else
+    {
+      grid->SetCells(vtkUnstructuredGrid::SafeDownCast(input)->GetCellTypesArray(), cells);
+    }
+  }
+  if (!result.DesiredSize.empty())
+  {
+    vtkNew<vtkDoubleArray> desiredSize;
+    desiredSize->SetName("DesiredSize");
+    desiredSize->SetNumberOfTuples(numberOfPoints);
+    std::copy(result.DesiredSize.begin(), result.DesiredSize.end(), desiredSize->GetPointer(0));
+    output->GetPointData()->AddArray(desiredSize);
+  }
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const char* const names[3] = { "OddyDistortion", "SideSizeError", "GrowthError" };
+  for (int measure = 0; measure < 3; ++measure)
+  {
+    vtkNew<vtkDoubleArray> array = NewCellArray(names[measure], numberOfCells);
+    std::fill_n(array->GetPointer(0), numberOfCells, std::nan(""));
+    for (std::size_t q = 0; q < piece.QuadCells.size(); ++q)
+    {
+      array->SetValue(piece.QuadCells[q], result.CellValues[3 * q + measure]);
+    }
+    output->GetCellData()->AddArray(array);
+  }
+
+  vtkNew<vtkDoubleArray> summary;
+  summary->SetName("QualitySummary");
+  summary->SetNumberOfComponents(NumberOfSummaryComponents);
+  for (int c = 0; c < NumberOfSummaryComponents; ++c)
+  {
+    summary->SetComponentName(c, SummaryComponentNames[c]);
+  }
+  summary->SetNumberOfTuples(2);
+  std::copy(result.Summary.begin(), result.Summary.end(), summary->GetPointer(0));
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(input->GetFieldData());
+  fieldData->AddArray(summary);
+  vtkNew<vtkStringArray> sizeSource;
+  sizeSource->SetName("SizeSource");
+  sizeSource->InsertNextValue(result.SizeDescription);
+  fieldData->AddArray(sizeSource);
+  output->SetFieldData(fieldData);
+}
+
 } // namespace
+
+vtkCxxSetObjectMacro(vtkElasticQuadSmoother, Controller, vtkMultiProcessController);
 
 vtkElasticQuadSmoother::vtkElasticQuadSmoother()
 {
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "size");
+  this->SetController(vtkMultiProcessController::GetGlobalController());
 }
 
-vtkElasticQuadSmoother::~vtkElasticQuadSmoother() = default;
+vtkElasticQuadSmoother::~vtkElasticQuadSmoother()
+{
+  this->SetController(nullptr);
+}
 
 int vtkElasticQuadSmoother::GetQualitySummaryNumberOfComponents()
 {
@@ -614,6 +467,59 @@ const char* vtkElasticQuadSmoother::GetQualitySummaryComponentName(int component
 double vtkElasticQuadSmoother::InvertedCornerDistortion()
 {
   return ElasticQuad::InvertedCornerDistortion;
+}
+
+int vtkElasticQuadSmoother::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkElasticQuadSmoother::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPointSet");
+  return 1;
+}
+
+vtkTypeBool vtkElasticQuadSmoother::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
+  {
+    // The output is of the input's type: a vtkUnstructuredGrid stays one.
+    vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    vtkDataObject* output = outInfo->Get(vtkDataObject::DATA_OBJECT());
+    if (!input)
+    {
+      return 0;
+    }
+    if (!output || !output->IsA(input->GetClassName()))
+    {
+      vtkSmartPointer<vtkDataObject> created = vtk::TakeSmartPointer(input->NewInstance());
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), created);
+    }
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+vtkMultiProcessController* vtkElasticQuadSmoother::DistributedController(
+  vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = this->Controller;
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return nullptr;
+  }
+  // Only when every rank runs this request: the pipeline asked for one piece per rank (a
+  // plain Update() on one rank asks for 1 piece and runs alone).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  return pieces == controller->GetNumberOfProcesses() ? controller : nullptr;
 }
 
 int vtkElasticQuadSmoother::RequestData(
@@ -640,11 +546,11 @@ int vtkElasticQuadSmoother::RequestData(
   {
     failure = std::string("failed while ") + stage + ": an unknown exception";
   }
-  if (vtkPolyData* output = vtkPolyData::GetData(outputVector))
+  if (vtkPointSet* output = vtkPointSet::GetData(outputVector))
   {
     output->Initialize();
   }
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
   vtkErrorMacro(<< failure << " (" << (input ? input->GetNumberOfPoints() : 0) << " points, "
                 << (input ? input->GetNumberOfCells() : 0) << " cells); the output is empty");
   return 0;
@@ -653,65 +559,110 @@ int vtkElasticQuadSmoother::RequestData(
 int vtkElasticQuadSmoother::SmoothInput(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector, const char*& stage)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkPointSet* output = vtkPointSet::GetData(outputVector);
   if (!input || !output)
   {
     return 0;
   }
   output->Initialize();
-  if (input->GetNumberOfCells() == 0)
+  vtkMultiProcessController* controller = this->DistributedController(outputVector);
+  if (!controller && input->GetNumberOfCells() == 0)
   {
     output->ShallowCopy(input); // nothing to smooth is not an error
     return 1;
   }
 
-  // Read and check everything before touching the output, so a bad input leaves it empty.
+  // Read and check this piece before touching the output, so a bad input leaves it empty.
+  PieceOptions options;
+  options.Size.Name = SelectedArrayName(this, 0);
+  options.Size.Array = this->GetInputArrayToProcess(0, inputVector, options.Size.Association);
+  options.SizeFromArray = this->SizeSource == SIZE_FROM_POINT_ARRAY ||
+    (this->SizeSource == SIZE_AUTOMATIC && options.Size.Array);
   // Both arrays through the algorithm's own lookup, which honours the association the user
-  // set with SetInputArrayToProcess (PrepareMesh checks that the mask is point data).
-  FixedPointsArray fixed;
-  fixed.Name = SelectedArrayName(this, 1);
-  if (!fixed.Name.empty())
+  // set with SetInputArrayToProcess (ReadInputPiece checks that the mask is point data).
+  options.Fixed.Name = SelectedArrayName(this, 1);
+  if (!options.Fixed.Name.empty())
   {
-    fixed.Array = this->GetInputArrayToProcess(1, inputVector, fixed.Association);
+    options.Fixed.Array = this->GetInputArrayToProcess(1, inputVector, options.Fixed.Association);
   }
-  PreparedMesh prepared;
-  const std::string error =
-    PrepareMesh(this, input, this->GetInputArrayToProcess(0, inputVector), fixed, prepared);
+  options.GlobalIds = controller != nullptr;
+  InputPiece piece;
+  std::string error;
+  try
+  {
+    error = ReadInputPiece(input, options, piece);
+  }
+  catch (const std::exception& exception)
+  {
+    if (!controller)
+    {
+      throw; // RequestData says what failed
+    }
+    // The other ranks wait for this one: it must take part in the exchange, with its error.
+    error = std::string("failed while reading the input: ") + exception.what();
+  }
+  std::vector<PieceResult> results;
+  PieceResult result;
+  if (!controller)
+  {
+    if (error.empty())
+    {
+      std::vector<MeshPiece> pieces(1);
+      pieces[0] = std::move(piece.Mesh);
+      error = SmoothPieces(this, pieces, piece.PointType, results, stage);
+    }
+  }
+  else if (controller->GetLocalProcessId() == 0)
+  {
+    // Every rank's piece to rank 0, the whole mesh smoothed there once, each rank's share of
+    // the result back: the serial result, on any number of ranks (Mesh/MergePieces.h).
+    std::vector<MeshPiece> pieces;
+    std::vector<std::string> errors;
+    int pointType = piece.PointType;
+    GatherPieces(controller, piece, error, pieces, errors, pointType);
+    error.clear();
+    for (std::size_t rank = 0; rank < errors.size() && error.empty(); ++rank)
+    {
+      if (!errors[rank].empty())
+      {
+        error = "rank " + std::to_string(rank) + ": " + errors[rank];
+      }
+    }
+    try
+    {
+      if (error.empty())
+      {
+        error = SmoothPieces(this, pieces, pointType, results, stage);
+      }
+    }
+    catch (...)
+    {
+      // Release the ranks waiting for their results before RequestData reports the failure.
+      SendResults(controller, results, std::string("rank 0 failed while ") + stage);
+      throw;
+    }
+    SendResults(controller, results, error);
+  }
+  else
+  {
+    std::vector<MeshPiece> none;
+    std::vector<std::string> errors;
+    int pointType = 0;
+    GatherPieces(controller, piece, error, none, errors, pointType);
+    error = ReceiveResult(controller, result);
+  }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  if (prepared.FlippedQuads > 0)
+  if (!results.empty())
   {
-    vtkWarningMacro(<< prepared.FlippedQuads << " of " << prepared.Mesh.Quads.size()
-                    << " quads were clockwise and have been re-oriented counter-clockwise");
+    result = std::move(results[0]);
   }
-
-  stage = "smoothing";
-  const SmoothingSettings settings = SettingsOf(this);
-  const QualitySummary before =
-    SummarizeQuality(prepared.Mesh, prepared.Positions, prepared.Size);
-  const std::vector<std::uint8_t> movable = MovableVertices(prepared.Mesh, prepared.Pinned);
-  const auto start = std::chrono::steady_clock::now();
-  const SmoothingResult run = SmoothOnSMP(this, prepared, movable, settings);
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (run.Aborted)
-  {
-    vtkWarningMacro(<< "smoothing aborted after " << run.Sweeps << " sweeps");
-  }
-  else if (!run.Converged && !run.StoppedOnQuality && !movable.empty() &&
-    settings.MaximumSweeps > 0)
-  {
-    vtkWarningMacro(<< "not converged after " << run.Sweeps
-                    << " sweeps: the largest move is " << run.LargestRelativeMove
-                    << " of the local size (tolerance " << settings.Tolerance << ")");
-  }
-
   stage = "writing the output";
-  WriteOutput(input, movable, before, run, seconds, prepared, output);
+  WriteOutput(input, piece, result, output);
   this->UpdateProgress(1.0);
   return 1;
 }

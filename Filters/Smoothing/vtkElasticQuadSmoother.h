@@ -17,8 +17,12 @@
  * the paper's Table 1 (Laplacian, Giuliani, Giuliani as modified by Sarrate & Huerta, the
  * distortion x size-error product), run with the same sweeps and guarantees.
  *
- * Input: vtkPolyData whose polys are all quads lying in one plane (any plane: the mesh is
- * smoothed in a 2D frame of that plane and mapped back). Vertex and line cells (gmsh writes
+ * Input: a vtkPolyData whose polys are all quads, or a vtkUnstructuredGrid of VTK_QUAD cells,
+ * lying in one plane (any plane: the mesh is smoothed in a 2D frame of that plane and mapped
+ * back). The output is of the input's type. The result depends on the mesh alone, not on
+ * the order of its points and cells (they are numbered by their geometry before smoothing),
+ * nor, in a distributed run, on the number of ranks or the partition (SetController).
+ * Vertex and line cells (gmsh writes
  * its point and boundary line elements along with the mesh) pass through unchanged, and
  * their points never move. The desired element side length per vertex comes from the
  * point-data array selected with
@@ -44,7 +48,7 @@
  * The three cell arrays hold NaN on vertex and line cells.
  *
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
- * (polygons other than quads, triangle strips, a missing size array where one is required,
+ * (polygons other than quads, triangle strips, other cell types, a missing size array where one is required,
  * non-positive or non-finite sizes, non-finite coordinates, a non-planar mesh, an edge
  * shared by more than two quads) is an error and the output is empty; so is running out of
  * memory (or any other exception) while smoothing: nothing is thrown out of Update(), not
@@ -69,6 +73,8 @@
 
 #include "ElasticQuadSmoothingModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+class vtkMultiProcessController;
 
 class ELASTICQUADSMOOTHING_EXPORT vtkElasticQuadSmoother : public vtkPolyDataAlgorithm
 {
@@ -351,6 +357,20 @@ public:
   /** Distortion counted for a corner whose local area is zero or negative. */
   static double InvertedCornerDistortion();
 
+  ///@{
+  /**
+   * The controller of a distributed run; default the global one (ParaView's under pvserver
+   * and pvbatch). When it has more than one process and the pipeline asks for one piece per
+   * process, every rank's piece goes to rank 0, which smooths the whole mesh once and sends
+   * each rank its share back: the output is the serial one bit for bit, on any number of
+   * ranks and any partition (seams are not boundary; points shared by pieces are matched by
+   * the point data's global ids, or else by equal coordinates). Set nullptr to smooth each
+   * piece on its own, with its seams fixed.
+   */
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkElasticQuadSmoother();
   ~vtkElasticQuadSmoother() override;
@@ -361,6 +381,15 @@ protected:
    * none escapes through the executive into the caller (ParaView, pvserver).
    */
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /** The output is of the input's type (vtkPolyData or vtkUnstructuredGrid). */
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+
+  /** The controller when this request is a distributed one, else nullptr. */
+  vtkMultiProcessController* DistributedController(vtkInformationVector* outputVector);
 
   /**
    * Reads and checks the input, smooths and writes the output; keeps `stage` ("reading the
@@ -390,6 +419,7 @@ protected:
   int SizeSource = SIZE_AUTOMATIC;
   int SizeSmoothingRings = 2;
   double ConstantSize = 1.0;
+  vtkMultiProcessController* Controller = nullptr;
 
 private:
   vtkElasticQuadSmoother(const vtkElasticQuadSmoother&) = delete;

@@ -11,6 +11,7 @@ add_executable(ElasticQuadCoreTests
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   LocalSizeTest.cxx
+  MergePiecesTest.cxx
   OddyDistortionTest.cxx
   OscillationDampingTest.cxx
   OrientationTest.cxx

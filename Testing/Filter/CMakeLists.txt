@@ -8,6 +8,7 @@ add_executable(ElasticQuadFilterTests
   TestUnusualInput.cxx
   TestFilterOnSampleMeshes.cxx
   TestFilterSettings.cxx
+  TestInputOrder.cxx
   TestGmshInput.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)

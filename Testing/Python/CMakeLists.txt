@@ -65,3 +65,24 @@ elasticquad_python_test(Python.Plugin.gmsh
 set_tests_properties(Python.Plugin.gmsh PROPERTIES
   ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh"
   FIXTURES_REQUIRED gmsh_meshes)
+
+# (e) distributed data (issue 15): the sample meshes cut over 2 and 3 ranks (3 oversubscribed)
+# by RedistributeDataSet, as an unstructured grid, as polydata and from a .pvtp written in
+# parallel, against the serial result bit for bit; and the same through pvserver, with the
+# filter applied from a pvpython client.
+find_program(PVSERVER_EXECUTABLE pvserver)
+set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py")
+set(sample_meshes holdout_channel.vtp l_shape.vtp plate_with_hole.vtp rectangle_circle.vtp
+  two_holes.vtp)
+foreach (ranks IN ITEMS 2 3)
+  elasticquad_python_test(Python.Distributed.pvbatch.mpi${ranks}
+    "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np ${ranks}
+    "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+    "${PROJECT_SOURCE_DIR}/Data" ${sample_meshes})
+  set_tests_properties(Python.Distributed.pvbatch.mpi${ranks} PROPERTIES PROCESSORS 2)
+endforeach ()
+elasticquad_python_test(Python.Distributed.pvserver.mpi2
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
+  "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" 2 "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
+set_tests_properties(Python.Distributed.pvserver.mpi2 PROPERTIES PROCESSORS 2 RUN_SERIAL ON)

@@ -235,7 +235,8 @@ if smoother is not None:
     if cls is not None:
         setters = {m for m in dir(cls) if m.startswith("Set")
                    and not hasattr(vtkPolyDataAlgorithm, m)
-                   and not re.match(r"^Set\w+To[A-Z]", m)}  # SetXToY() conveniences
+                   and not re.match(r"^Set\w+To[A-Z]", m)  # SetXToY() conveniences
+                   and m != "SetController"}  # the process's own, as in ParaView's filters
         checks.check("every setter of the class has a property", setters <= commands,
                      "no property for %s" % sorted(setters - commands))
         fresh = cls()

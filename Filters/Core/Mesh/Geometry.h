@@ -12,6 +12,8 @@ namespace ElasticQuad
 {
 using Vector2 = Eigen::Vector2d;
 using Matrix2 = Eigen::Matrix2d;
+/// Input points, before they are mapped to the mesh's plane (PlanarFrame).
+using Vector3 = Eigen::Vector3d;
 
 /// Vertex and cell indices. 32-bit: the topology arrays are most of what smoothing keeps
 /// beside the input (BENCHMARKS.md, memory), and 2^31 - 1 vertices is a 2D mesh of over

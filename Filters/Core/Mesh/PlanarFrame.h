@@ -17,8 +17,6 @@
 
 namespace ElasticQuad
 {
-using Vector3 = Eigen::Vector3d;
-
 constexpr double PlanarityTolerance = 1e-6;
 
 struct PlanarFrame

@@ -1,0 +1,58 @@
+// One mesh from the pieces a partition cut it into, numbered canonically.
+//
+// A distributed run gathers every rank's piece and smooths the whole mesh once, so the result
+// must not depend on how the mesh was cut or numbered: points shared by several pieces (seams,
+// ghost layers) become one point, quads given by several pieces become one quad, and both are
+// numbered in an order that depends only on the geometry. A serial run goes through the same
+// merge with its single piece, which is what makes serial and distributed results equal bit
+// for bit, on any number of ranks and any partition, and a serial result independent of the
+// input's point and cell order.
+#ifndef ElasticQuad_MergePieces_h
+#define ElasticQuad_MergePieces_h
+
+#include "Mesh/Geometry.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ElasticQuad
+{
+/// One piece of a mesh in its own numbering: every point of the piece (those no quad uses are
+/// ignored) and its quads.
+struct MeshPiece
+{
+  std::vector<Vector3> Points;
+  /// What makes two points of different pieces the same point: a global id per point, or
+  /// empty to take equal coordinates (bit for bit) as the same point.
+  std::vector<std::int64_t> Identity;
+  std::vector<std::uint8_t> Pinned; ///< non-zero: the point must not move; empty: none
+  std::vector<double> Size;         ///< desired size per point; empty: none given
+  std::vector<Quad> Quads;          ///< in the piece's point numbers, orientation as given
+};
+
+/// The merged mesh and, for each piece, where its points and quads went.
+struct MergedMesh
+{
+  std::vector<Vector3> Points;
+  std::vector<std::uint8_t> Pinned; ///< one per point: pinned in any piece
+  std::vector<double> Size;         ///< one per point, or empty when no piece gave sizes
+  /// Each quad rotated so its smallest point comes first (its cyclic order, so its
+  /// orientation, kept), all sorted.
+  std::vector<Quad> Quads;
+  /// PointOf[p][i]: the merged point of piece p's point i, or -1 when no quad uses it.
+  std::vector<std::vector<Index>> PointOf;
+  /// QuadOf[p][q]: the merged quad of piece p's quad q.
+  std::vector<std::vector<Index>> QuadOf;
+  std::string Error; ///< set when the pieces do not fit together; the rest is then unset
+};
+
+/// Merges the pieces. Points are ordered along a Morton (Z-order) curve through the bounding
+/// box of all used points, ties broken by the exact coordinates, then by identity: an order
+/// of the geometry alone, which keeps neighbours close in memory too. Without identities,
+/// coincident points of one piece stay distinct (a single piece has no seams to join);
+/// across pieces they are joined. All pieces must give sizes or none, and identities or none.
+MergedMesh MergePieces(const std::vector<MeshPiece>& pieces);
+} // namespace ElasticQuad
+
+#endif

@@ -1,0 +1,205 @@
+#include "PieceExchange.h"
+
+#include "vtkMultiProcessController.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace ElasticQuadPiece
+{
+namespace
+{
+using ElasticQuad::Index;
+using ElasticQuad::MeshPiece;
+using ElasticQuad::Quad;
+
+// One tag per message kind, so a message can never be taken for another.
+enum Tag : int
+{
+  PieceHeader = 73100,
+  PieceError,
+  PiecePoints,
+  PieceIdentity,
+  PiecePinned,
+  PieceSize,
+  PieceQuads,
+  ResultHeader,
+  ResultError,
+  ResultDescription,
+  ResultMoved,
+  ResultPoints,
+  ResultDesiredSize,
+  ResultCellValues,
+  ResultFlipped,
+  ResultSummary
+};
+
+// Sends or receives a vector whose length both sides know already; nothing for an empty one.
+template <typename T>
+void SendVector(vtkMultiProcessController* controller, const std::vector<T>& data, int to, int tag)
+{
+  if (!data.empty())
+  {
+    controller->Send(data.data(), static_cast<vtkIdType>(data.size()), to, tag);
+  }
+}
+
+template <typename T>
+void ReceiveVector(
+  vtkMultiProcessController* controller, std::vector<T>& data, std::size_t size, int from, int tag)
+{
+  data.resize(size);
+  if (size > 0)
+  {
+    controller->Receive(data.data(), static_cast<vtkIdType>(size), from, tag);
+  }
+}
+
+void SendString(vtkMultiProcessController* controller, const std::string& text, int to, int tag)
+{
+  SendVector(controller, std::vector<char>(text.begin(), text.end()), to, tag);
+}
+
+std::string ReceiveString(vtkMultiProcessController* controller, std::size_t size, int from, int tag)
+{
+  std::vector<char> text;
+  ReceiveVector(controller, text, size, from, tag);
+  return std::string(text.begin(), text.end());
+}
+
+// Points, quads and Eigen vectors travel as flat arrays of their scalars.
+std::vector<double> FlatPoints(const std::vector<ElasticQuad::Vector3>& points)
+{
+  std::vector<double> flat;
+  flat.reserve(3 * points.size());
+  for (const ElasticQuad::Vector3& p : points)
+  {
+    flat.insert(flat.end(), { p.x(), p.y(), p.z() });
+  }
+  return flat;
+}
+} // namespace
+
+void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
+  const std::string& localError, std::vector<MeshPiece>& pieces, std::vector<std::string>& errors,
+  int& pointType)
+{
+  const int ranks = controller->GetNumberOfProcesses();
+  if (controller->GetLocalProcessId() != 0)
+  {
+    const MeshPiece& mesh = local.Mesh;
+    long header[7] = { static_cast<long>(localError.size()), static_cast<long>(mesh.Points.size()),
+      static_cast<long>(mesh.Quads.size()), static_cast<long>(mesh.Identity.size()),
+      static_cast<long>(mesh.Pinned.size()), static_cast<long>(mesh.Size.size()),
+      local.PointType };
+    if (!localError.empty())
+    {
+      std::fill(header + 1, header + 6, 0L);
+    }
+    controller->Send(header, 7, 0, PieceHeader);
+    if (!localError.empty())
+    {
+      SendString(controller, localError, 0, PieceError);
+      return;
+    }
+    SendVector(controller, FlatPoints(mesh.Points), 0, PiecePoints);
+    SendVector(controller, mesh.Identity, 0, PieceIdentity);
+    SendVector(controller, mesh.Pinned, 0, PiecePinned);
+    SendVector(controller, mesh.Size, 0, PieceSize);
+    std::vector<Index> quads;
+    quads.reserve(4 * mesh.Quads.size());
+    for (const Quad& quad : mesh.Quads)
+    {
+      quads.insert(quads.end(), quad.begin(), quad.end());
+    }
+    SendVector(controller, quads, 0, PieceQuads);
+    return;
+  }
+  pieces.clear();
+  pieces.resize(ranks);
+  errors.assign(ranks, std::string());
+  pieces[0] = std::move(local.Mesh);
+  errors[0] = localError;
+  pointType = local.PointType;
+  bool typeFromAPiece = !pieces[0].Quads.empty();
+  for (int rank = 1; rank < ranks; ++rank)
+  {
+    long header[7];
+    controller->Receive(header, 7, rank, PieceHeader);
+    if (!typeFromAPiece && header[2] > 0)
+    {
+      pointType = static_cast<int>(header[6]); // the first piece with quads says
+      typeFromAPiece = true;
+    }
+    if (header[0] > 0)
+    {
+      errors[rank] = ReceiveString(controller, header[0], rank, PieceError);
+      continue;
+    }
+    MeshPiece& mesh = pieces[rank];
+    std::vector<double> flat;
+    ReceiveVector(controller, flat, 3 * header[1], rank, PiecePoints);
+    mesh.Points.resize(header[1]);
+    for (long v = 0; v < header[1]; ++v)
+    {
+      mesh.Points[v] = { flat[3 * v], flat[3 * v + 1], flat[3 * v + 2] };
+    }
+    ReceiveVector(controller, mesh.Identity, header[3], rank, PieceIdentity);
+    ReceiveVector(controller, mesh.Pinned, header[4], rank, PiecePinned);
+    ReceiveVector(controller, mesh.Size, header[5], rank, PieceSize);
+    std::vector<Index> quads;
+    ReceiveVector(controller, quads, 4 * header[2], rank, PieceQuads);
+    mesh.Quads.resize(header[2]);
+    for (long q = 0; q < header[2]; ++q)
+    {
+      mesh.Quads[q] = { quads[4 * q], quads[4 * q + 1], quads[4 * q + 2], quads[4 * q + 3] };
+    }
+  }
+}
+
+void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>& results,
+  const std::string& error)
+{
+  for (int rank = 1; rank < controller->GetNumberOfProcesses(); ++rank)
+  {
+    static const PieceResult none;
+    const PieceResult& result = error.empty() ? results[rank] : none;
+    long header[7] = { static_cast<long>(error.size()), static_cast<long>(result.Moved.size()),
+      static_cast<long>(result.Flipped.size()), static_cast<long>(result.DesiredSize.size()),
+      static_cast<long>(result.SizeDescription.size()), static_cast<long>(result.Summary.size()),
+      0 };
+    controller->Send(header, 7, rank, ResultHeader);
+    if (!error.empty())
+    {
+      SendString(controller, error, rank, ResultError);
+      continue;
+    }
+    SendString(controller, result.SizeDescription, rank, ResultDescription);
+    SendVector(controller, result.Moved, rank, ResultMoved);
+    SendVector(controller, result.Points, rank, ResultPoints);
+    SendVector(controller, result.DesiredSize, rank, ResultDesiredSize);
+    SendVector(controller, result.CellValues, rank, ResultCellValues);
+    SendVector(controller, result.Flipped, rank, ResultFlipped);
+    SendVector(controller, result.Summary, rank, ResultSummary);
+    results[rank] = PieceResult(); // sent: free it
+  }
+}
+
+std::string ReceiveResult(vtkMultiProcessController* controller, PieceResult& result)
+{
+  long header[7];
+  controller->Receive(header, 7, 0, ResultHeader);
+  if (header[0] > 0)
+  {
+    return ReceiveString(controller, header[0], 0, ResultError);
+  }
+  result.SizeDescription = ReceiveString(controller, header[4], 0, ResultDescription);
+  ReceiveVector(controller, result.Moved, header[1], 0, ResultMoved);
+  ReceiveVector(controller, result.Points, 3 * header[1], 0, ResultPoints);
+  ReceiveVector(controller, result.DesiredSize, header[3], 0, ResultDesiredSize);
+  ReceiveVector(controller, result.CellValues, 3 * header[2], 0, ResultCellValues);
+  ReceiveVector(controller, result.Flipped, header[2], 0, ResultFlipped);
+  ReceiveVector(controller, result.Summary, header[5], 0, ResultSummary);
+  return {};
+}
+} // namespace ElasticQuadPiece

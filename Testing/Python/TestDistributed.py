@@ -1,0 +1,138 @@
+"""The filter on distributed data (issue 15), run as `mpiexec -n N pvbatch TestDistributed.py
+DATA_DIR MESH...`, or as `pvpython TestDistributed.py --server PORT DATA_DIR MESH...` against
+`mpiexec -n N pvserver --server-port=PORT` (run_pvserver_test.sh): each sample mesh, cut over the N ranks by RedistributeDataSet, must give
+the serial result bit for bit, point by point, matched through an "Ids" point array made
+before the cut. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
+makes, its surface as a vtkPolyData, and a .pvtp written in parallel and read back.
+The serial reference is the wrapped filter alone in this process, on the file itself.
+"""
+import os
+import shutil
+import sys
+import tempfile
+
+from paraview import servermanager
+from paraview.simple import (Connect, ExtractSurface, GenerateIds, LoadPlugin, ProcessIdScalars,
+                             RedistributeDataSet, SaveData, XMLPartitionedPolydataReader,
+                             XMLPolyDataReader)
+from vtkmodules.vtkFiltersCore import vtkIdFilter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+import eqtest
+
+checks = eqtest.Checks("TestDistributed")
+arguments = sys.argv[1:]
+if arguments[:1] == ["--server"]:
+    port, arguments = int(arguments[1]), arguments[2:]
+    checks.attempt("connect to pvserver on port %d" % port, lambda: Connect("localhost", port))
+    # Loaded on the server, the plugin's proxies reach the client too.
+    checks.attempt("LoadPlugin on the server",
+                   lambda: LoadPlugin(eqtest.plugin_path(), remote=True, ns=globals()))
+else:
+    checks.attempt("LoadPlugin", lambda: LoadPlugin(eqtest.plugin_path(), ns=globals()))
+import elasticquad  # noqa: E402 - after the plugin, as in a user's script
+
+ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+print("ranks: %d" % ranks)
+checks.check("more than one rank", ranks > 1, ranks)
+data_dir, meshes = arguments[0], arguments[1:]
+# QualitySummary components that must agree (all but SmoothingSeconds, the last).
+COMPARED = eqtest.SUMMARY_COMPONENTS - 1
+
+
+def serial_result(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    ids = vtkIdFilter()
+    ids.SetInputConnection(reader.GetOutputPort())
+    ids.SetPointIdsArrayName("Ids")
+    ids.SetCellIds(False)
+    smoother = elasticquad.vtkElasticQuadSmoother()
+    smoother.SetController(None)  # this process alone
+    smoother.SetInputConnection(ids.GetOutputPort())
+    smoother.Update()
+    return reader.GetOutput(), smoother.GetOutput()
+
+
+def summary_rows(mesh):
+    array = mesh.GetFieldData().GetArray(eqtest.FIELD_ARRAY)
+    if array is None:
+        return None
+    return [[array.GetComponent(row, c) for c in range(COMPARED)] for row in (0, 1)]
+
+
+def compare(label, original, serial, distributed):
+    """Every point of `distributed` (seam points come once per rank holding them) against the
+    serial point of the same id; seam points must have moved as in the serial run."""
+    ids = distributed.GetPointData().GetArray("Ids")
+    owner = distributed.GetPointData().GetArray("ProcessId")
+    if not checks.check("%s: has Ids and ProcessId" % label, ids is not None and owner is not None):
+        return
+    ranks_seen = {int(owner.GetValue(i)) for i in range(owner.GetNumberOfTuples())}
+    checks.check("%s: every rank smoothed a piece" % label, len(ranks_seen) == ranks,
+                 sorted(ranks_seen))
+    holders = {}
+    different, worst = 0, 0.0
+    for i in range(distributed.GetNumberOfPoints()):
+        k = int(ids.GetValue(i))
+        holders.setdefault(k, set()).add(int(owner.GetValue(i)))
+        p, q = distributed.GetPoint(i), serial.GetPoint(k)
+        if p != q:
+            different += 1
+            worst = max(worst, max(abs(a - b) for a, b in zip(p, q)))
+    seen = len(holders)
+    checks.check("%s: all %d points came back" % (label, serial.GetNumberOfPoints()),
+                 seen == serial.GetNumberOfPoints(), seen)
+    checks.check("%s: every point equals the serial one bit for bit" % label, different == 0,
+                 "%d differ, by up to %g" % (different, worst))
+    seam = [k for k, h in holders.items() if len(h) > 1]
+    moved = [k for k in seam if serial.GetPoint(k) != original.GetPoint(k)]
+    print("%s: %d seam points, %d of them moved (as in the serial run)" %
+          (label, len(seam), len(moved)))
+    checks.check("%s: the seams are not frozen" % label, len(seam) > 0 and len(moved) > 0,
+                 "%d seam points, %d moved" % (len(seam), len(moved)))
+    checks.check("%s: QualitySummary is the serial one" % label,
+                 summary_rows(distributed) == summary_rows(serial),
+                 "%s vs %s" % (summary_rows(distributed), summary_rows(serial)))
+    cells = distributed.GetCellData().GetArray("OddyDistortion")
+    checks.check("%s: one OddyDistortion per cell" % label,
+                 cells is not None and cells.GetNumberOfTuples() == distributed.GetNumberOfCells())
+
+
+scratch = tempfile.mkdtemp(prefix="eq-distributed-")
+try:
+    for mesh in meshes:
+        path = os.path.join(data_dir, mesh)
+        original, serial = serial_result(path)
+        checks.check("%s: serial run smoothed it" % mesh,
+                     serial.GetNumberOfPoints() == original.GetNumberOfPoints() and
+                     summary_rows(serial) is not None)
+        reader = XMLPolyDataReader(FileName=[path])
+        ids = GenerateIds(Input=reader, PointIdsArrayName="Ids", GenerateCellIds=0)
+        cut = ProcessIdScalars(Input=RedistributeDataSet(Input=ids))
+        surface = ExtractSurface(Input=cut)
+        pvtp = os.path.join(scratch, mesh.replace(".vtp", ".pvtp"))
+        SaveData(pvtp, proxy=surface)
+        parallel_file = XMLPartitionedPolydataReader(FileName=[pvtp])
+        for label, source in (("%s as unstructured grid" % mesh, cut),
+                              ("%s as polydata" % mesh, surface),
+                              ("%s from a .pvtp" % mesh, parallel_file)):
+            smoother = ElasticQuadSmoother(Input=source)  # noqa: F821 - from LoadPlugin
+            smoother.UpdatePipeline()
+            kind = smoother.GetDataInformation().GetDataClassName()
+            expected = "vtkUnstructuredGrid" if source is cut else "vtkPolyData"
+            checks.check("%s: the output is a %s" % (label, expected), kind == expected, kind)
+            # Fetch gathers a vtkUnstructuredGrid from rank 0 only (ParaView 5.11): its
+            # surface, which keeps the points, their arrays and the field data, comes whole.
+            fetched = smoother if source is not cut else ExtractSurface(Input=smoother)
+            result = checks.attempt("%s: smooth" % label, lambda: servermanager.Fetch(fetched))
+            if result is not None:
+                compare(label, original, serial, result)
+finally:
+    shutil.rmtree(scratch, ignore_errors=True)
+
+status = checks.summary()
+if status:
+    # Only on failure: under mpiexec a sys.exit() skips MPI_Finalize, which mpiexec reports as
+    # an error even for status 0.
+    sys.exit(status)
