@@ -38,11 +38,13 @@ std::string DescribeCellSize(vtkIdType size)
   }
 }
 
-const char* const OnlyQuads = "only quads are accepted (with vertex and line cells, which pass through)";
+const char* const OnlyQuads =
+  "only quads are smoothed (triangle, vertex and line cells pass through)";
 
-// One cell's points: a quad goes to the piece, the points of vertex and line cells are pinned
-// (a gmsh line element marks a boundary or an embedded curve, a point element a geometric
-// point: they stay where they are).
+// One cell's points: a quad goes to the piece, the points of vertex, line and triangle cells
+// are pinned (a gmsh line element marks a boundary or an embedded curve, a point element a
+// geometric point: they stay where they are; the triangles of a quad-dominant mesh pass
+// through unchanged, since only quads have springs).
 struct CellReader
 {
   vtkIdType NumberOfPoints;
@@ -108,12 +110,14 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
       vtkIdType size;
       const vtkIdType* ids;
       iterator->GetCurrentCell(size, ids);
-      if (polys && size != 4)
+      if (polys && size != 4 && size != 3)
       {
         return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads are accepted";
+          "; only quads and triangles are accepted";
       }
-      std::string error = polys ? reader.AddQuad(cellId, ids) : reader.Pin(cellId, size, ids);
+      std::string error =
+        polys && size == 4 ? reader.AddQuad(cellId, ids) : reader.Pin(cellId, size, ids);
+      reader.Piece.Triangles += polys && size == 3 ? 1 : 0;
       if (!error.empty())
       {
         return error;
@@ -145,9 +149,12 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
         error = reader.Pin(cellId, size, ids);
         break;
       case VTK_TRIANGLE:
+        error = reader.Pin(cellId, size, ids);
+        ++reader.Piece.Triangles;
+        break;
       case VTK_POLYGON:
         return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads are accepted";
+          "; only quads and triangles are accepted";
       default:
         return "cell " + std::to_string(cellId) + " is a " +
           vtkCellTypes::GetClassNameFromTypeId(type) + "; " + OnlyQuads;

@@ -39,10 +39,12 @@ struct InputPiece
   ElasticQuad::MeshPiece Mesh;
   std::vector<vtkIdType> QuadCells; ///< the input cell id of each of Mesh.Quads
   int PointType = VTK_DOUBLE;       ///< the input points' data type
+  vtkIdType Triangles = 0;          ///< triangles passed through, their points pinned
 };
 
 /// Reads a vtkPolyData or vtkUnstructuredGrid: its quads, the points, the sizes (when
-/// SizeFromArray), the pins (the fixed-point mask and the points of vertex and line cells),
+/// SizeFromArray), the pins (the fixed-point mask and the points of vertex, line and
+/// triangle cells),
 /// and checks that the quads form a valid, planar, consistently orientable mesh. Returns an
 /// error message, or "" on success.
 std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, InputPiece& piece);

@@ -602,6 +602,11 @@ int vtkElasticQuadSmoother::SmoothInput(
     // The other ranks wait for this one: it must take part in the exchange, with its error.
     error = std::string("failed while reading the input: ") + exception.what();
   }
+  if (error.empty() && piece.Triangles > 0)
+  {
+    vtkWarningMacro(<< piece.Triangles << " triangles pass through unchanged and their points "
+                    << "stay fixed: only quads are smoothed");
+  }
   std::vector<PieceResult> results;
   PieceResult result;
   if (!controller)

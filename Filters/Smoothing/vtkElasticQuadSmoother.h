@@ -22,7 +22,8 @@
  * back). The output is of the input's type. The result depends on the mesh alone, not on
  * the order of its points and cells (they are numbered by their geometry before smoothing),
  * nor, in a distributed run, on the number of ranks or the partition (SetController).
- * Vertex and line cells (gmsh writes
+ * Triangles (of a quad-dominant mesh) pass through unchanged with a warning, and their
+ * points never move: only quads have springs. Vertex and line cells (gmsh writes
  * its point and boundary line elements along with the mesh) pass through unchanged, and
  * their points never move. The desired element side length per vertex comes from the
  * point-data array selected with
@@ -45,10 +46,10 @@
  * - field array "QualitySummary": 2 tuples (0 = input, 1 = output), one named component
  *   per figure of the paper's Table 1 plus bookkeeping (see QualitySummaryComponents).
  *
- * The three cell arrays hold NaN on vertex and line cells.
+ * The three cell arrays hold NaN on vertex, line and triangle cells.
  *
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
- * (polygons other than quads, triangle strips, other cell types, a missing size array where one is required,
+ * (polygons of 5 or more points, triangle strips, other cell types, a missing size array where one is required,
  * non-positive or non-finite sizes, non-finite coordinates, a non-planar mesh, an edge
  * shared by more than two quads) is an error and the output is empty; so is running out of
  * memory (or any other exception) while smoothing: nothing is thrown out of Update(), not

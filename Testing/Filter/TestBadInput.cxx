@@ -35,20 +35,12 @@ void SetSize(vtkPolyData* mesh, vtkIdType point, double value)
   vtkDataArray::SafeDownCast(mesh->GetPointData()->GetArray("size"))->SetTuple1(point, value);
 }
 
-TEST(BadInput, TriangleIsRejected)
-{
-  auto mesh = MakeGrid(3, 3, 0.1);
-  const vtkIdType triangle[3] = { 0, 1, 5 };
-  mesh->GetPolys()->InsertNextCell(3, triangle);
-  ExpectRejected(mesh, "cell 9 is a triangle; only quads are accepted");
-}
-
 TEST(BadInput, PolygonIsRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   const vtkIdType pentagon[5] = { 0, 1, 2, 6, 5 };
   mesh->GetPolys()->InsertNextCell(5, pentagon);
-  ExpectRejected(mesh, "cell 9 is a polygon with 5 points; only quads are accepted");
+  ExpectRejected(mesh, "cell 9 is a polygon with 5 points; only quads and triangles are accepted");
 }
 
 TEST(BadInput, TriangleStripsAreRejected)
@@ -58,7 +50,7 @@ TEST(BadInput, TriangleStripsAreRejected)
   const vtkIdType strip[4] = { 0, 4, 1, 5 };
   strips->InsertNextCell(4, strip);
   mesh->SetStrips(strips);
-  ExpectRejected(mesh, "the input has 1 triangle strips; only quads are accepted");
+  ExpectRejected(mesh, "the input has 1 triangle strips; only quads are smoothed (triangle, vertex and line cells pass through)");
 }
 
 TEST(BadInput, SizeArrayOfTheWrongLengthIsRejected)

@@ -10,6 +10,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -120,6 +121,58 @@ TEST(GmshInput, SaveAllVtkIsSmoothedWithItsOwnSizeAndKeepsEveryCell)
   {
     EXPECT_TRUE(std::isfinite(oddy->GetComponent(c, 0))) << "cell " << c;
   }
+}
+
+TEST(GmshInput, TrianglesOfAQuadDominantMeshPassThroughWithTheirPointsFixed)
+{
+  // A jittered grid whose middle quad is split into two triangles: the triangles and their
+  // points stay as they are, with a warning and NaN quality; the other quads are smoothed.
+  auto grid = MakeGrid(5, 5, 0.2);
+  auto input = vtkSmartPointer<vtkPolyData>::New();
+  input->DeepCopy(grid);
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  const vtkIdType split = 12; // the middle quad: points 14, 15, 21, 20
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, ids);
+    if (c == split)
+    {
+      const vtkIdType first[3] = { ids->GetId(0), ids->GetId(1), ids->GetId(2) };
+      const vtkIdType second[3] = { ids->GetId(0), ids->GetId(2), ids->GetId(3) };
+      polys->InsertNextCell(3, first);
+      polys->InsertNextCell(3, second);
+    }
+    else
+    {
+      polys->InsertNextCell(ids);
+    }
+  }
+  input->SetPolys(polys);
+  grid->GetCellPoints(split, ids);
+  const std::vector<vtkIdType> corners = { ids->GetId(0), ids->GetId(1), ids->GetId(2),
+    ids->GetId(3) };
+  const Outcome run = Smooth(input);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  ASSERT_EQ(run.Warnings.size(), 1u);
+  EXPECT_NE(run.Warnings[0].find("2 triangles pass through unchanged and their points stay fixed"),
+    std::string::npos)
+    << run.Warnings[0];
+  EXPECT_EQ(run.Output->GetNumberOfCells(), input->GetNumberOfCells());
+  EXPECT_TRUE(SamePointsBitwise(input, run.Output, corners));
+  EXPECT_TRUE(SamePointsBitwise(input, run.Output, BoundaryPoints(grid)));
+  EXPECT_FALSE(SamePointsBitwise(input, run.Output, { 7, 8, 9, 13, 16, 19 })) << "nothing moved";
+  EXPECT_EQ(Summary(run.Output, 1, "InvertedCells"), 0.0); // the triangles' points are fixed
+  vtkDataArray* oddy = run.Output->GetCellData()->GetArray("OddyDistortion");
+  ASSERT_NE(oddy, nullptr);
+  vtkIdType nan = 0;
+  for (vtkIdType c = 0; c < oddy->GetNumberOfTuples(); ++c)
+  {
+    nan += std::isnan(oddy->GetComponent(c, 0)) ? 1 : 0;
+  }
+  EXPECT_EQ(nan, 2) << "NaN on the two triangles, a value on every quad";
+  EXPECT_TRUE(std::isnan(oddy->GetComponent(split, 0)));
+  EXPECT_TRUE(std::isnan(oddy->GetComponent(split + 1, 0)));
 }
 
 TEST(GmshInput, AnEmbeddedLineStaysWhereItIs)

@@ -1,7 +1,7 @@
 # gmsh's .msh in and out (vtkGmshReader, vtkGmshWriter), on real gmsh output: a fixture runs
-# Debian's gmsh CLI on Data/l_shape.geo and channel_with_groups.geo (physical curves and a
-# physical surface), ASCII and binary MSH 4.1, into the build tree; the tests read, smooth
-# and write them back.
+# Debian's gmsh CLI on Data/l_shape.geo, channel_with_groups.geo (physical curves and a
+# physical surface) and quad_dominant.geo (triangles among the quads), ASCII and binary MSH
+# 4.1, into the build tree; the tests read, smooth and write them back.
 find_program(GMSH_EXECUTABLE gmsh)
 if (NOT GMSH_EXECUTABLE)
   message(FATAL_ERROR "gmsh not found: run scripts/install-deps.sh")

@@ -1,8 +1,10 @@
 # cmake -DGMSH=... -DDATA=... -DOUT=... -P MakeMeshes.cmake: real gmsh output for the tests
-# (Data/l_shape.geo: a surface group only; channel_with_groups.geo: curve groups too),
+# (Data/l_shape.geo: a surface group only; channel_with_groups.geo: curve groups too;
+# quad_dominant.geo: triangles among the quads),
 # single-threaded with fixed options so reruns give the same files.
 file(MAKE_DIRECTORY "${OUT}")
-foreach (geo "${DATA}/l_shape.geo" "${CMAKE_CURRENT_LIST_DIR}/channel_with_groups.geo")
+foreach (geo "${DATA}/l_shape.geo" "${CMAKE_CURRENT_LIST_DIR}/channel_with_groups.geo"
+    "${CMAKE_CURRENT_LIST_DIR}/quad_dominant.geo")
   get_filename_component(name "${geo}" NAME_WE)
   foreach (encoding ascii binary)
     set(extra)

@@ -217,6 +217,65 @@ INSTANTIATE_TEST_SUITE_P(Meshes, GmshFiles,
   ::testing::Values("l_shape-ascii", "l_shape-binary", "channel_with_groups-ascii",
     "channel_with_groups-binary"));
 
+// A quad-dominant mesh (gmsh's simple recombination leaves 628 triangles among 2,028 quads):
+// the triangles pass through with their nodes fixed, the quads are smoothed, and the file
+// goes back to gmsh whole. The elastic default improves the size and growth errors here but
+// not the p99 Oddy distortion of this already well-shaped mesh (issue 17's note).
+TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
+{
+  const std::string path = MeshPath("quad_dominant-ascii");
+  const std::string written = testing::TempDir() + "/smoothed-quad_dominant.msh";
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkGmshWriter> writer;
+  writer->SetInputConnection(smoother->GetOutputPort());
+  writer->SetFileName(written.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkPolyData* smoothed = smoother->GetOutput();
+  vtkDataArray* summary = smoothed->GetFieldData()->GetArray("QualitySummary");
+  ASSERT_NE(summary, nullptr);
+  EXPECT_LT(summary->GetComponent(1, 2), summary->GetComponent(0, 2)) << "mean side size error";
+  EXPECT_LT(summary->GetComponent(1, 5), summary->GetComponent(0, 5)) << "mean growth error";
+  EXPECT_EQ(summary->GetComponent(1, 6), 0.0) << "inverted cells";
+
+  const GmshModel before = OpenWithGmsh(path);
+  const GmshModel after = OpenWithGmsh(written);
+  EXPECT_EQ(after.Elements, before.Elements);
+  EXPECT_EQ(after.Physicals, before.Physicals);
+  EXPECT_EQ(after.PhysicalNames, before.PhysicalNames);
+  std::size_t triangles = 0, quads = 0, moved = 0;
+  for (const auto& [entity, blocks] : before.Elements)
+  {
+    for (const auto& [type, tags, nodes] : blocks)
+    {
+      if (type == 2) // 3-node triangle: its nodes stay
+      {
+        triangles += tags.size();
+        for (const std::size_t node : nodes)
+        {
+          ASSERT_EQ(after.Nodes.at(node), before.Nodes.at(node)) << "triangle node " << node;
+        }
+      }
+      quads += type == 3 ? tags.size() : 0;
+    }
+  }
+  EXPECT_GT(triangles, 100u);
+  EXPECT_GT(quads, 1000u);
+  for (const std::size_t tag : before.BoundaryNodes)
+  {
+    EXPECT_EQ(after.Nodes.at(tag), before.Nodes.at(tag)) << "boundary node " << tag;
+  }
+  for (const auto& [tag, x] : before.Nodes)
+  {
+    moved += after.Nodes.at(tag) != x;
+  }
+  EXPECT_GT(moved, before.Nodes.size() / 4) << "the quads' interior nodes must have moved";
+  EXPECT_EQ(CountInvertedQuads(Read(written)), 0) << "no quad or triangle inverted";
+  std::remove(written.c_str());
+}
+
 TEST(GmshWriter, AFailedWriteLeavesAnExistingFileUntouched)
 {
   const std::string target = testing::TempDir() + "/keep-me.msh";

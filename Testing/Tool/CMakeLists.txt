@@ -269,9 +269,13 @@ quadsmooth_case(empty_mesh EXPECT failure
 quadsmooth_case(legacy_image EXPECT failure
   ARGS @FIX@/image.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "image[.]vtk' is a legacy VTK STRUCTURED_POINTS data set. expected POLYDATA or UNSTRUCTURED_GRID of quads")
-quadsmooth_case(vtu_with_triangle EXPECT failure
-  ARGS @FIX@/triangle.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "cell 35 is a vtkTriangle")
+# A quad-dominant mesh: its triangles pass through, their points fixed (one warning line).
+# (The output check tool counts quads only: the filter and gmsh tests check such meshes.)
+quadsmooth_case(vtu_with_triangle EXPECT success
+  ARGS @FIX@/triangle.vtu @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
+  STDERR_MATCH "warning: 1 triangles pass through unchanged and their points stay fixed"
+  STDOUT_MATCH "[(]49 points, 35 quads, 1 triangles[)]"
+  JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
 # Without --size-array a mesh with no "size" array gets its own local size ...
 quadsmooth_case(no_size_array_uses_the_mesh_size EXPECT success
   ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
@@ -297,9 +301,10 @@ quadsmooth_case(unwritable_metrics EXPECT failure
   ERROR_MATCH "--metrics: cannot create '/proc/forbidden/m[.]json': No such file or directory")
 
 # --- meshes only the filter can reject (exit 1, filter's message)
-quadsmooth_case(triangle EXPECT failure FILTER_VALIDATION
-  ARGS @FIX@/triangle.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "the smoother rejected the mesh: cell 35 is a triangle[^\n]*only quads")
+quadsmooth_case(triangle EXPECT success
+  ARGS @FIX@/triangle.vtp @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
+  STDERR_MATCH "warning: 2 triangles pass through unchanged and their points stay fixed"
+  JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
 quadsmooth_case(zero_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/zerosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "the size array 'size' has the value 0 at point 24[^\n]*finite and positive")

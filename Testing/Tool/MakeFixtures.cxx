@@ -102,7 +102,7 @@ vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* mesh)
   return copy;
 }
 
-// lastAsTriangle: the last quad becomes a triangle (a grid the tool must refuse);
+// lastAsTriangle: the last quad becomes a triangle (a quad-dominant grid: it passes through);
 // asPixels: every quad is stored as a VTK_PIXEL (raster corner order), which the tool converts.
 vtkSmartPointer<vtkUnstructuredGrid> ToGrid(
   vtkPolyData* mesh, bool lastAsTriangle, bool asPixels = false)

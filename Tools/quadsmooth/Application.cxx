@@ -165,8 +165,8 @@ int RunQuadsmooth(const Options& options)
     PrintWarnings(result.Warnings);
   }
   std::cout << "quadsmooth: " << options.InputPath << " -> " << options.OutputPath << " ("
-            << result.Mesh->GetNumberOfPoints() << " points, " << result.Mesh->GetNumberOfPolys()
-            << " quads)\n"
+            << result.Mesh->GetNumberOfPoints() << " points, " << DescribePolys(result.Mesh)
+            << ")\n"
             << FormatQualityTable(result.Summary) << std::flush;
   return ExitSuccess;
 }

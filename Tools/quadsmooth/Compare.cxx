@@ -159,8 +159,7 @@ int RunCompare(const Options& options)
     return Fail(error, ExitInputError);
   }
   std::cout << "quadsmooth: compare " << options.InputPath << " -> " << folder << "/ ("
-            << input->GetNumberOfPoints() << " points, " << input->GetNumberOfPolys()
-            << " quads)\n"
+            << input->GetNumberOfPoints() << " points, " << DescribePolys(input) << ")\n"
             << table << std::flush;
 
   if (options.Figures)

@@ -7,6 +7,8 @@
 
 #include "vtkGmshReader.h"
 #include "vtkGmshWriter.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataReader.h"
 #include "vtkErrorCode.h"
 #include "vtkNew.h"
@@ -356,6 +358,23 @@ bool WriteMesh(vtkPolyData* mesh, const AtomicFile& target, std::string& error)
     return false;
   }
   return true;
+}
+
+std::string DescribePolys(vtkPolyData* mesh)
+{
+  vtkIdType quads = 0;
+  vtkIdType triangles = 0;
+  auto iterator = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal(); iterator->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iterator->GetCurrentCell(size, ids);
+    quads += size == 4 ? 1 : 0;
+    triangles += size == 3 ? 1 : 0;
+  }
+  return std::to_string(quads) + " quads" +
+    (triangles > 0 ? ", " + std::to_string(triangles) + " triangles" : std::string());
 }
 
 } // namespace quadsmooth

@@ -35,6 +35,9 @@ vtkSmartPointer<vtkPolyData> ReadMesh(
  */
 bool WriteMesh(vtkPolyData* mesh, const AtomicFile& target, std::string& error);
 
+/// "N quads" or "N quads, M triangles": what the tool says it smoothed.
+std::string DescribePolys(vtkPolyData* mesh);
+
 } // namespace quadsmooth
 
 #endif

@@ -46,6 +46,12 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
       polyCells.push_back(c);
       continue;
     }
+    if (type == VTK_TRIANGLE && ids->GetNumberOfIds() == 3)
+    {
+      polys->InsertNextCell(ids); // a quad-dominant mesh: the smoother passes it through
+      polyCells.push_back(c);
+      continue;
+    }
     // gmsh writes its point and boundary line elements with the mesh: they pass through
     // (the smoother keeps their points where they are).
     if (type == VTK_VERTEX && ids->GetNumberOfIds() == 1)
@@ -63,7 +69,7 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
     const char* typeName = vtkCellTypes::GetClassNameFromTypeId(type);
     error = "cell " + std::to_string(c) + " is a " +
       (typeName && *typeName ? std::string(typeName) : "cell") + " (VTK cell type " +
-      std::to_string(type) + "); only quads (vtkQuad), with vertex and line cells, can be smoothed";
+      std::to_string(type) + "); only quads (vtkQuad), with triangle, vertex and line cells, can be smoothed";
     return nullptr;
   }
 
