@@ -9,8 +9,9 @@
 #               distortion, per-vertex minimiser, colored sweeps)
 #   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping
 # (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
-# which reads only Elastic/VertexSprings.h; Untangle/Untangling.cxx uses Solve/'s ParallelFor
-# and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
+# which reads only Elastic/VertexSprings.h; Baselines/VertexStar.cxx and Untangle/Untangling.cxx
+# take their Newton step from the header-only Solve/NewtonStep.h; Untangling.cxx uses
+# Solve/'s ParallelFor and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
 add_library(ElasticQuadCore STATIC
   Mesh/LocalSize.cxx
   Mesh/MergePieces.cxx

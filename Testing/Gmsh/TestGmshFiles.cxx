@@ -132,6 +132,25 @@ int CountInvertedQuads(vtkPolyData* mesh)
   return inverted;
 }
 
+// gmsh file -> reader -> smoother (defaults: no size array in a .msh, so the mesh's own
+// size) -> writer into `written`; the output's QualitySummary, or null if the write failed.
+vtkSmartPointer<vtkDoubleArray> SmoothIntoMsh(const std::string& path, const std::string& written)
+{
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(path.c_str());
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  smoother->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkGmshWriter> writer;
+  writer->SetInputConnection(smoother->GetOutputPort());
+  writer->SetFileName(written.c_str());
+  if (writer->Write() != 1)
+  {
+    return nullptr;
+  }
+  return vtkDoubleArray::SafeDownCast(
+    smoother->GetOutput()->GetFieldData()->GetArray("QualitySummary"));
+}
+
 class GmshFiles : public ::testing::TestWithParam<std::string>
 {
 };
@@ -178,16 +197,7 @@ TEST_P(GmshFiles, SmoothedAndWrittenBackKeepsTheFileAndImprovesIt)
 {
   const std::string path = MeshPath(GetParam());
   const std::string written = testing::TempDir() + "/smoothed-" + GetParam() + ".msh";
-  vtkNew<vtkGmshReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkNew<vtkElasticQuadSmoother> smoother; // no size array in a .msh: the mesh's own size
-  smoother->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkGmshWriter> writer;
-  writer->SetInputConnection(smoother->GetOutputPort());
-  writer->SetFileName(written.c_str());
-  ASSERT_EQ(writer->Write(), 1);
-  vtkPolyData* smoothed = smoother->GetOutput();
-  vtkDataArray* summary = smoothed->GetFieldData()->GetArray("QualitySummary");
+  vtkSmartPointer<vtkDoubleArray> summary = SmoothIntoMsh(path, written);
   ASSERT_NE(summary, nullptr);
   EXPECT_LT(summary->GetComponent(1, 1), summary->GetComponent(0, 1)) << "p99 Oddy must improve";
   EXPECT_EQ(summary->GetComponent(1, 6), 0.0) << "inverted cells";
@@ -225,16 +235,7 @@ TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
 {
   const std::string path = MeshPath("quad_dominant-ascii");
   const std::string written = testing::TempDir() + "/smoothed-quad_dominant.msh";
-  vtkNew<vtkGmshReader> reader;
-  reader->SetFileName(path.c_str());
-  vtkNew<vtkElasticQuadSmoother> smoother;
-  smoother->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkGmshWriter> writer;
-  writer->SetInputConnection(smoother->GetOutputPort());
-  writer->SetFileName(written.c_str());
-  ASSERT_EQ(writer->Write(), 1);
-  vtkPolyData* smoothed = smoother->GetOutput();
-  vtkDataArray* summary = smoothed->GetFieldData()->GetArray("QualitySummary");
+  vtkSmartPointer<vtkDoubleArray> summary = SmoothIntoMsh(path, written);
   ASSERT_NE(summary, nullptr);
   EXPECT_LT(summary->GetComponent(1, 2), summary->GetComponent(0, 2)) << "mean side size error";
   EXPECT_LT(summary->GetComponent(1, 5), summary->GetComponent(0, 5)) << "mean growth error";

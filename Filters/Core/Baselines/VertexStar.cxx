@@ -1,7 +1,8 @@
 #include "Baselines/VertexStar.h"
 
-#include "Solve/Guard.h"
 #include "Quality/OddyDistortion.h"
+#include "Solve/Guard.h"
+#include "Solve/NewtonStep.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -150,20 +151,8 @@ VertexSolution MinimizeVertexObjective(
     }
     bool finite = false;
     const Matrix2 hessian = DifferencedHessian(star, objective, p, finite);
-    Vector2 step = Vector2::Zero();
-    const Eigen::SelfAdjointEigenSolver<Matrix2> eigen(hessian);
-    if (finite && eigen.info() == Eigen::Success && eigen.eigenvalues().minCoeff() > 0.0)
-    {
-      step = -hessian.ldlt().solve(gradient);
-    }
-    if (!(gradient.dot(step) < 0.0) || !step.allFinite())
-    {
-      step = -gradient * (DescentStepInSizes * star.Size / gradient.norm());
-    }
-    if (step.norm() > maximumStep)
-    {
-      step *= maximumStep / step.norm();
-    }
+    const Vector2 step = SafeguardedNewtonStep(
+      hessian, finite, gradient, DescentStepInSizes * star.Size, maximumStep);
     bool accepted = false;
     double fraction = 1.0;
     for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)

@@ -2,10 +2,9 @@
 
 #include "Baselines/VertexStar.h"
 #include "Quality/OddyDistortion.h"
+#include "Solve/NewtonStep.h"
 #include "Solve/Sweeps.h"
 #include "Untangle/RegularisedDistortion.h"
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -132,20 +131,8 @@ VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings&
     }
     bool finite = false;
     const Matrix2 hessian = DifferencedHessian(star, p, delta, HessianStepInScales * scale, finite);
-    Vector2 step = Vector2::Zero();
-    const Eigen::SelfAdjointEigenSolver<Matrix2> eigen(hessian);
-    if (finite && eigen.info() == Eigen::Success && eigen.eigenvalues().minCoeff() > 0.0)
-    {
-      step = -hessian.ldlt().solve(gradient);
-    }
-    if (!(gradient.dot(step) < 0.0) || !step.allFinite())
-    {
-      step = -gradient * (DescentStepInScales * scale / gradient.norm());
-    }
-    if (step.norm() > maximumStep)
-    {
-      step *= maximumStep / step.norm();
-    }
+    const Vector2 step = SafeguardedNewtonStep(
+      hessian, finite, gradient, DescentStepInScales * scale, maximumStep);
     bool accepted = false;
     double fraction = 1.0;
     for (int halving = 0; halving <= MaximumStepHalvings; ++halving, fraction *= 0.5)
