@@ -21,6 +21,7 @@ uses it for the figures of ``quadsmooth compare``.
 """
 
 import argparse
+import math
 import os
 import sys
 
@@ -198,7 +199,30 @@ def add_title(view, text, font_size):
     return src
 
 
-def add_scalar_bar(view, lut, title, font_size):
+def nice_ticks(value_range):
+    """Labels at a round step (1, 2 or 5 times a power of ten) giving 3 to 6 intervals.
+
+    VTK 9.2's automatic labels depend on the bar's pixel length and can come out as many
+    four-character labels (0.05, 0.15, ...), which push the rotated bar title out of its
+    narrow view; fixed labels keep the column's width the same for every figure.
+    """
+    lo, hi = value_range
+    span = hi - lo
+    step = 10.0 ** math.floor(math.log10(span))
+    for factor in (1.0, 0.5, 0.2, 0.1):
+        if span / (step * factor) >= 3.0 - 1e-9:
+            step *= factor
+            break
+    first = math.ceil(lo / step - 1e-9)
+    ticks = []
+    k = first
+    while k * step <= hi + 1e-9 * span:
+        ticks.append(round(k * step, 12))
+        k += 1
+    return ticks
+
+
+def add_scalar_bar(view, lut, title, font_size, value_range=None):
     """Vertical colour bar in the narrow colour bar view of a row."""
     bar = pvs.GetScalarBar(lut, view)
     bar.Title = title
@@ -218,9 +242,16 @@ def add_scalar_bar(view, lut, title, font_size):
     set_if(bar, "TextPosition", "Ticks left/bottom, annotations right/top")
     bar.DrawTickMarks = 1
     bar.DrawTickLabels = 1
-    bar.AddRangeLabels = 1
-    bar.RangeLabelFormat = "%g"
-    bar.AutomaticLabelFormat = 1
+    if value_range is not None and "UseCustomLabels" in bar.ListProperties():
+        bar.UseCustomLabels = 1
+        bar.CustomLabels = nice_ticks(value_range)
+        bar.AddRangeLabels = 0
+        bar.AutomaticLabelFormat = 0
+        bar.LabelFormat = "%g"
+    else:
+        bar.AddRangeLabels = 1
+        bar.RangeLabelFormat = "%g"
+        bar.AutomaticLabelFormat = 1
     set_if(bar, "DrawAnnotations", 0)
     bar.Visibility = 1
     return bar
@@ -374,7 +405,7 @@ def render_grid(columns, rows, output, width, height, compression=9, full_rgb=Fa
         bar_view = make_view()
         views.append(bar_view)
         layout.AssignView(cells[ri][-1], bar_view)
-        add_scalar_bar(bar_view, lut, bar_title, bar_font)
+        add_scalar_bar(bar_view, lut, bar_title, bar_font, value_range)
         fix_range(lut, array, value_range)
         steps = lut_colors(lut, value_range)
         jumps = [i for i in range(1, len(steps))
