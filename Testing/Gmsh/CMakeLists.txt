@@ -46,3 +46,26 @@ add_test(NAME gmsh.quadsmooth_save_all_vtk
   COMMAND sh -c "mkdir -p '${out}' && \"$0\" '${PROJECT_SOURCE_DIR}/Data/gmsh/l_shape_save_all.vtk' '${out}/save_all.vtp'" "$<TARGET_FILE:quadsmooth>")
 set_tests_properties(gmsh.quadsmooth_save_all_vtk PROPERTIES LABELS gmsh
   PASS_REGULAR_EXPRESSION "l_shape_save_all[.]vtk -> [^\n]*save_all[.]vtp [(]1627 points, 1546 quads[)]")
+
+# docs/gmsh.md's walkthrough without its figure (scripts/gmsh-walkthrough.sh --no-figure):
+# Data/walkthrough_bracket.geo -> gmsh -> quadsmooth in.msh out.msh -> gmsh -check and -save
+# read it back; the physical groups kept, p99 Oddy improved, nothing inverted. The two tests
+# after it make the script's checks fail on purpose (no sweep; a .geo without physical
+# groups), so a check that cannot fail would show.
+set(walkthrough "${PROJECT_SOURCE_DIR}/scripts/gmsh-walkthrough.sh")
+set(walkthrough_env "QUADSMOOTH=$<TARGET_FILE:quadsmooth>" "GMSH=${GMSH_EXECUTABLE}"
+    "PYTHON=${Python3_EXECUTABLE}")
+add_test(NAME gmsh.walkthrough COMMAND bash "${walkthrough}" --no-figure)
+add_test(NAME gmsh.walkthrough_fails_without_improvement
+  COMMAND sh -c "out=$(QUADSMOOTH_OPTIONS='--max-sweeps 0' bash \"$0\" --no-figure 2>&1); status=$?; \
+    echo \"$out\"; test $status -eq 1 && echo \"$out\" | grep -q 'check failed: p99 Oddy distortion did not improve'"
+    "${walkthrough}")
+set(nogroups "${CMAKE_CURRENT_BINARY_DIR}/walkthrough_no_groups.geo")
+add_test(NAME gmsh.walkthrough_fails_without_groups
+  COMMAND sh -c "sed '/^Physical/d' '${PROJECT_SOURCE_DIR}/Data/walkthrough_bracket.geo' > '${nogroups}' && \
+    out=$(bash \"$0\" --no-figure --geo '${nogroups}' 2>&1); status=$?; \
+    echo \"$out\"; test $status -eq 1 && echo \"$out\" | grep -q 'check failed: in.msh has no physical groups'"
+    "${walkthrough}")
+set_tests_properties(gmsh.walkthrough gmsh.walkthrough_fails_without_improvement
+  gmsh.walkthrough_fails_without_groups PROPERTIES
+  ENVIRONMENT "${walkthrough_env}" LABELS gmsh TIMEOUT 300)
