@@ -41,7 +41,7 @@ Physical Surface("bracket", 10) = {1};
 // Size: graded towards the hole.
 Field[1] = Distance;
 Field[1].CurvesList = {5, 6, 7, 8};
-Field[1].NumPointsPerCurve = 200;  // "Sampling" from gmsh 4.9 on
+Field[1].NumPointsPerCurve = 200;  // later gmsh versions: Sampling
 Field[2] = Threshold;
 Field[2].InField = 1;
 Field[2].SizeMin = 0.025;
