@@ -130,12 +130,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   input->SetPoints(points);
   vtkNew<vtkCellArray> polys;
-  bool allQuads = true;
+  bool quadsAndTriangles = true;
   for (const auto& cell : decoded.Cells)
   {
     std::vector<vtkIdType> ids(cell.begin(), cell.end());
     polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    allQuads = allQuads && ids.size() == 4;
+    quadsAndTriangles = quadsAndTriangles && (ids.size() == 4 || ids.size() == 3);
   }
   input->SetPolys(polys);
   const vtkIdType numberOfPolys = polys->GetNumberOfCells();
@@ -239,9 +239,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (numberOfCells > 0)
   {
-    // Vertex and line cells are accepted (they pass through and pin their points).
+    // Vertex, line and triangle cells are accepted (they pass through and pin their points).
     const bool badOnTheVTKSide = maskMode >= 2 || twoComponentSizes ||
-      static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints || !allQuads;
+      static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints || !quadsAndTriangles;
     if (badOnTheVTKSide)
     {
       Finding("a bad mask, size array or cell type was accepted without an error");
@@ -274,7 +274,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     fixed[v] = uses[v] == 0 || pinned[v];
   }
-  // The points of vertex and line cells never move.
+  // The points of triangles, vertex and line cells never move.
+  for (const auto& cell : decoded.Cells)
+  {
+    for (std::size_t i = 0; cell.size() == 3 && i < 3; ++i)
+    {
+      fixed[cell[i]] = 1;
+    }
+  }
   for (vtkCellArray* cells : { input->GetVerts(), input->GetLines() })
   {
     vtkIdType size;
