@@ -3,7 +3,8 @@ DATA_DIR MESH...`, or as `pvpython TestDistributed.py --server PORT DATA_DIR MES
 `mpiexec -n N pvserver --server-port=PORT` (run_pvserver_test.sh): each sample mesh, cut over the N ranks by RedistributeDataSet, must give
 the serial result bit for bit, point by point, matched through an "Ids" point array made
 before the cut. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
-makes, its surface as a vtkPolyData, and a .pvtp written in parallel and read back.
+makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
+written in parallel and read back.
 The serial reference is the wrapped filter alone in this process, on the file itself.
 """
 import os
@@ -12,7 +13,8 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import (Connect, ExtractSurface, GenerateIds, LoadPlugin, ProcessIdScalars,
+from paraview.simple import (Connect, ExtractSurface, GenerateIds, GhostCellsGenerator,
+                             LoadPlugin, ProcessIdScalars,
                              RedistributeDataSet, SaveData, XMLPartitionedPolydataReader,
                              XMLPolyDataReader)
 from vtkmodules.vtkFiltersCore import vtkIdFilter
@@ -114,8 +116,11 @@ try:
         pvtp = os.path.join(scratch, mesh.replace(".vtp", ".pvtp"))
         SaveData(pvtp, proxy=surface)
         parallel_file = XMLPartitionedPolydataReader(FileName=[pvtp])
+        # A ghost layer: each rank also holds copies of its neighbours' cells along the seams.
+        ghosts = GhostCellsGenerator(Input=surface, BuildIfRequired=0, MinimumNumberOfGhosts=1)
         for label, source in (("%s as unstructured grid" % mesh, cut),
                               ("%s as polydata" % mesh, surface),
+                              ("%s with a ghost layer" % mesh, ghosts),
                               ("%s from a .pvtp" % mesh, parallel_file)):
             smoother = ElasticQuadSmoother(Input=source)  # noqa: F821 - from LoadPlugin
             smoother.UpdatePipeline()
