@@ -9,8 +9,8 @@
 # display even offscreen: with DISPLAY set it runs directly, otherwise under `xvfb-run -a`
 # (24-bit screen). -a picks the first free display from -n on, but two xvfb-runs started
 # together can pick the same one, and the loser's pvpython aborts with "bad X server
-# connection": that failure, and only that, is tried again from another display, twice at
-# most. Exit status: pvpython's; 127 with a one-line reason as the last line when pvpython or
+# connection"; on a loaded machine a fresh Xvfb is sometimes not ready in time either: that
+# failure, and only that, is tried again from another display, four times at most. Exit status: pvpython's; 127 with a one-line reason as the last line when pvpython or
 # xvfb-run is missing. POSIX sh and shell built-ins until the tools are found (quadsmooth
 # may run with a bare PATH).
 set -u
@@ -48,7 +48,7 @@ while :; do
   code=$?
   cat "$attempt_log"
   attempt=$((attempt + 1))
-  if [ "$code" -eq 0 ] || [ "$attempt" -ge 3 ] ||
+  if [ "$code" -eq 0 ] || [ "$attempt" -ge 5 ] ||
     ! grep -q "bad X server connection" "$attempt_log"; then
     break
   fi

@@ -187,12 +187,14 @@ def main(argv):
         check(not os.path.exists(os.path.join(folder, "contact_sheet.png")), "%s: no sheet" % name)
 
     # A display lost to another xvfb-run ("bad X server connection", pvpython aborts) is tried
-    # again from another display, twice at most; any other renderer failure is not.
+    # again from another display, four times at most; any other renderer failure is not. After
+    # two injected losses the real renderer gets the third call (or, if a real display is lost
+    # on a loaded machine, the next).
     real_xvfb = shutil.which("xvfb-run")
     if check(real_xvfb is not None, "xvfb-run on PATH"):
         for name, failures_first, message, expected_calls, expected_exit in [
                 ("display_lost_twice", 2, "bad X server connection. DISPLAY=:1. Aborting.", 3, 0),
-                ("display_lost_always", 9, "bad X server connection. DISPLAY=:1. Aborting.", 3, 1),
+                ("display_lost_always", 9, "bad X server connection. DISPLAY=:1. Aborting.", 5, 1),
                 ("other_failure", 9, "some other renderer error", 1, 1)]:
             folder = os.path.join(case_dir, name)
             fake_bin = os.path.join(folder + "-bin")
@@ -209,8 +211,9 @@ def main(argv):
             p = run(quadsmooth, common + ["--out", folder, "--methods", methods[0]], env=env)
             with open(calls) as f:
                 starts = f.read().split()
-            check(len(starts) == expected_calls, "%s: %d xvfb-run calls, expected %d"
-                  % (name, len(starts), expected_calls))
+            calls_ok = (expected_calls <= len(starts) <= 5 if name == "display_lost_twice"
+                        else len(starts) == expected_calls)
+            check(calls_ok, "%s: %d xvfb-run calls, expected %d" % (name, len(starts), expected_calls))
             check(len(set(starts)) == len(starts), "%s: display searches start at %r"
                   % (name, starts))
             check(p.returncode == expected_exit, "%s: exit %d, expected %d"
