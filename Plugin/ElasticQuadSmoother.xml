@@ -46,7 +46,10 @@
         SidesWithin10Percent (fraction of sides within 10 % of their desired length),
         MaxGrowthError, MeanAbsGrowthError (degrees), InvertedCells, Sweeps, Converged (1 if
         the run ended on Convergence Tolerance or Quality Patience rather than on the sweep
-        cap) and SmoothingSeconds (the last three are 0 in tuple 0). Show it in a Spreadsheet
+        cap), SmoothingSeconds (these three are 0 in tuple 0), MaxGrowthErrorStructured and
+        MeanAbsGrowthErrorStructured (degrees: the growth error at structured vertices only,
+        those with four edges whose four side neighbours have four edges too, as the paper
+        measures it). Show it in a Spreadsheet
         view with Attribute: Field Data.
       </Documentation>
 

@@ -44,7 +44,8 @@ using namespace ElasticQuad;
 
 const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDistortion",
   "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
-  "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+  "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds", "MaxGrowthErrorStructured",
+  "MeanAbsGrowthErrorStructured" };
 constexpr int NumberOfSummaryComponents =
   static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
 
@@ -238,7 +239,8 @@ void AppendSummary(vtkDoubleArray* array, const QualitySummary& quality,
     quality.P99OddyDistortion, quality.MeanSideSizeError, quality.SidesWithin10Percent,
     quality.MaxGrowthError, quality.MeanAbsGrowthError,
     static_cast<double>(quality.InvertedCells), run ? static_cast<double>(run->Sweeps) : 0.0,
-    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0 };
+    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0,
+    quality.MaxGrowthErrorStructured, quality.MeanAbsGrowthErrorStructured };
   array->InsertNextTuple(values);
 }
 

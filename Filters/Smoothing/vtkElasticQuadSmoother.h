@@ -343,7 +343,11 @@ public:
    * P99OddyDistortion, MeanSideSizeError (fraction), SidesWithin10Percent (fraction),
    * MaxGrowthError (degrees), MeanAbsGrowthError (degrees), InvertedCells, Sweeps,
    * Converged (0/1: the run ended on a stopping rule, the moves falling below
-   * ConvergenceTolerance or the quality rule's plateau, not on the sweep cap), SmoothingSeconds. Sweeps, Converged and SmoothingSeconds are 0 in the input tuple.
+   * ConvergenceTolerance or the quality rule's plateau, not on the sweep cap), SmoothingSeconds,
+   * MaxGrowthErrorStructured and MeanAbsGrowthErrorStructured (degrees: the growth error
+   * at structured vertices only, those with four edges whose four side neighbours have four
+   * edges too, the paper's figure). Sweeps, Converged and SmoothingSeconds are 0 in the
+   * input tuple.
    */
   static int GetQualitySummaryNumberOfComponents();
   static const char* GetQualitySummaryComponentName(int component);

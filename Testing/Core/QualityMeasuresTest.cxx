@@ -1,12 +1,16 @@
 // QualityMeasures.h: the quality figures of Table 1 against closed forms and hand cases.
 #include "Quality/QualityMeasures.h"
 
+#include "GradedQuadMesh.h"
 #include "Quality/OddyDistortion.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -234,4 +238,163 @@ TEST(QualityMeasures, SummaryCountsInvertedCells)
   EXPECT_EQ(SummarizeQuality(dartMesh, dart.Positions, dart.Size).InvertedCells,
     CountInvertedCells(dart.Positions, dart.Quads));
   EXPECT_EQ(CountInvertedCells(dart.Positions, dart.Quads), 1);
+}
+
+namespace
+{
+// The growth error figures written out from the quad list alone (no QuadMesh): which
+// vertices are on the boundary, their neighbours, which neighbours face each other, which
+// vertices are structured, and the slope formula.
+struct ReferenceGrowth
+{
+  double Max = 0.0, Mean = 0.0, MaxStructured = 0.0, MeanStructured = 0.0;
+  Index Pairs = 0, StructuredPairs = 0;
+};
+
+ReferenceGrowth BruteForceGrowth(const std::vector<Vector2>& positions,
+  const std::vector<Quad>& quads, const std::vector<double>& size)
+{
+  const std::size_t n = positions.size();
+  std::map<std::pair<Index, Index>, int> edgeUses;
+  std::vector<std::set<Index>> neighbours(n);
+  std::vector<std::vector<std::size_t>> quadsAt(n);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Index a = quads[q][i], b = quads[q][(i + 1) % 4];
+      ++edgeUses[{ std::min(a, b), std::max(a, b) }];
+      neighbours[a].insert(b);
+      neighbours[b].insert(a);
+      quadsAt[a].push_back(q);
+    }
+  }
+  std::vector<bool> boundary(n, false);
+  for (const auto& [edge, uses] : edgeUses)
+  {
+    if (uses == 1)
+    {
+      boundary[edge.first] = boundary[edge.second] = true;
+    }
+  }
+  // Opposite pairs of v: two neighbours that are never both in one quad with v.
+  auto opposite = [&](Index v) {
+    std::vector<std::pair<Index, Index>> pairs;
+    if (boundary[v] || neighbours[v].size() != 4 || quadsAt[v].size() != 4)
+    {
+      return pairs;
+    }
+    const std::vector<Index> around(neighbours[v].begin(), neighbours[v].end());
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int k = i + 1; k < 4; ++k)
+      {
+        bool together = false;
+        for (const std::size_t q : quadsAt[v])
+        {
+          const Quad& quad = quads[q];
+          together = together ||
+            (std::count(quad.begin(), quad.end(), around[i]) &&
+              std::count(quad.begin(), quad.end(), around[k]));
+        }
+        if (!together)
+        {
+          pairs.emplace_back(around[i], around[k]);
+        }
+      }
+    }
+    return pairs.size() == 2 ? pairs : std::vector<std::pair<Index, Index>>();
+  };
+  ReferenceGrowth result;
+  double total = 0.0, totalStructured = 0.0;
+  for (Index v = 0; v < static_cast<Index>(n); ++v)
+  {
+    const auto pairs = opposite(v);
+    bool structured = !pairs.empty();
+    for (const Index w : neighbours[v])
+    {
+      structured = structured && !opposite(w).empty();
+    }
+    for (const auto& [a, c] : pairs)
+    {
+      const double l1 = std::hypot(positions[v].x() - positions[a].x(), positions[v].y() - positions[a].y());
+      const double l2 = std::hypot(positions[c].x() - positions[v].x(), positions[c].y() - positions[v].y());
+      const double L1 = (size[a] + size[v]) / 2, L2 = (size[v] + size[c]) / 2;
+      const double degrees = 180.0 / 3.14159265358979323846;
+      const double error = std::abs(std::atan((l2 - l1) / ((l1 + l2) / 2)) -
+                             std::atan((L2 - L1) / ((L1 + L2) / 2))) * degrees;
+      result.Max = std::max(result.Max, error);
+      total += error;
+      ++result.Pairs;
+      if (structured)
+      {
+        result.MaxStructured = std::max(result.MaxStructured, error);
+        totalStructured += error;
+        ++result.StructuredPairs;
+      }
+    }
+  }
+  result.Mean = result.Pairs ? total / result.Pairs : 0.0;
+  result.MeanStructured = result.StructuredPairs ? totalStructured / result.StructuredPairs : 0.0;
+  return result;
+}
+
+void ExpectGrowthMatchesBruteForce(const std::vector<Vector2>& positions,
+  const std::vector<Quad>& quads, const std::vector<double>& size)
+{
+  const QuadMesh mesh = BuildMeshOrFail({ positions, quads, size });
+  const QualitySummary summary = SummarizeQuality(mesh, positions, size);
+  const ReferenceGrowth reference = BruteForceGrowth(positions, quads, size);
+  ASSERT_GT(reference.StructuredPairs, 0);
+  // The two figures differ on these meshes: some pairs sit beside irregular or boundary
+  // vertices.
+  ASSERT_LT(reference.StructuredPairs, reference.Pairs);
+  ASSERT_NE(reference.MeanStructured, reference.Mean);
+  EXPECT_EQ(summary.GrowthPairs, reference.Pairs);
+  EXPECT_EQ(summary.StructuredGrowthPairs, reference.StructuredPairs);
+  EXPECT_NEAR(summary.MaxGrowthError, reference.Max, 1e-10);
+  EXPECT_NEAR(summary.MeanAbsGrowthError, reference.Mean, 1e-10);
+  EXPECT_NEAR(summary.MaxGrowthErrorStructured, reference.MaxStructured, 1e-10);
+  EXPECT_NEAR(summary.MeanAbsGrowthErrorStructured, reference.MeanStructured, 1e-10);
+  Index structured = 0;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    structured += IsStructuredVertex(mesh, v) ? 1 : 0;
+  }
+  EXPECT_EQ(2 * structured, reference.StructuredPairs);
+}
+} // namespace
+
+TEST(QualityMeasures, StructuredGrowthErrorMatchesBruteForceOnAPerturbedGrid)
+{
+  // 7 x 7 grid, interior perturbed, a size field that grows along x: the vertices next to
+  // the boundary have four edges but a boundary neighbour, so only the inner 4 x 4 block is
+  // structured.
+  PlanarMesh grid = UniformGrid(7, 7, 1.0);
+  PerturbGridInterior(grid, 7, 7, 1.0, 0.2, TestSeed(1801));
+  for (std::size_t v = 0; v < grid.Size.size(); ++v)
+  {
+    grid.Size[v] = 0.8 + 0.1 * grid.Positions[v].x();
+  }
+  ExpectGrowthMatchesBruteForce(grid.Positions, grid.Quads, grid.Size);
+  const QuadMesh mesh = BuildMeshOrFail(grid);
+  Index structured = 0;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    structured += IsStructuredVertex(mesh, v) ? 1 : 0;
+  }
+  EXPECT_EQ(structured, 16);
+}
+
+TEST(QualityMeasures, StructuredGrowthErrorMatchesBruteForceOnAnUnstructuredMesh)
+{
+  // The benchmark generator's mesh: valence 3-6 mixed, structured patches at the centres of
+  // merged quads.
+  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  options.TargetVertices = 3000;
+  options.MergeProbability = 0.6;
+  options.Seed = TestSeed(1802);
+  const ElasticQuadBenchmark::GradedQuadMesh graded =
+    ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+  ExpectGrowthMatchesBruteForce(graded.Positions, graded.Quads, graded.Size);
 }

@@ -13,7 +13,7 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 # Spec of vtkElasticQuadSmoother's output (see vtkElasticQuadSmoother.h).
 CELL_ARRAYS = ("OddyDistortion", "SideSizeError", "GrowthError")
 FIELD_ARRAY = "QualitySummary"
-SUMMARY_COMPONENTS = 10
+SUMMARY_COMPONENTS = 12
 
 
 def make_mesh(n=6):

@@ -195,7 +195,9 @@ quadsmooth_case(table_and_metrics EXPECT success FILTER_VALIDATION
     "Sweeps +- +[0-9]+"
     "Converged +- +yes"
     "SmoothingSeconds +- +[0-9.]+ s"
-  JSON_CHECK "sorted(d['input']) == sorted(['MeanOddyDistortion', 'P99OddyDistortion', 'MeanSideSizeError', 'SidesWithin10Percent', 'MaxGrowthError', 'MeanAbsGrowthError', 'InvertedCells']) and d['converged'] is True and d['sweeps'] > 0 and d['output']['MeanOddyDistortion'] < d['input']['MeanOddyDistortion']")
+    "MaxGrowthErrorStructured +[0-9.]+ deg +[0-9.]+ deg"
+    "MeanAbsGrowthErrorStructured +[0-9.]+ deg +[0-9.]+ deg"
+  JSON_CHECK "sorted(d['input']) == sorted(['MeanOddyDistortion', 'P99OddyDistortion', 'MeanSideSizeError', 'SidesWithin10Percent', 'MaxGrowthError', 'MeanAbsGrowthError', 'InvertedCells', 'MaxGrowthErrorStructured', 'MeanAbsGrowthErrorStructured']) and d['converged'] is True and d['sweeps'] > 0 and d['output']['MeanOddyDistortion'] < d['input']['MeanOddyDistortion']")
 quadsmooth_case(help EXPECT success ARGS --help STDOUT_MATCH "Usage: quadsmooth")
 quadsmooth_case(version EXPECT success ARGS --version STDOUT_MATCH "^quadsmooth [0-9]")
 

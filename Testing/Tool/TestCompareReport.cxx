@@ -25,8 +25,9 @@ QualitySummary Summary(std::vector<double> input, std::vector<double> output)
 }
 
 // MeanOddy, P99Oddy, MeanSideErr, Within10, MaxGrowth, MeanAbsGrowth, Inverted, Sweeps,
-// Converged, Seconds
-const std::vector<double> RawTuple = { 0.58, 6.04, 0.0745, 0.756, 49.3, 3.22, 2, 0, 0, 0 };
+// Converged, Seconds, MaxGrowthStructured, MeanAbsGrowthStructured
+const std::vector<double> RawTuple = { 0.58, 6.04, 0.0745, 0.756, 49.3, 3.22, 2, 0, 0, 0, 18.9,
+  0.61 };
 
 CompareReport SampleReport()
 {
@@ -41,13 +42,13 @@ CompareReport SampleReport()
   CompareRun elastic;
   elastic.Method = "elastic";
   elastic.MeshFile = "elastic.vtp";
-  elastic.Summary = Summary(RawTuple, { 0.163, 1.84, 0.056, 0.857, 30.6, 1.07, 0, 689, 1, 7.45 });
+  elastic.Summary = Summary(RawTuple, { 0.163, 1.84, 0.056, 0.857, 30.6, 1.07, 0, 689, 1, 7.45, 2.65, 0.37 });
   report.Runs.push_back(elastic);
   CompareRun other;
   other.Method = "other";
   other.MeshFile = "other.vtp";
   other.Summary = Summary(RawTuple,
-    { 0.3, 2.5, 0.09, 0.6, std::numeric_limits<double>::quiet_NaN(), 2.0, 1, 5000, 0, 12.5 });
+    { 0.3, 2.5, 0.09, 0.6, std::numeric_limits<double>::quiet_NaN(), 2.0, 1, 5000, 0, 12.5, 5.3, 0.92 });
   report.Runs.push_back(other);
   for (double w : { 0.0, 2.0 })
   {
@@ -93,7 +94,8 @@ TEST(CompareReport, TableHasTheColumnsAndOneRowPerRun)
   ASSERT_EQ(rows.size(), 2u + 3u); // header, alignment, raw + two methods
   const std::vector<std::string> header = { "method", "mean Oddy distortion",
     "p99 Oddy distortion", "mean side size error", "sides within 10%", "max growth error",
-    "mean abs growth error", "inverted cells", "sweeps", "converged", "seconds" };
+    "mean abs growth error", "max growth error, structured",
+    "mean abs growth error, structured", "inverted cells", "sweeps", "converged", "seconds" };
   EXPECT_EQ(rows[0], header);
   for (const auto& row : rows)
   {
@@ -115,10 +117,12 @@ TEST(CompareReport, RawRowShowsTheInputAndNoBookkeeping)
   EXPECT_EQ(raw[3], "7.45%");
   EXPECT_EQ(raw[4], "75.60%");
   EXPECT_EQ(raw[5], "49.30 deg");
-  EXPECT_EQ(raw[7], "2");
-  EXPECT_EQ(raw[8], "-");
-  EXPECT_EQ(raw[9], "-");
+  EXPECT_EQ(raw[7], "18.90 deg");
+  EXPECT_EQ(raw[8], "0.61 deg");
+  EXPECT_EQ(raw[9], "2");
   EXPECT_EQ(raw[10], "-");
+  EXPECT_EQ(raw[11], "-");
+  EXPECT_EQ(raw[12], "-");
 }
 
 TEST(CompareReport, MethodRowsShowTheOutput)
@@ -127,13 +131,14 @@ TEST(CompareReport, MethodRowsShowTheOutput)
   const auto& elastic = rows[3];
   EXPECT_EQ(elastic[1], "0.163");
   EXPECT_EQ(elastic[3], "5.60%");
-  EXPECT_EQ(elastic[8], "689");
-  EXPECT_EQ(elastic[9], "yes");
-  EXPECT_EQ(elastic[10], "7.450 s");
+  EXPECT_EQ(elastic[7], "2.65 deg");
+  EXPECT_EQ(elastic[10], "689");
+  EXPECT_EQ(elastic[11], "yes");
+  EXPECT_EQ(elastic[12], "7.450 s");
   const auto& other = rows[4];
   EXPECT_EQ(other[5], "n/a"); // NaN: no interior vertex with four edges
-  EXPECT_EQ(other[7], "1");
-  EXPECT_EQ(other[9], "no");
+  EXPECT_EQ(other[9], "1");
+  EXPECT_EQ(other[11], "no");
 }
 
 TEST(CompareReport, SecondsFallBackToTheToolsClock)
@@ -142,7 +147,7 @@ TEST(CompareReport, SecondsFallBackToTheToolsClock)
   report.Runs[1].Summary.Output[9] = std::numeric_limits<double>::quiet_NaN();
   report.Runs[1].Context.WallSeconds = 2.25;
   const auto rows = ParseMarkdown(FormatCompareTable(report));
-  EXPECT_EQ(rows[3][10], "2.250 s");
+  EXPECT_EQ(rows[3][12], "2.250 s");
 }
 
 TEST(CompareReport, JsonNamesEveryRunAndSweepPoint)
@@ -179,8 +184,8 @@ TEST(CompareReport, CsvHasOneLinePerWeight)
   EXPECT_EQ(header,
     "diagonal_weight,MeanOddyDistortion,P99OddyDistortion,MeanSideSizeError,"
     "SidesWithin10Percent,MaxGrowthError,MeanAbsGrowthError,InvertedCells,Sweeps,Converged,"
-    "SmoothingSeconds,wall_seconds");
-  EXPECT_EQ(first, "0,0.163,1.84,0.05,0.857,30.6,1.07,0,689,1,7.45,3.5");
+    "SmoothingSeconds,MaxGrowthErrorStructured,MeanAbsGrowthErrorStructured,wall_seconds");
+  EXPECT_EQ(first, "0,0.163,1.84,0.05,0.857,30.6,1.07,0,689,1,7.45,2.65,0.37,3.5");
   EXPECT_EQ(second.substr(0, 12), "2,0.163,1.84");
   EXPECT_NE(second.find(",0.07,"), std::string::npos) << second;
 }

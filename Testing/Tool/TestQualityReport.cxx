@@ -18,10 +18,10 @@ QualitySummary SampleSummary()
   s.Present = true;
   s.Names = DocumentedComponentNames();
   // MeanOddy, P99Oddy, MeanSideErr, Within10, MaxGrowth, MeanAbsGrowth, Inverted, Sweeps,
-  // Converged, Seconds
-  s.Input = { 0.5, 2.25, 0.2, 0.4, 12.5, 3.0, 1, 0, 0, 0 };
+  // Converged, Seconds, MaxGrowthStructured, MeanAbsGrowthStructured
+  s.Input = { 0.5, 2.25, 0.2, 0.4, 12.5, 3.0, 1, 0, 0, 0, 4.25, 1.5 };
   s.Output = { 0.05, 0.1, 0.031, 0.975, std::numeric_limits<double>::quiet_NaN(), 0.5, 0, 37, 1,
-    0.0123 };
+    0.0123, 2.0, 0.25 };
   return s;
 }
 
@@ -61,6 +61,8 @@ TEST(QualityReport, TableUnits)
   EXPECT_NE(LineWith(table, "MaxGrowthError").find("12.50 deg"), std::string::npos);
   EXPECT_NE(LineWith(table, "MaxGrowthError").find("n/a"), std::string::npos); // NaN output
   EXPECT_NE(LineWith(table, "MeanAbsGrowthError").find("0.50 deg"), std::string::npos);
+  EXPECT_NE(LineWith(table, "MaxGrowthErrorStructured").find("4.25 deg"), std::string::npos);
+  EXPECT_NE(LineWith(table, "MeanAbsGrowthErrorStructured").find("0.25 deg"), std::string::npos);
   EXPECT_NE(LineWith(table, "MeanOddyDistortion").find("0.05"), std::string::npos);
   EXPECT_NE(LineWith(table, "Converged").find("yes"), std::string::npos);
   EXPECT_NE(LineWith(table, "SmoothingSeconds").find("0.012 s"), std::string::npos);

@@ -53,6 +53,8 @@ const std::vector<std::pair<std::string, std::string>>& CompareTableColumns()
     { "SidesWithin10Percent", "sides within 10%" },
     { "MaxGrowthError", "max growth error" },
     { "MeanAbsGrowthError", "mean abs growth error" },
+    { "MaxGrowthErrorStructured", "max growth error, structured" },
+    { "MeanAbsGrowthErrorStructured", "mean abs growth error, structured" },
     { "InvertedCells", "inverted cells" },
     { "Sweeps", "sweeps" },
     { "Converged", "converged" },

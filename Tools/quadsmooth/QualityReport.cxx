@@ -121,7 +121,8 @@ const std::vector<std::string>& DocumentedComponentNames()
 {
   static const std::vector<std::string> names = { "MeanOddyDistortion", "P99OddyDistortion",
     "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
-    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds", "MaxGrowthErrorStructured",
+    "MeanAbsGrowthErrorStructured" };
   return names;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace ElasticQuad
@@ -85,6 +86,23 @@ std::vector<std::pair<Index, Index>> OppositeNeighbourPairs(const QuadMesh& mesh
     return {}; // not a regular fan of four quads
   }
   return pairs;
+}
+
+bool IsStructuredVertex(const QuadMesh& mesh, Index v)
+{
+  const std::vector<std::pair<Index, Index>> pairs = OppositeNeighbourPairs(mesh, v);
+  if (pairs.empty())
+  {
+    return false;
+  }
+  for (const auto& [a, c] : pairs)
+  {
+    if (OppositeNeighbourPairs(mesh, a).empty() || OppositeNeighbourPairs(mesh, c).empty())
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 CellQuality MeasureCells(
@@ -173,21 +191,49 @@ QualitySummary SummarizeQuality(
     summary.MeanSideSizeError = total / edges;
     summary.SidesWithin10Percent = static_cast<double>(within) / edges;
   }
-  double totalGrowth = 0.0;
+  // Which vertices have opposite pairs, found once (a star asks it of all five vertices).
+  std::vector<std::uint8_t> regular(static_cast<std::size_t>(mesh.NumberOfPoints), 0);
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
-    for (const auto& [a, c] : OppositeNeighbourPairs(mesh, v))
+    regular[v] = OppositeNeighbourPairs(mesh, v).empty() ? 0 : 1;
+  }
+  double totalGrowth = 0.0;
+  double totalStructuredGrowth = 0.0;
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    if (!regular[v])
+    {
+      continue;
+    }
+    const std::vector<std::pair<Index, Index>> pairs = OppositeNeighbourPairs(mesh, v);
+    bool structured = true;
+    for (const auto& [a, c] : pairs)
+    {
+      structured = structured && regular[a] && regular[c];
+    }
+    for (const auto& [a, c] : pairs)
     {
       const double error = std::abs(
         GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
       summary.MaxGrowthError = std::max(summary.MaxGrowthError, error);
       totalGrowth += error;
       ++summary.GrowthPairs;
+      if (structured)
+      {
+        summary.MaxGrowthErrorStructured = std::max(summary.MaxGrowthErrorStructured, error);
+        totalStructuredGrowth += error;
+        ++summary.StructuredGrowthPairs;
+      }
     }
   }
   if (summary.GrowthPairs > 0)
   {
     summary.MeanAbsGrowthError = totalGrowth / static_cast<double>(summary.GrowthPairs);
+  }
+  if (summary.StructuredGrowthPairs > 0)
+  {
+    summary.MeanAbsGrowthErrorStructured =
+      totalStructuredGrowth / static_cast<double>(summary.StructuredGrowthPairs);
   }
   return summary;
 }

@@ -13,6 +13,10 @@
 //   in degrees: the angle between the actual and the desired size-versus-distance slopes.
 //   Zero when the edges grow exactly as asked. A cell holds the largest |error| of the pairs at
 //   its corners; cells with no such corner hold NaN (undefined, as in the paper).
+// - Growth error in structured regions, the paper's figure ("only in structured regions"):
+//   the same pairs, restricted to structured vertices (IsStructuredVertex): a vertex with
+//   four edges whose four side neighbours are interior with four edges too. The all-vertex
+//   figure keeps the pairs beside irregular vertices, where the largest errors sit.
 #ifndef ElasticQuad_QualityMeasures_h
 #define ElasticQuad_QualityMeasures_h
 
@@ -37,8 +41,12 @@ struct QualitySummary
   double SidesWithin10Percent = 0.0; ///< fraction of edges with error <= 0.1
   double MaxGrowthError = 0.0; ///< degrees, 0 when no pair exists
   double MeanAbsGrowthError = 0.0; ///< degrees
+  /// The same two over the pairs at structured vertices only (IsStructuredVertex).
+  double MaxGrowthErrorStructured = 0.0;     ///< degrees, 0 when no such pair exists
+  double MeanAbsGrowthErrorStructured = 0.0; ///< degrees
   Index InvertedCells = 0;
   Index GrowthPairs = 0;
+  Index StructuredGrowthPairs = 0;
 };
 
 /// Relative side size error of an edge.
@@ -73,6 +81,11 @@ QualitySummary SummarizeQuality(
 /// For an interior vertex with exactly four edges, its neighbours in two opposite pairs
 /// {a0, c0}, {a1, c1}; empty otherwise.
 std::vector<std::pair<Index, Index>> OppositeNeighbourPairs(const QuadMesh& mesh, Index v);
+
+/// Whether v lies in a structured region in the paper's sense: v has opposite neighbour pairs
+/// (interior, four edges in a regular fan of four quads) and so has each of its four side
+/// neighbours.
+bool IsStructuredVertex(const QuadMesh& mesh, Index v);
 } // namespace ElasticQuad
 
 #endif
