@@ -22,7 +22,8 @@ import numpy
 from PIL import Image
 
 COLUMNS = ["method", "mean Oddy distortion", "p99 Oddy distortion", "mean side size error",
-           "sides within 10%", "max growth error", "mean abs growth error", "inverted cells",
+           "sides within 10%", "max growth error", "mean abs growth error",
+           "max growth error, structured", "mean abs growth error, structured", "inverted cells",
            "sweeps", "converged", "seconds"]
 WEIGHTS = [0.0, 2.0]
 SHEET_WIDTH = 1800   # compare_figures.py defaults

@@ -30,7 +30,7 @@ Unit UnitOf(const std::string& name)
   {
     return Unit::Percent;
   }
-  if (name.size() >= 11 && name.compare(name.size() - 11, 11, "GrowthError") == 0)
+  if (name.find("GrowthError") != std::string::npos) // also the ...Structured ones
   {
     return Unit::Degrees;
   }
