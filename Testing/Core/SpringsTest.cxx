@@ -238,6 +238,78 @@ TEST(Springs, DiagonalSpringActiveCornerJacobianMatchesFiniteDifferences)
   EXPECT_GT(checked, 2000);
 }
 
+TEST(Springs, DiagonalShapeTermJacobianMatchesFiniteDifferences)
+{
+  // E = m_d D + 1 + m_s D^p (the shape term, not in the paper): force against the
+  // reference formula and the Jacobian against central differences, for p = 1.5, 2, 3.
+  const std::uint64_t seed = TestSeed(406);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int checked = 0;
+  for (int sample = 0; sample < 3000; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const std::array<Vector2, 4> q = RandomSpringQuad(random);
+    const double size = (q[2] - q[0]).norm();
+    DiagonalSpringInput input;
+    input.P = q[0];
+    input.J = q[1];
+    input.Pi = q[2];
+    input.K = q[3];
+    input.RestLength = size * (0.5 + unit(random));
+    input.DiagonalWeight = 0.1 + 1.9 * unit(random);
+    input.ShapeWeight = 0.05 + 2.0 * unit(random);
+    input.ShapeExponent = sample % 3 == 0 ? 1.5 : sample % 3 == 1 ? 2.0 : 3.0;
+    input.Jacobian = DiagonalJacobian::ActiveCorner;
+    const Vector2 t = 0.05 * size * Vector2(unit(random) - 0.5, unit(random) - 0.5);
+    auto reference = [&](const Vector2& tt) {
+      const Vector2 moved = input.P + tt;
+      const double distortion = Largest(ReferenceCorners(moved, input.J, input.Pi, input.K));
+      const double stiffness = input.DiagonalWeight * distortion + 1.0 +
+        input.ShapeWeight * std::pow(distortion, input.ShapeExponent);
+      return Vector2(ReferenceStrain(moved - input.Pi, input.RestLength) * stiffness);
+    };
+    const SpringForce spring = DiagonalSpring(input, t);
+    const Vector2 expected = reference(t);
+    EXPECT_LE((spring.Force - expected).norm(), 1e-10 * (1.0 + expected.norm()));
+    const std::array<double, 4> corners = ReferenceCorners(input.P + t, input.J, input.Pi, input.K);
+    if (!UniqueActiveCorner(corners, 1e-3) || Largest(corners) > 1e3 ||
+      std::abs((input.P + t - input.Pi).norm() - input.RestLength) < 1e-3 * input.RestLength)
+    {
+      continue;
+    }
+    ++checked;
+    const Matrix2 numeric = NumericJacobian(reference, t, 1e-7 * size);
+    EXPECT_LE((spring.Jacobian - numeric).norm(), 1e-5 * numeric.norm())
+      << "analytic\n" << spring.Jacobian << "\nnumeric\n" << numeric;
+  }
+  EXPECT_GT(checked, 2000);
+}
+
+TEST(Springs, DiagonalShapeTermOffIsThePapersStiffness)
+{
+  // ShapeWeight 0 gives the same bits as eq. (14) alone, whatever the exponent.
+  const std::uint64_t seed = TestSeed(407);
+  std::mt19937_64 random(seed);
+  for (int sample = 0; sample < 200; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const std::array<Vector2, 4> q = RandomSpringQuad(random);
+    DiagonalSpringInput input;
+    input.P = q[0];
+    input.J = q[1];
+    input.Pi = q[2];
+    input.K = q[3];
+    input.RestLength = 0.9 * (q[2] - q[0]).norm();
+    DiagonalSpringInput other = input;
+    other.ShapeExponent = 3.0;
+    const Vector2 t(0.01, -0.02);
+    const SpringForce a = DiagonalSpring(input, t), b = DiagonalSpring(other, t);
+    EXPECT_EQ(a.Force, b.Force);
+    EXPECT_EQ(a.Jacobian, b.Jacobian);
+  }
+}
+
 TEST(Springs, DiagonalSpringPaperSecantIsSection4Matrix)
 {
   const std::uint64_t seed = TestSeed(405);

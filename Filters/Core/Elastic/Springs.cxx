@@ -92,21 +92,29 @@ SpringForce DiagonalSpring(const DiagonalSpringInput& input, const Vector2& t)
   const SpringForce g = StrainDirection(moved - input.Pi, input.RestLength);
   const MovingQuadDistortion distortion =
     DistortionOfMovedQuad(moved, input.J, input.Pi, input.K);
-  const double stiffness = input.DiagonalWeight * distortion.Value + 1.0; // (14)
+  // (14), plus the shape term m_s D^p when ShapeWeight > 0; dE/dD is the factor below.
+  double stiffness = input.DiagonalWeight * distortion.Value + 1.0;
+  double stiffnessSlope = input.DiagonalWeight;
+  if (input.ShapeWeight > 0.0)
+  {
+    const double power = std::pow(distortion.Value, input.ShapeExponent - 1.0);
+    stiffness += input.ShapeWeight * power * distortion.Value;
+    stiffnessSlope += input.ShapeWeight * input.ShapeExponent * power;
+  }
   SpringForce result;
   result.Force = g.Force * stiffness;
   // (15): E Dg + g DE^T, with DE replaced by a generalized derivative.
   Vector2 stiffnessDerivative;
   if (input.Jacobian == DiagonalJacobian::ActiveCorner)
   {
-    stiffnessDerivative = input.DiagonalWeight * distortion.Gradient;
+    stiffnessDerivative = stiffnessSlope * distortion.Gradient;
   }
   else
   {
     const double distance = (input.OptimalPosition - moved).norm();
     const double secant =
       distance > 0.0 ? (input.OptimalDistortion - distortion.Value) / distance : 0.0;
-    stiffnessDerivative = input.DiagonalWeight * secant * t;
+    stiffnessDerivative = stiffnessSlope * secant * t;
   }
   result.Jacobian = stiffness * g.Jacobian + g.Force * stiffnessDerivative.transpose();
   return result;

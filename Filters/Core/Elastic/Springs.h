@@ -64,6 +64,10 @@ struct DiagonalSpringInput
   Vector2 P, J, Pi, K;     ///< positions before the move, counter-clockwise
   double RestLength = 0.0; ///< the ideal length, rescaled if asked
   double DiagonalWeight = 0.5;
+  /// The shape term added to (14) (not in the paper): E = m_d D + 1 + m_s D^p, m_s =
+  /// ShapeWeight, p = ShapeExponent; 0 (the default) is the paper's stiffness.
+  double ShapeWeight = 0.0;
+  double ShapeExponent = 2.0;
   DiagonalJacobian Jacobian = DiagonalJacobian::ActiveCorner;
   /// For PaperSecant: the optimal slid position P_O(m*) and its distortion.
   Vector2 OptimalPosition = Vector2::Zero();

@@ -15,6 +15,8 @@ DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const
   diagonal.Pi = pi;
   diagonal.K = k;
   diagonal.DiagonalWeight = parameters.DiagonalWeight;
+  diagonal.ShapeWeight = parameters.ShapeWeight;
+  diagonal.ShapeExponent = parameters.ShapeExponent;
   diagonal.Jacobian = parameters.Jacobian;
   const IdealDiagonal ideal = ComputeIdealDiagonal(p, j, pi, k);
   if (ideal.Feasible)

@@ -17,6 +17,9 @@ struct SpringParameters
   double SideStiffnessC = 1.0; ///< c of eq. (8)
   double SideStiffnessD = 0.0; ///< d of eq. (8)
   double DiagonalWeight = 0.5; ///< m_d of eq. (14)
+  /// m_s and p of the shape term m_s D^p added to (14) (not in the paper; 0: off).
+  double ShapeWeight = 0.0;
+  double ShapeExponent = 2.0;
   /// Scale ideal diagonals by mean(desired side lengths)/mean(actual side lengths) of the quad.
   bool DiagonalRescaling = true;
   DiagonalJacobian Jacobian = DiagonalJacobian::ActiveCorner;
