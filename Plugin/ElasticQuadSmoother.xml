@@ -216,6 +216,20 @@
         does not apply.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="PaperPreset"
+                         label="Paper Preset"
+                         command="SetPaperPreset"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>The paper's method as printed: every addition that is not in the paper
+        is off for the run, and its property is hidden while this is on: the distortion
+        guard (Distortion Bound), Oscillation Damping, the quality stop (Quality Patience:
+        the run sweeps to Convergence Tolerance), Untangling and the diagonal shape term
+        (Diagonal Shape Weight). Every other property applies as set. Turning it off again
+        restores the hidden properties' own values. Off by default.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="SweepMode"
                          label="Sweep Mode"
                          command="SetSweepMode"
@@ -265,6 +279,41 @@
         eq. 14), D_Oddy the Oddy distortion of the spring's quad: the weight of element shape
         against element size. Larger values give better-shaped cells at a larger side size
         error; 0 makes the diagonals plain springs of constant stiffness.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="DiagonalShapeWeight"
+                            label="Diagonal Shape Weight"
+                            command="SetDiagonalShapeWeight"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>m_s of the diagonal shape term (not in the paper): the diagonal
+        stiffness becomes E = m_d D_Oddy + 1 + m_s D_Oddy^p, so the most distorted quads get
+        more shape force than the paper's eq. 14 gives them. On the sample meshes m_s = 0.2
+        (p = 2) lowers the 99th percentile of the Oddy distortion by 13-26 % for 0.04-0.28
+        points more mean side size error. 0 (the default) is the paper's stiffness.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="DiagonalShapeExponent"
+                            label="Diagonal Shape Exponent"
+                            command="SetDiagonalShapeExponent"
+                            number_of_elements="1"
+                            default_values="2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="4" />
+        <Documentation>p of the diagonal shape term m_s D_Oddy^p, from 1 to 4 (default 2).
+        Has no effect while Diagonal Shape Weight is 0.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="SideStiffnessC"
@@ -363,6 +412,11 @@
         springs settle, so this gives a better mesh in fewer sweeps. 0 turns the rule off:
         sweep until Convergence Tolerance or Maximum Number Of Sweeps, as the paper does, and
         output the last sweep.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="OscillationDamping"
@@ -379,6 +433,11 @@
         plain sweeps can fall into on graded unstructured meshes, where they would otherwise
         never meet Convergence Tolerance; the convergence test still uses the full step, so
         the equilibrium is the same. Off gives the paper's iteration.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <!-- ================================ Safeguards ================================ -->
@@ -397,6 +456,11 @@
         rough graded meshes drift towards slivers over many sweeps. A huge value (e.g. 1e300)
         turns the guard off; a move that would invert a corner is refused
         regardless.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="Untangling"
@@ -411,6 +475,11 @@
         finite through a fold (Escobar et al. 2003), until no inverted cell is left that a
         move can fix; then the smoothing runs as usual. A mesh without inverted cells is not
         touched by this stage.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
       </IntVectorProperty>
 
       <!-- ============================= Per-Vertex Solve ============================= -->
@@ -479,11 +548,14 @@
       </PropertyGroup>
       <PropertyGroup label="Method">
         <Property name="Method" />
+        <Property name="PaperPreset" />
         <Property name="SweepMode" />
         <Property name="RelaxationFactor" />
       </PropertyGroup>
       <PropertyGroup label="Springs">
         <Property name="DiagonalWeight" />
+        <Property name="DiagonalShapeWeight" />
+        <Property name="DiagonalShapeExponent" />
         <Property name="SideStiffnessC" />
         <Property name="SideStiffnessD" />
         <Property name="DiagonalRescaling" />

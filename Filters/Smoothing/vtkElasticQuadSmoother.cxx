@@ -410,12 +410,14 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.RelaxationFactor = filter->GetRelaxationFactor();
   settings.MaximumSweeps = filter->GetMaximumNumberOfSweeps();
   settings.Tolerance = filter->GetConvergenceTolerance();
-  settings.QualityPatience = filter->GetQualityPatience();
-  settings.Damping.Enabled = filter->GetOscillationDamping();
-  settings.Untangle = filter->GetUntangling();
+  settings.QualityPatience = filter->GetEffectiveQualityPatience();
+  settings.Damping.Enabled = filter->GetEffectiveOscillationDamping();
+  settings.Untangle = filter->GetEffectiveUntangling();
   settings.Springs.SideStiffnessC = filter->GetSideStiffnessC();
   settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
   settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();
+  settings.Springs.ShapeWeight = filter->GetEffectiveDiagonalShapeWeight();
+  settings.Springs.ShapeExponent = filter->GetDiagonalShapeExponent();
   settings.Springs.DiagonalRescaling = filter->GetDiagonalRescaling();
   settings.Springs.Jacobian =
     filter->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
@@ -424,7 +426,7 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Newton.MaximumIterations = filter->GetMaximumNewtonIterations();
   settings.Newton.ResidualTolerance = filter->GetNewtonResidualTolerance();
   settings.Newton.StepTolerance = filter->GetNewtonStepTolerance();
-  settings.Newton.DistortionBound = filter->GetDistortionBound();
+  settings.Newton.DistortionBound = filter->GetEffectiveDistortionBound();
   return settings;
 }
 
@@ -751,6 +753,31 @@ const char* vtkElasticQuadSmoother::GetMethodName(int method)
   return SmoothingMethodName(static_cast<SmoothingMethod>(method));
 }
 
+double vtkElasticQuadSmoother::GetEffectiveDistortionBound() const
+{
+  return this->PaperPreset ? VTK_DOUBLE_MAX : this->DistortionBound;
+}
+
+bool vtkElasticQuadSmoother::GetEffectiveOscillationDamping() const
+{
+  return this->PaperPreset ? false : this->OscillationDamping;
+}
+
+int vtkElasticQuadSmoother::GetEffectiveQualityPatience() const
+{
+  return this->PaperPreset ? 0 : this->QualityPatience;
+}
+
+bool vtkElasticQuadSmoother::GetEffectiveUntangling() const
+{
+  return this->PaperPreset ? false : this->Untangling;
+}
+
+double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeWeight() const
+{
+  return this->PaperPreset ? 0.0 : this->DiagonalShapeWeight;
+}
+
 void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -761,9 +788,13 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "QualityPatience: " << this->QualityPatience << "\n";
   os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
+  os << indent << "Untangling: " << (this->Untangling ? "On" : "Off") << "\n";
+  os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";
   os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
   os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";
   os << indent << "DiagonalWeight: " << this->DiagonalWeight << "\n";
+  os << indent << "DiagonalShapeWeight: " << this->DiagonalShapeWeight << "\n";
+  os << indent << "DiagonalShapeExponent: " << this->DiagonalShapeExponent << "\n";
   os << indent << "DiagonalRescaling: " << (this->DiagonalRescaling ? "On" : "Off") << "\n";
   os << indent << "DiagonalJacobian: "
      << (this->DiagonalJacobian == PAPER_SECANT ? "PaperSecant" : "ActiveCorner") << "\n";

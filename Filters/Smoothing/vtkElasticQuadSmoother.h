@@ -268,6 +268,32 @@ public:
   vtkGetMacro(Untangling, bool);
   vtkBooleanMacro(Untangling, bool);
   ///@}
+
+  ///@{
+  /**
+   * The paper's method as printed: when on, every addition that is not in the paper is
+   * off for the run, whatever its own property says: the distortion guard
+   * (DistortionBound taken as VTK_DOUBLE_MAX), OscillationDamping, the quality stop
+   * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling and the
+   * diagonal shape term (DiagonalShapeWeight taken as 0). Every other setting applies as
+   * set. The properties themselves keep their values, so turning the preset off restores
+   * them. Default off.
+   */
+  vtkSetMacro(PaperPreset, bool);
+  vtkGetMacro(PaperPreset, bool);
+  vtkBooleanMacro(PaperPreset, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The values a run uses: the properties, or the paper's where PaperPreset overrides them.
+   */
+  double GetEffectiveDistortionBound() const;
+  bool GetEffectiveOscillationDamping() const;
+  int GetEffectiveQualityPatience() const;
+  bool GetEffectiveUntangling() const;
+  double GetEffectiveDiagonalShapeWeight() const;
+  ///@}
   ///@{
   /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
   vtkSetMacro(SideStiffnessC, double);
@@ -280,6 +306,21 @@ public:
   /** Diagonal weight m_d in E = m_d D_Oddy + 1 (eq. 14). Default 0.5. */
   vtkSetClampMacro(DiagonalWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(DiagonalWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Diagonal shape term (not in the paper): the diagonal stiffness becomes
+   * E = m_d D + 1 + m_s D^p, m_s = DiagonalShapeWeight, p = DiagonalShapeExponent, so the
+   * most distorted quads get more shape force than eq. (14) gives them. On the sample
+   * meshes m_s = 0.2, p = 2 lowers the p99 Oddy distortion by 13-26 % for a rise of the mean
+   * side size error of 0.04-0.28 points (docs/results.md, "Shape against size"); it does
+   * not bring the p99 to the baselines'. Default m_s = 0 (off), p = 2 (clamped to [1, 4]).
+   */
+  vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DiagonalShapeWeight, double);
+  vtkSetClampMacro(DiagonalShapeExponent, double, 1.0, 4.0);
+  vtkGetMacro(DiagonalShapeExponent, double);
   ///@}
 
   ///@{
@@ -381,9 +422,12 @@ protected:
   int QualityPatience = 10;
   bool OscillationDamping = true;
   bool Untangling = true;
+  bool PaperPreset = false;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;
+  double DiagonalShapeWeight = 0.0;
+  double DiagonalShapeExponent = 2.0;
   bool DiagonalRescaling = true;
   int DiagonalJacobian = ACTIVE_CORNER;
   int MaximumNewtonIterations = 20;

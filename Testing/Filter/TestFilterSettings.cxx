@@ -251,3 +251,119 @@ TEST(Settings, QualitySummaryComponentsAreNamed)
   }
 }
 } // namespace
+
+namespace
+{
+std::string Printed(vtkElasticQuadSmoother* smoother)
+{
+  std::ostringstream out;
+  smoother->Print(out);
+  return out.str();
+}
+
+std::vector<std::string> LinesOf(const std::string& text)
+{
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+  {
+    if (line.find("Modified Time") == std::string::npos) // Modified() moves it
+    {
+      lines.push_back(line);
+    }
+  }
+  return lines;
+}
+} // namespace
+
+TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
+{
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  // Non-default values everywhere the preset acts, so "off" is visible.
+  smoother->SetDistortionBound(3.0);
+  smoother->SetQualityPatience(7);
+  smoother->SetDiagonalShapeWeight(0.2);
+  EXPECT_EQ(smoother->GetEffectiveDistortionBound(), 3.0);
+  EXPECT_TRUE(smoother->GetEffectiveOscillationDamping());
+  EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 7);
+  EXPECT_TRUE(smoother->GetEffectiveUntangling());
+  EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.2);
+  const std::vector<std::string> before = LinesOf(Printed(smoother));
+
+  smoother->PaperPresetOn();
+  EXPECT_EQ(smoother->GetEffectiveDistortionBound(), VTK_DOUBLE_MAX);
+  EXPECT_FALSE(smoother->GetEffectiveOscillationDamping());
+  EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 0);
+  EXPECT_FALSE(smoother->GetEffectiveUntangling());
+  EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.0);
+  // The properties keep their own values: of every printed setting only PaperPreset changed.
+  const std::vector<std::string> after = LinesOf(Printed(smoother));
+  ASSERT_EQ(before.size(), after.size());
+  std::vector<std::string> changed;
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    if (before[i] != after[i])
+    {
+      changed.push_back(after[i]);
+    }
+  }
+  ASSERT_EQ(changed.size(), 1u);
+  EXPECT_NE(changed[0].find("PaperPreset: On"), std::string::npos) << changed[0];
+  smoother->PaperPresetOff();
+  EXPECT_EQ(smoother->GetEffectiveDistortionBound(), 3.0);
+  EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 7);
+  EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.2);
+}
+
+TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
+{
+  // A rough grid, where the guard, the damping, the quality stop and the shape term all
+  // change the result: the preset's output equals the one with each turned off by hand, bit
+  // for bit, and the other settings (here m_d and the sweep cap) still apply.
+  auto input = MakeGrid(12, 12, 0.35, 11);
+  auto run = [&](const std::function<void(vtkElasticQuadSmoother*)>& setup) {
+    vtkNew<vtkElasticQuadSmoother> smoother;
+    smoother->SetInputData(input);
+    smoother->SetMaximumNumberOfSweeps(80);
+    smoother->SetDiagonalWeight(0.8);
+    smoother->SetDiagonalShapeWeight(0.5);
+    setup(smoother);
+    smoother->Update();
+    auto output = vtkSmartPointer<vtkPolyData>::New();
+    output->DeepCopy(smoother->GetOutput());
+    return output;
+  };
+  auto preset = run([](vtkElasticQuadSmoother* s) { s->PaperPresetOn(); });
+  auto byHand = run([](vtkElasticQuadSmoother* s) {
+    s->SetDistortionBound(VTK_DOUBLE_MAX);
+    s->OscillationDampingOff();
+    s->SetQualityPatience(0);
+    s->UntanglingOff();
+    s->SetDiagonalShapeWeight(0.0);
+  });
+  auto defaults = run([](vtkElasticQuadSmoother*) {});
+  EXPECT_TRUE(SamePointsBitwise(preset, byHand, AllPoints(preset)));
+  EXPECT_FALSE(SamePointsBitwise(preset, defaults, AllPoints(preset)));
+  EXPECT_EQ(Summary(preset, 1, "Sweeps"), Summary(byHand, 1, "Sweeps"));
+  EXPECT_EQ(CountInvertedQuads(preset), 0);
+}
+
+TEST(Settings, DiagonalShapeTermLowersTheWorstDistortion)
+{
+  // The shape term puts more force on the worst quads: on a rough graded sample mesh the
+  // p99 Oddy distortion falls, no cell inverts, the boundary stays.
+  auto input = ReadSampleMesh("l_shape.vtp");
+  auto run = [&](double shapeWeight) {
+    vtkNew<vtkElasticQuadSmoother> smoother;
+    smoother->SetInputData(input);
+    smoother->SetDiagonalShapeWeight(shapeWeight);
+    smoother->Update();
+    auto output = vtkSmartPointer<vtkPolyData>::New();
+    output->DeepCopy(smoother->GetOutput());
+    return output;
+  };
+  auto plain = run(0.0), shaped = run(0.5);
+  EXPECT_LT(Summary(shaped, 1, "P99OddyDistortion"), 0.9 * Summary(plain, 1, "P99OddyDistortion"));
+  EXPECT_EQ(CountInvertedQuads(shaped), 0);
+  EXPECT_TRUE(SamePointsBitwise(input, shaped, BoundaryPoints(input)));
+}

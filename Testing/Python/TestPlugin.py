@@ -37,8 +37,8 @@ elasticquad = checks.attempt("import elasticquad", lambda: __import__("elasticqu
 PANEL_GROUPS = [
     ("Size", ["SizeSource", "SizeArray", "SizeSmoothingRings", "ConstantSize"]),
     ("Fixed Points", ["FixedPointsArray"]),
-    ("Method", ["Method", "SweepMode", "RelaxationFactor"]),
-    ("Springs", ["DiagonalWeight", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
+    ("Method", ["Method", "PaperPreset", "SweepMode", "RelaxationFactor"]),
+    ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
     ("Sweeps and Stopping", ["MaximumNumberOfSweeps", "ConvergenceTolerance", "QualityPatience",
                              "OscillationDamping"]),
@@ -47,7 +47,7 @@ PANEL_GROUPS = [
                           "NewtonStepTolerance"]),
     ("Performance", ["NumberOfThreads"]),
 ]
-DEFAULT_PANEL = {"SizeSource", "SizeArray", "ConstantSize", "FixedPointsArray", "Method", "SweepMode", "RelaxationFactor",
+DEFAULT_PANEL = {"SizeSource", "SizeArray", "ConstantSize", "FixedPointsArray", "Method", "PaperPreset", "SweepMode", "RelaxationFactor",
                  "DiagonalWeight", "MaximumNumberOfSweeps", "ConvergenceTolerance",
                  "QualityPatience"}
 METHODS = {0: "Elastic", 1: "Laplacian", 2: "Giuliani", 3: "Giuliani (Sarrate-Huerta)",
@@ -58,9 +58,17 @@ ELASTIC, LAPLACIAN, JACOBI, GAUSS_SEIDEL = 0, 1, 0, 1
 AUTOMATIC, POINT_ARRAY, MESH, CONSTANT = 0, 1, 2, 3
 
 
-def acts(name, method, mode, source):
-    """Whether property `name` changes the result for this Method, SweepMode and SizeSource
-    (Automatic counts as both the array and the mesh's size: which one depends on the input)."""
+# What Paper Preset overrides (vtkElasticQuadSmoother::SetPaperPreset).
+PAPER_PRESET_OVERRIDES = {"QualityPatience", "OscillationDamping", "DistortionBound", "Untangling",
+                          "DiagonalShapeWeight", "DiagonalShapeExponent"}
+
+
+def acts(name, method, mode, source, preset=0):
+    """Whether property `name` changes the result for this Method, SweepMode, SizeSource and
+    PaperPreset (Automatic counts as both the array and the mesh's size: which one depends on
+    the input)."""
+    if preset and name in PAPER_PRESET_OVERRIDES:
+        return False
     if name == "SizeArray":
         return source in (AUTOMATIC, POINT_ARRAY)
     if name == "SizeSmoothingRings":
@@ -152,19 +160,21 @@ def check_panel(proxy):
                          element.GetAttribute("type") == "GenericDecorator"
                          and element.GetAttribute("mode") == "visibility"
                          and element.GetAttribute("property") in ("Method", "SweepMode",
-                                                                  "SizeSource"),
+                                                                  "SizeSource", "PaperPreset"),
                          element.GetAttribute("type"))
     wrong = []
     for method in METHODS:
         for mode in SWEEP_MODES:
             for source in SIZE_SOURCES:
-                values = {"Method": method, "SweepMode": mode, "SizeSource": source}
-                for name, elements in rules.items():
-                    visible = all(shown(element, values) for element in elements)
-                    if visible != acts(name, method, mode, source):
-                        wrong.append("%s %s under %s/%s/%s" % (
-                            "shown" if visible else "hidden", name, METHODS[method],
-                            SWEEP_MODES[mode], SIZE_SOURCES[source]))
+                for preset in (0, 1):
+                    values = {"Method": method, "SweepMode": mode, "SizeSource": source,
+                              "PaperPreset": preset}
+                    for name, elements in rules.items():
+                        visible = all(shown(element, values) for element in elements)
+                        if visible != acts(name, method, mode, source, preset):
+                            wrong.append("%s %s under %s/%s/%s/preset %d" % (
+                                "shown" if visible else "hidden", name, METHODS[method],
+                                SWEEP_MODES[mode], SIZE_SOURCES[source], preset))
     checks.check("each property is shown exactly where it acts", not wrong,
                  "%d wrong, e.g. %s" % (len(wrong), "; ".join(wrong[:6])))
 
@@ -217,6 +227,9 @@ if smoother is not None:
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
         "Untangling": (0, "GetUntangling", False),
+        "PaperPreset": (1, "GetPaperPreset", True),
+        "DiagonalShapeWeight": (0.3, "GetDiagonalShapeWeight", 0.3),
+        "DiagonalShapeExponent": (3.0, "GetDiagonalShapeExponent", 3.0),
         "SideStiffnessC": (1.5, "GetSideStiffnessC", 1.5),
         "SideStiffnessD": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),

@@ -160,6 +160,21 @@ quadsmooth_case(options_after_paths EXPECT success
        --no-diagonal-rescaling --no-oscillation-damping --threads=2 --metrics=@CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
   JSON_CHECK "d['settings']['relaxation'] == 0.7 and d['settings']['diagonal_weight'] == 0.25 and d['settings']['diagonal_rescaling'] is False and d['settings']['oscillation_damping'] is False and d['settings']['threads'] == 2")
+# --preset paper: exactly the additions off (guard, damping, quality stop, untangling, shape
+# term), whatever the other options say; every other setting as given or the filter's default.
+quadsmooth_case(preset_paper EXPECT success
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --preset paper --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['distortion_bound'] >= 1e299 and s['oscillation_damping'] is False and s['quality_patience'] == 0 and s['untangling'] is False and s['shape_weight'] == 0 and s['diagonal_weight'] == 0.5 and s['diagonal_rescaling'] is True and s['sweep'] == 'colored-gauss-seidel' and s['max_sweeps'] == 5000 and s['tolerance'] == 0.0001 and s['diagonal_jacobian'] == 'active-corner')(d['settings'])")
+quadsmooth_case(preset_paper_overrides EXPECT success
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --quality-patience 5 --distortion-bound 3 --shape-weight 0.3
+       --diagonal-weight 0.8 --max-sweeps 300 --preset=paper --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['quality_patience'] == 0 and s['distortion_bound'] >= 1e299 and s['shape_weight'] == 0 and s['diagonal_weight'] == 0.8 and s['max_sweeps'] == 300)(d['settings'])")
+quadsmooth_case(no_preset_settings EXPECT success
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --shape-weight 0.3 --shape-exponent 3 --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  JSON_CHECK "(lambda s: s['preset'] is None and s['quality_patience'] == 10 and s['distortion_bound'] == 2 and s['oscillation_damping'] is True and s['untangling'] is True and s['shape_weight'] == 0.3 and s['shape_exponent'] == 3)(d['settings'])")
 quadsmooth_case(options_between_paths EXPECT success
   ARGS @FIX@/grid.vtp --size-array size @CASE@/out.vtp --max-sweeps 50
   OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
@@ -223,6 +238,9 @@ quadsmooth_case(missing_value EXPECT usage
 quadsmooth_case(bad_number EXPECT usage
   ARGS --tolerance abc @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "invalid value 'abc' for --tolerance")
+quadsmooth_case(bad_preset EXPECT usage
+  ARGS --preset fast @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "invalid value 'fast' for --preset: expected paper")
 quadsmooth_case(out_of_range EXPECT usage
   ARGS --relaxation 2 @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "invalid value '2' for --relaxation: expected a number from 0[.]01 to 1")

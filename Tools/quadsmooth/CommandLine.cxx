@@ -247,6 +247,17 @@ const std::vector<OptionSpec>& OptionTable()
       "--diagonal-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DiagonalWeight),
     RealOption(
       "--distortion-bound", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DistortionBound),
+    RealOption("--shape-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::ShapeWeight),
+    RealOption("--shape-exponent", 1.0, 4.0, "a number from 1 to 4", &Options::ShapeExponent),
+    { "--preset", true,
+      [](Options& o, const std::string& v) -> std::string {
+        if (v != "paper")
+        {
+          return BadValue("--preset", v, "paper");
+        }
+        o.PaperPreset = true;
+        return {};
+      } },
     { "--no-diagonal-rescaling", false,
       [](Options& o, const std::string&) -> std::string {
         o.NoDiagonalRescaling = true;
@@ -635,6 +646,13 @@ Options (before or after the paths; '--name=value' also works):
                           damp vertices that swing back and forth; not in the paper)
   --distortion-bound B    no move may raise a quad's Oddy distortion above both the worst
                           around the moving vertex and B (filter default 2; not in the paper)
+  --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
+                          m_d D + 1 + m_s D^p (default 0 = off; not in the paper)
+  --shape-exponent P      p of the shape term, 1..4 (default 2)
+  --preset paper          the paper's method as printed: the distortion bound, the
+                          oscillation damping, the quality stop (sweeps to the tolerance),
+                          the untangling stage and the shape term off, whatever the
+                          options above say; every other option still applies
   --metrics FILE.json     also write the before/after quality, sweeps, convergence and
                           smoothing time as JSON
   -q, --quiet             no progress or warning output

@@ -59,6 +59,10 @@ struct Options
   std::optional<double> Relaxation;
   std::optional<double> DiagonalWeight;
   std::optional<double> DistortionBound;
+  std::optional<double> ShapeWeight;
+  std::optional<double> ShapeExponent;
+  /// --preset paper: the filter's PaperPreset (every addition not in the paper off).
+  bool PaperPreset = false;
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
   std::optional<std::string> MetricsPath;

@@ -110,6 +110,15 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->OscillationDampingOff();
   }
+  if (options.ShapeWeight)
+  {
+    smoother->SetDiagonalShapeWeight(*options.ShapeWeight);
+  }
+  if (options.ShapeExponent)
+  {
+    smoother->SetDiagonalShapeExponent(*options.ShapeExponent);
+  }
+  smoother->SetPaperPreset(options.PaperPreset);
 }
 
 // Read back from the filter, not from the options, so the metrics record what actually ran
@@ -123,13 +132,17 @@ Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options)
     { "sweep", vtkElasticQuadSmoother::GetSweepModeName(s->GetSweepMode()) },
     { "max_sweeps", s->GetMaximumNumberOfSweeps() },
     { "tolerance", JsonNumber(s->GetConvergenceTolerance()) },
-    { "quality_patience", s->GetQualityPatience() },
-    { "oscillation_damping", s->GetOscillationDamping() != 0 },
+    { "preset", s->GetPaperPreset() ? Json(std::string("paper")) : Json() },
+    { "quality_patience", s->GetEffectiveQualityPatience() },
+    { "oscillation_damping", s->GetEffectiveOscillationDamping() },
+    { "untangling", s->GetEffectiveUntangling() },
     { "threads", s->GetNumberOfThreads() },
     { "relaxation", JsonNumber(s->GetRelaxationFactor()) },
     { "diagonal_weight", JsonNumber(s->GetDiagonalWeight()) },
     { "diagonal_rescaling", s->GetDiagonalRescaling() != 0 },
-    { "distortion_bound", JsonNumber(s->GetDistortionBound()) },
+    { "distortion_bound", JsonNumber(s->GetEffectiveDistortionBound()) },
+    { "shape_weight", JsonNumber(s->GetEffectiveDiagonalShapeWeight()) },
+    { "shape_exponent", JsonNumber(s->GetDiagonalShapeExponent()) },
     { "diagonal_jacobian",
       s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT ? "paper-secant"
                                                                        : "active-corner" },
