@@ -175,6 +175,10 @@ quadsmooth_case(no_preset_settings EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --shape-weight 0.3 --shape-exponent 3 --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
   JSON_CHECK "(lambda s: s['preset'] is None and s['quality_patience'] == 10 and s['distortion_bound'] == 2 and s['oscillation_damping'] is True and s['untangling'] is True and s['shape_weight'] == 0.3 and s['shape_exponent'] == 3)(d['settings'])")
+quadsmooth_case(no_untangling EXPECT success
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --no-untangling --metrics @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  JSON_CHECK "d['settings']['untangling'] is False and d['settings']['preset'] is None")
 quadsmooth_case(options_between_paths EXPECT success
   ARGS @FIX@/grid.vtp --size-array size @CASE@/out.vtp --max-sweeps 50
   OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")

@@ -247,6 +247,11 @@ const std::vector<OptionSpec>& OptionTable()
       "--diagonal-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DiagonalWeight),
     RealOption(
       "--distortion-bound", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DistortionBound),
+    { "--no-untangling", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.NoUntangling = true;
+        return {};
+      } },
     RealOption("--shape-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::ShapeWeight),
     RealOption("--shape-exponent", 1.0, 4.0, "a number from 1 to 4", &Options::ShapeExponent),
     { "--preset", true,
@@ -646,6 +651,8 @@ Options (before or after the paths; '--name=value' also works):
                           damp vertices that swing back and forth; not in the paper)
   --distortion-bound B    no move may raise a quad's Oddy distortion above both the worst
                           around the moving vertex and B (filter default 2; not in the paper)
+  --no-untangling         leave inverted input cells to the smoothing (default: untangle
+                          them first; not in the paper)
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
                           m_d D + 1 + m_s D^p (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)

@@ -65,6 +65,7 @@ struct Options
   bool PaperPreset = false;
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
+  bool NoUntangling = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;
 

@@ -110,6 +110,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->OscillationDampingOff();
   }
+  if (options.NoUntangling)
+  {
+    smoother->UntanglingOff();
+  }
   if (options.ShapeWeight)
   {
     smoother->SetDiagonalShapeWeight(*options.ShapeWeight);
