@@ -290,9 +290,10 @@
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>m_s of the diagonal shape term (not in the paper): the diagonal
         stiffness becomes E = m_d D_Oddy + 1 + m_s D_Oddy^p, so the most distorted quads get
-        more shape force than the paper's eq. 14 gives them. On the sample meshes m_s = 0.2
-        (p = 2) lowers the 99th percentile of the Oddy distortion by 13-26 % for 0.04-0.28
-        points more mean side size error. 0 (the default) is the paper's stiffness.</Documentation>
+        more shape force than the paper's eq. 14 gives them. On the sample meshes Diagonal
+        Weight 0 with m_s = 0.5 (p = 2) lowers the 99th percentile of the Oddy distortion by
+        7-31 % and keeps the mean side size and growth errors below every baseline method's.
+        0 (the default) is the paper's stiffness.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -313,9 +313,10 @@ public:
    * Diagonal shape term (not in the paper): the diagonal stiffness becomes
    * E = m_d D + 1 + m_s D^p, m_s = DiagonalShapeWeight, p = DiagonalShapeExponent, so the
    * most distorted quads get more shape force than eq. (14) gives them. On the sample
-   * meshes m_s = 0.2, p = 2 lowers the p99 Oddy distortion by 13-26 % for a rise of the mean
-   * side size error of 0.04-0.28 points (docs/results.md, "Shape against size"); it does
-   * not bring the p99 to the baselines'. Default m_s = 0 (off), p = 2 (clamped to [1, 4]).
+   * meshes DiagonalWeight 0 with m_s = 0.5, p = 2 lowers the p99 Oddy distortion by 7-31 %
+   * and keeps the mean side size and growth errors below every baseline's
+   * (docs/results.md, "Shape against size"); it does not bring the p99 to the baselines'.
+   * Default m_s = 0 (off), p = 2 (clamped to [1, 4]).
    */
   vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(DiagonalShapeWeight, double);
