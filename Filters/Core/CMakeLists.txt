@@ -33,6 +33,7 @@ add_library(ElasticQuadCore STATIC
   Solve/Guard.cxx
   Solve/OscillationDamping.cxx
   Solve/ParallelFor.cxx
+  Solve/ShapePhase.cxx
   Solve/SmoothingMethod.cxx
   Solve/Sweeps.cxx
   Solve/SweepMode.cxx

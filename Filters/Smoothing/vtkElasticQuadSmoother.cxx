@@ -427,6 +427,8 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Newton.ResidualTolerance = filter->GetNewtonResidualTolerance();
   settings.Newton.StepTolerance = filter->GetNewtonStepTolerance();
   settings.Newton.DistortionBound = filter->GetEffectiveDistortionBound();
+  settings.ShapePhase.Sweeps = filter->GetEffectiveShapePhaseSweeps();
+  settings.ShapePhase.Threshold = filter->GetShapePhaseThreshold();
   return settings;
 }
 
@@ -778,6 +780,11 @@ double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeWeight() const
   return this->PaperPreset ? 0.0 : this->DiagonalShapeWeight;
 }
 
+int vtkElasticQuadSmoother::GetEffectiveShapePhaseSweeps() const
+{
+  return this->PaperPreset ? 0 : this->ShapePhaseSweeps;
+}
+
 void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -790,6 +797,8 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
   os << indent << "Untangling: " << (this->Untangling ? "On" : "Off") << "\n";
   os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";
+  os << indent << "ShapePhaseSweeps: " << this->ShapePhaseSweeps << "\n";
+  os << indent << "ShapePhaseThreshold: " << this->ShapePhaseThreshold << "\n";
   os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
   os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";
   os << indent << "DiagonalWeight: " << this->DiagonalWeight << "\n";

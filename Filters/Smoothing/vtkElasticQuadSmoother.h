@@ -271,11 +271,29 @@ public:
 
   ///@{
   /**
+   * Final shape phase (not in the paper): after the sweeps, ShapePhaseSweeps sweeps in which
+   * every movable vertex of a quad with Oddy distortion above ShapePhaseThreshold takes the
+   * small move (1-10 % of its edge length) that lowers its quads' worst distortion most
+   * among the moves that raise neither the side size errors of its edges (summed) nor the
+   * |growth errors| at it and its side neighbours (summed). So the mean side size error and
+   * mean |growth error| never rise. Every method gets it. On the sample meshes 20 sweeps
+   * with threshold 0.5 lower the p99 Oddy distortion by 4-19 % and both errors
+   * (docs/results.md, "Shape against size"). Default 0 sweeps (off), threshold 0.5.
+   */
+  vtkSetClampMacro(ShapePhaseSweeps, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ShapePhaseSweeps, int);
+  vtkSetClampMacro(ShapePhaseThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ShapePhaseThreshold, double);
+  ///@}
+
+  ///@{
+  /**
    * The paper's method as printed: when on, every addition that is not in the paper is
    * off for the run, whatever its own property says: the distortion guard
    * (DistortionBound taken as VTK_DOUBLE_MAX), OscillationDamping, the quality stop
    * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling and the
-   * diagonal shape term (DiagonalShapeWeight taken as 0). Every other setting applies as
+   * diagonal shape term (DiagonalShapeWeight taken as 0) and the final shape phase
+   * (ShapePhaseSweeps taken as 0). Every other setting applies as
    * set. The properties themselves keep their values, so turning the preset off restores
    * them. Default off.
    */
@@ -293,6 +311,7 @@ public:
   int GetEffectiveQualityPatience() const;
   bool GetEffectiveUntangling() const;
   double GetEffectiveDiagonalShapeWeight() const;
+  int GetEffectiveShapePhaseSweeps() const;
   ///@}
   ///@{
   /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
@@ -424,6 +443,8 @@ protected:
   bool OscillationDamping = true;
   bool Untangling = true;
   bool PaperPreset = false;
+  int ShapePhaseSweeps = 0;
+  double ShapePhaseThreshold = 0.5;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;

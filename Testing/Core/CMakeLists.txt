@@ -20,6 +20,7 @@ add_executable(ElasticQuadCoreTests
   QualityMeasuresTest.cxx
   QuadMeshTest.cxx
   RandomMeshes.cxx
+  ShapePhaseTest.cxx
   SpringsTest.cxx
   StoppingRuleTest.cxx
   SweepsTest.cxx

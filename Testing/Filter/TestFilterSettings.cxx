@@ -283,6 +283,8 @@ TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
   smoother->SetDistortionBound(3.0);
   smoother->SetQualityPatience(7);
   smoother->SetDiagonalShapeWeight(0.2);
+  smoother->SetShapePhaseSweeps(5);
+  EXPECT_EQ(smoother->GetEffectiveShapePhaseSweeps(), 5);
   EXPECT_EQ(smoother->GetEffectiveDistortionBound(), 3.0);
   EXPECT_TRUE(smoother->GetEffectiveOscillationDamping());
   EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 7);
@@ -296,6 +298,7 @@ TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
   EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 0);
   EXPECT_FALSE(smoother->GetEffectiveUntangling());
   EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.0);
+  EXPECT_EQ(smoother->GetEffectiveShapePhaseSweeps(), 0);
   // The properties keep their own values: of every printed setting only PaperPreset changed.
   const std::vector<std::string> after = LinesOf(Printed(smoother));
   ASSERT_EQ(before.size(), after.size());
@@ -327,6 +330,7 @@ TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
     smoother->SetMaximumNumberOfSweeps(80);
     smoother->SetDiagonalWeight(0.8);
     smoother->SetDiagonalShapeWeight(0.5);
+    smoother->SetShapePhaseSweeps(5);
     setup(smoother);
     smoother->Update();
     auto output = vtkSmartPointer<vtkPolyData>::New();
@@ -340,6 +344,7 @@ TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
     s->SetQualityPatience(0);
     s->UntanglingOff();
     s->SetDiagonalShapeWeight(0.0);
+    s->SetShapePhaseSweeps(0);
   });
   auto defaults = run([](vtkElasticQuadSmoother*) {});
   EXPECT_TRUE(SamePointsBitwise(preset, byHand, AllPoints(preset)));

@@ -41,7 +41,7 @@ PANEL_GROUPS = [
     ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
     ("Sweeps and Stopping", ["MaximumNumberOfSweeps", "ConvergenceTolerance", "QualityPatience",
-                             "OscillationDamping"]),
+                             "OscillationDamping", "ShapePhaseSweeps", "ShapePhaseThreshold"]),
     ("Safeguards", ["DistortionBound", "Untangling"]),
     ("Per-Vertex Solve", ["MaximumNewtonIterations", "NewtonResidualTolerance",
                           "NewtonStepTolerance"]),
@@ -60,7 +60,8 @@ AUTOMATIC, POINT_ARRAY, MESH, CONSTANT = 0, 1, 2, 3
 
 # What Paper Preset overrides (vtkElasticQuadSmoother::SetPaperPreset).
 PAPER_PRESET_OVERRIDES = {"QualityPatience", "OscillationDamping", "DistortionBound", "Untangling",
-                          "DiagonalShapeWeight", "DiagonalShapeExponent"}
+                          "DiagonalShapeWeight", "DiagonalShapeExponent", "ShapePhaseSweeps",
+                          "ShapePhaseThreshold"}
 
 
 def acts(name, method, mode, source, preset=0):
@@ -230,6 +231,8 @@ if smoother is not None:
         "PaperPreset": (1, "GetPaperPreset", True),
         "DiagonalShapeWeight": (0.3, "GetDiagonalShapeWeight", 0.3),
         "DiagonalShapeExponent": (3.0, "GetDiagonalShapeExponent", 3.0),
+        "ShapePhaseSweeps": (4, "GetShapePhaseSweeps", 4),
+        "ShapePhaseThreshold": (0.8, "GetShapePhaseThreshold", 0.8),
         "SideStiffnessC": (1.5, "GetSideStiffnessC", 1.5),
         "SideStiffnessD": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),

@@ -165,16 +165,16 @@ quadsmooth_case(options_after_paths EXPECT success
 quadsmooth_case(preset_paper EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --preset paper --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['distortion_bound'] >= 1e299 and s['oscillation_damping'] is False and s['quality_patience'] == 0 and s['untangling'] is False and s['shape_weight'] == 0 and s['diagonal_weight'] == 0.5 and s['diagonal_rescaling'] is True and s['sweep'] == 'colored-gauss-seidel' and s['max_sweeps'] == 5000 and s['tolerance'] == 0.0001 and s['diagonal_jacobian'] == 'active-corner')(d['settings'])")
+  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['distortion_bound'] >= 1e299 and s['oscillation_damping'] is False and s['quality_patience'] == 0 and s['untangling'] is False and s['shape_weight'] == 0 and s['shape_phase'] == 0 and s['diagonal_weight'] == 0.5 and s['diagonal_rescaling'] is True and s['sweep'] == 'colored-gauss-seidel' and s['max_sweeps'] == 5000 and s['tolerance'] == 0.0001 and s['diagonal_jacobian'] == 'active-corner')(d['settings'])")
 quadsmooth_case(preset_paper_overrides EXPECT success
-  ARGS @FIX@/grid.vtp @CASE@/out.vtp --quality-patience 5 --distortion-bound 3 --shape-weight 0.3
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --quality-patience 5 --distortion-bound 3 --shape-weight 0.3 --shape-phase 4
        --diagonal-weight 0.8 --max-sweeps 300 --preset=paper --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
-  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['quality_patience'] == 0 and s['distortion_bound'] >= 1e299 and s['shape_weight'] == 0 and s['diagonal_weight'] == 0.8 and s['max_sweeps'] == 300)(d['settings'])")
+  JSON_CHECK "(lambda s: s['preset'] == 'paper' and s['quality_patience'] == 0 and s['distortion_bound'] >= 1e299 and s['shape_weight'] == 0 and s['shape_phase'] == 0 and s['diagonal_weight'] == 0.8 and s['max_sweeps'] == 300)(d['settings'])")
 quadsmooth_case(no_preset_settings EXPECT success
-  ARGS @FIX@/grid.vtp @CASE@/out.vtp --shape-weight 0.3 --shape-exponent 3 --metrics @CASE@/metrics.json
+  ARGS @FIX@/grid.vtp @CASE@/out.vtp --shape-weight 0.3 --shape-exponent 3 --shape-phase 4 --shape-phase-threshold 0.8 --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
-  JSON_CHECK "(lambda s: s['preset'] is None and s['quality_patience'] == 10 and s['distortion_bound'] == 2 and s['oscillation_damping'] is True and s['untangling'] is True and s['shape_weight'] == 0.3 and s['shape_exponent'] == 3)(d['settings'])")
+  JSON_CHECK "(lambda s: s['preset'] is None and s['quality_patience'] == 10 and s['distortion_bound'] == 2 and s['oscillation_damping'] is True and s['untangling'] is True and s['shape_weight'] == 0.3 and s['shape_exponent'] == 3 and s['shape_phase'] == 4 and s['shape_phase_threshold'] == 0.8)(d['settings'])")
 quadsmooth_case(no_untangling EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --no-untangling --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json

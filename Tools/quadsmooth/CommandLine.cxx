@@ -254,6 +254,10 @@ const std::vector<OptionSpec>& OptionTable()
       } },
     RealOption("--shape-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::ShapeWeight),
     RealOption("--shape-exponent", 1.0, 4.0, "a number from 1 to 4", &Options::ShapeExponent),
+    IntegerOption(
+      "--shape-phase", 0, INT_MAX, "an integer >= 0", &Options::ShapePhaseSweeps),
+    RealOption("--shape-phase-threshold", 0.0, HUGE_VAL, "a finite number >= 0",
+      &Options::ShapePhaseThreshold),
     { "--preset", true,
       [](Options& o, const std::string& v) -> std::string {
         if (v != "paper")
@@ -656,9 +660,14 @@ Options (before or after the paths; '--name=value' also works):
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
                           m_d D + 1 + m_s D^p (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)
+  --shape-phase N         N sweeps of the final shape phase: vertices of quads with Oddy
+                          distortion above --shape-phase-threshold (default 0.5) move to
+                          lower it where no size or growth error rises (default 0 = off;
+                          not in the paper)
   --preset paper          the paper's method as printed: the distortion bound, the
                           oscillation damping, the quality stop (sweeps to the tolerance),
-                          the untangling stage and the shape term off, whatever the
+                          the untangling stage, the shape term and the shape phase off,
+                          whatever the
                           options above say; every other option still applies
   --metrics FILE.json     also write the before/after quality, sweeps, convergence and
                           smoothing time as JSON

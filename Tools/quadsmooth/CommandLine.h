@@ -61,6 +61,8 @@ struct Options
   std::optional<double> DistortionBound;
   std::optional<double> ShapeWeight;
   std::optional<double> ShapeExponent;
+  std::optional<int> ShapePhaseSweeps;
+  std::optional<double> ShapePhaseThreshold;
   /// --preset paper: the filter's PaperPreset (every addition not in the paper off).
   bool PaperPreset = false;
   bool NoDiagonalRescaling = false;

@@ -122,6 +122,14 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->SetDiagonalShapeExponent(*options.ShapeExponent);
   }
+  if (options.ShapePhaseSweeps)
+  {
+    smoother->SetShapePhaseSweeps(*options.ShapePhaseSweeps);
+  }
+  if (options.ShapePhaseThreshold)
+  {
+    smoother->SetShapePhaseThreshold(*options.ShapePhaseThreshold);
+  }
   smoother->SetPaperPreset(options.PaperPreset);
 }
 
@@ -147,6 +155,8 @@ Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options)
     { "distortion_bound", JsonNumber(s->GetEffectiveDistortionBound()) },
     { "shape_weight", JsonNumber(s->GetEffectiveDiagonalShapeWeight()) },
     { "shape_exponent", JsonNumber(s->GetDiagonalShapeExponent()) },
+    { "shape_phase", s->GetEffectiveShapePhaseSweeps() },
+    { "shape_phase_threshold", JsonNumber(s->GetShapePhaseThreshold()) },
     { "diagonal_jacobian",
       s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT ? "paper-secant"
                                                                        : "active-corner" },

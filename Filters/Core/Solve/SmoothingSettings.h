@@ -5,6 +5,7 @@
 
 #include "Elastic/VertexSolver.h"
 #include "Solve/OscillationDamping.h"
+#include "Solve/ShapePhase.h"
 #include "Solve/SmoothingMethod.h"
 #include "Solve/SweepMode.h"
 #include "Untangle/Untangling.h"
@@ -41,6 +42,9 @@ struct SmoothingSettings
   UntangleSettings Untangling;
   SpringParameters Springs;
   NewtonSettings Newton;
+  /// The final shape phase after the sweeps (ShapePhase.h; not in the paper; off when
+  /// ShapePhase.Sweeps is 0, the default). Every method gets it.
+  ShapePhaseSettings ShapePhase;
 };
 
 } // namespace ElasticQuad

@@ -292,6 +292,10 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     positions = keeper->BestPositions();
     result.BestSweep = keeper->BestSweep();
   }
+  if (!result.Aborted && settings.MaximumSweeps > 0)
+  {
+    result.ShapePhaseMoves = RunShapePhase(mesh, size, movable, settings.ShapePhase, positions);
+  }
   return result;
 }
 } // namespace ElasticQuad

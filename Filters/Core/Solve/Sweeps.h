@@ -41,6 +41,8 @@ struct SmoothingResult
   bool StoppedOnQuality = false;
   /// Sweeps of the untangling stage run before the smoothing sweeps (0: none were needed).
   int UntanglingSweeps = 0;
+  /// Vertex moves of the final shape phase (ShapePhase.h; 0 when it is off).
+  Index ShapePhaseMoves = 0;
 };
 
 /// Moves the Movable vertices of `positions` in place. The observer sees every sweep; with

@@ -1,0 +1,35 @@
+// A final shape phase (not in the paper; off by default): after the sweeps, the worst quads
+// are improved by small moves that may not raise any vertex's size or growth error.
+//
+// In each of Sweeps Gauss-Seidel sweeps (vertex order, one thread, so the result depends only
+// on the mesh), every movable vertex v of a quad with Oddy distortion above Threshold tries
+// moves of 10, 5, 2 and 1 % of its mean edge length in 16 directions, and takes the one that
+// lowers the worst distortion of its quads most, among the moves that raise neither
+//   - the sum of the side size errors of v's edges, nor
+//   - the sum of the |growth errors| of the opposite pairs at v and at its side neighbours
+// (the only edges and pairs a move of v changes). The first step length with an accepted
+// move is taken. So the mean side size error and the mean |growth error| of the mesh never
+// rise, and since an inverted corner scores 10^6, no valid quad is inverted.
+#ifndef ElasticQuad_ShapePhase_h
+#define ElasticQuad_ShapePhase_h
+
+#include "Mesh/QuadMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ElasticQuad
+{
+struct ShapePhaseSettings
+{
+  int Sweeps = 0; ///< 0: no shape phase
+  double Threshold = 0.5; ///< Oddy distortion above which a quad's vertices try to move
+};
+
+/// Moves the Movable vertices of `positions` in place; returns the number of moves taken.
+Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const ShapePhaseSettings& settings,
+  std::vector<Vector2>& positions);
+} // namespace ElasticQuad
+
+#endif
