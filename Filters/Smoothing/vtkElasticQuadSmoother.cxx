@@ -51,7 +51,8 @@ using namespace ElasticQuadPiece;
 
 const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDistortion",
   "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
-  "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+  "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds", "MaxGrowthErrorStructured",
+  "MeanAbsGrowthErrorStructured" };
 constexpr int NumberOfSummaryComponents =
   static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
 
@@ -97,12 +98,14 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.RelaxationFactor = filter->GetRelaxationFactor();
   settings.MaximumSweeps = filter->GetMaximumNumberOfSweeps();
   settings.Tolerance = filter->GetConvergenceTolerance();
-  settings.QualityPatience = filter->GetQualityPatience();
-  settings.Damping.Enabled = filter->GetOscillationDamping();
-  settings.Untangle = filter->GetUntangling();
+  settings.QualityPatience = filter->GetEffectiveQualityPatience();
+  settings.Damping.Enabled = filter->GetEffectiveOscillationDamping();
+  settings.Untangle = filter->GetEffectiveUntangling();
   settings.Springs.SideStiffnessC = filter->GetSideStiffnessC();
   settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
   settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();
+  settings.Springs.ShapeWeight = filter->GetEffectiveDiagonalShapeWeight();
+  settings.Springs.ShapeExponent = filter->GetDiagonalShapeExponent();
   settings.Springs.DiagonalRescaling = filter->GetDiagonalRescaling();
   settings.Springs.Jacobian =
     filter->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
@@ -111,7 +114,9 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Newton.MaximumIterations = filter->GetMaximumNewtonIterations();
   settings.Newton.ResidualTolerance = filter->GetNewtonResidualTolerance();
   settings.Newton.StepTolerance = filter->GetNewtonStepTolerance();
-  settings.Newton.DistortionBound = filter->GetDistortionBound();
+  settings.Newton.DistortionBound = filter->GetEffectiveDistortionBound();
+  settings.ShapePhase.Sweeps = filter->GetEffectiveShapePhaseSweeps();
+  settings.ShapePhase.Threshold = filter->GetShapePhaseThreshold();
   return settings;
 }
 
@@ -132,7 +137,8 @@ std::vector<double> SummaryRow(const QualitySummary& quality, const SmoothingRes
   return { quality.MeanOddyDistortion, quality.P99OddyDistortion, quality.MeanSideSizeError,
     quality.SidesWithin10Percent, quality.MaxGrowthError, quality.MeanAbsGrowthError,
     static_cast<double>(quality.InvertedCells), run ? static_cast<double>(run->Sweeps) : 0.0,
-    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0 };
+    run && (run->Converged || run->StoppedOnQuality) ? 1.0 : 0.0, run ? seconds : 0.0,
+    quality.MaxGrowthErrorStructured, quality.MeanAbsGrowthErrorStructured };
 }
 
 // Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort.
@@ -705,6 +711,36 @@ const char* vtkElasticQuadSmoother::GetMethodName(int method)
   return SmoothingMethodName(static_cast<SmoothingMethod>(method));
 }
 
+double vtkElasticQuadSmoother::GetEffectiveDistortionBound() const
+{
+  return this->PaperPreset ? VTK_DOUBLE_MAX : this->DistortionBound;
+}
+
+bool vtkElasticQuadSmoother::GetEffectiveOscillationDamping() const
+{
+  return this->PaperPreset ? false : this->OscillationDamping;
+}
+
+int vtkElasticQuadSmoother::GetEffectiveQualityPatience() const
+{
+  return this->PaperPreset ? 0 : this->QualityPatience;
+}
+
+bool vtkElasticQuadSmoother::GetEffectiveUntangling() const
+{
+  return this->PaperPreset ? false : this->Untangling;
+}
+
+double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeWeight() const
+{
+  return this->PaperPreset ? 0.0 : this->DiagonalShapeWeight;
+}
+
+int vtkElasticQuadSmoother::GetEffectiveShapePhaseSweeps() const
+{
+  return this->PaperPreset ? 0 : this->ShapePhaseSweeps;
+}
+
 void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -715,9 +751,15 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "QualityPatience: " << this->QualityPatience << "\n";
   os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
+  os << indent << "Untangling: " << (this->Untangling ? "On" : "Off") << "\n";
+  os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";
+  os << indent << "ShapePhaseSweeps: " << this->ShapePhaseSweeps << "\n";
+  os << indent << "ShapePhaseThreshold: " << this->ShapePhaseThreshold << "\n";
   os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
   os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";
   os << indent << "DiagonalWeight: " << this->DiagonalWeight << "\n";
+  os << indent << "DiagonalShapeWeight: " << this->DiagonalShapeWeight << "\n";
+  os << indent << "DiagonalShapeExponent: " << this->DiagonalShapeExponent << "\n";
   os << indent << "DiagonalRescaling: " << (this->DiagonalRescaling ? "On" : "Off") << "\n";
   os << indent << "DiagonalJacobian: "
      << (this->DiagonalJacobian == PAPER_SECANT ? "PaperSecant" : "ActiveCorner") << "\n";

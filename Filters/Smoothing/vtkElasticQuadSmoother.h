@@ -275,6 +275,51 @@ public:
   vtkGetMacro(Untangling, bool);
   vtkBooleanMacro(Untangling, bool);
   ///@}
+
+  ///@{
+  /**
+   * Final shape phase (not in the paper): after the sweeps, ShapePhaseSweeps sweeps in which
+   * every movable vertex of a quad with Oddy distortion above ShapePhaseThreshold takes the
+   * small move (1-10 % of its edge length) that lowers its quads' worst distortion most
+   * among the moves that raise neither the side size errors of its edges (summed) nor the
+   * |growth errors| at it and its side neighbours (summed). So the mean side size error and
+   * mean |growth error| never rise. Every method gets it. On the sample meshes 20 sweeps
+   * with threshold 0.5 lower the p99 Oddy distortion by 4-19 % and both errors
+   * (docs/results.md, "Shape against size"). Default 0 sweeps (off), threshold 0.5.
+   */
+  vtkSetClampMacro(ShapePhaseSweeps, int, 0, VTK_INT_MAX);
+  vtkGetMacro(ShapePhaseSweeps, int);
+  vtkSetClampMacro(ShapePhaseThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ShapePhaseThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * The paper's method as printed: when on, every addition that is not in the paper is
+   * off for the run, whatever its own property says: the distortion guard
+   * (DistortionBound taken as VTK_DOUBLE_MAX), OscillationDamping, the quality stop
+   * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling and the
+   * diagonal shape term (DiagonalShapeWeight taken as 0) and the final shape phase
+   * (ShapePhaseSweeps taken as 0). Every other setting applies as
+   * set. The properties themselves keep their values, so turning the preset off restores
+   * them. Default off.
+   */
+  vtkSetMacro(PaperPreset, bool);
+  vtkGetMacro(PaperPreset, bool);
+  vtkBooleanMacro(PaperPreset, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The values a run uses: the properties, or the paper's where PaperPreset overrides them.
+   */
+  double GetEffectiveDistortionBound() const;
+  bool GetEffectiveOscillationDamping() const;
+  int GetEffectiveQualityPatience() const;
+  bool GetEffectiveUntangling() const;
+  double GetEffectiveDiagonalShapeWeight() const;
+  int GetEffectiveShapePhaseSweeps() const;
+  ///@}
   ///@{
   /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
   vtkSetMacro(SideStiffnessC, double);
@@ -287,6 +332,22 @@ public:
   /** Diagonal weight m_d in E = m_d D_Oddy + 1 (eq. 14). Default 0.5. */
   vtkSetClampMacro(DiagonalWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(DiagonalWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Diagonal shape term (not in the paper): the diagonal stiffness becomes
+   * E = m_d D + 1 + m_s D^p, m_s = DiagonalShapeWeight, p = DiagonalShapeExponent, so the
+   * most distorted quads get more shape force than eq. (14) gives them. On the sample
+   * meshes DiagonalWeight 0 with m_s = 0.5, p = 2 lowers the p99 Oddy distortion by 7-31 %
+   * and keeps the mean side size and growth errors below every baseline's
+   * (docs/results.md, "Shape against size"); it does not bring the p99 to the baselines'.
+   * Default m_s = 0 (off), p = 2 (clamped to [1, 4]).
+   */
+  vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(DiagonalShapeWeight, double);
+  vtkSetClampMacro(DiagonalShapeExponent, double, 1.0, 4.0);
+  vtkGetMacro(DiagonalShapeExponent, double);
   ///@}
 
   ///@{
@@ -350,7 +411,11 @@ public:
    * P99OddyDistortion, MeanSideSizeError (fraction), SidesWithin10Percent (fraction),
    * MaxGrowthError (degrees), MeanAbsGrowthError (degrees), InvertedCells, Sweeps,
    * Converged (0/1: the run ended on a stopping rule, the moves falling below
-   * ConvergenceTolerance or the quality rule's plateau, not on the sweep cap), SmoothingSeconds. Sweeps, Converged and SmoothingSeconds are 0 in the input tuple.
+   * ConvergenceTolerance or the quality rule's plateau, not on the sweep cap), SmoothingSeconds,
+   * MaxGrowthErrorStructured and MeanAbsGrowthErrorStructured (degrees: the growth error
+   * at structured vertices only, those with four edges whose four side neighbours have four
+   * edges too, the paper's figure). Sweeps, Converged and SmoothingSeconds are 0 in the
+   * input tuple.
    */
   static int GetQualitySummaryNumberOfComponents();
   static const char* GetQualitySummaryComponentName(int component);
@@ -407,9 +472,14 @@ protected:
   int QualityPatience = 10;
   bool OscillationDamping = true;
   bool Untangling = true;
+  bool PaperPreset = false;
+  int ShapePhaseSweeps = 0;
+  double ShapePhaseThreshold = 0.5;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;
+  double DiagonalShapeWeight = 0.0;
+  double DiagonalShapeExponent = 2.0;
   bool DiagonalRescaling = true;
   int DiagonalJacobian = ACTIVE_CORNER;
   int MaximumNewtonIterations = 20;

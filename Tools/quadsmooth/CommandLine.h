@@ -59,8 +59,15 @@ struct Options
   std::optional<double> Relaxation;
   std::optional<double> DiagonalWeight;
   std::optional<double> DistortionBound;
+  std::optional<double> ShapeWeight;
+  std::optional<double> ShapeExponent;
+  std::optional<int> ShapePhaseSweeps;
+  std::optional<double> ShapePhaseThreshold;
+  /// --preset paper: the filter's PaperPreset (every addition not in the paper off).
+  bool PaperPreset = false;
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
+  bool NoUntangling = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;
 

@@ -30,7 +30,7 @@ Unit UnitOf(const std::string& name)
   {
     return Unit::Percent;
   }
-  if (name.size() >= 11 && name.compare(name.size() - 11, 11, "GrowthError") == 0)
+  if (name.find("GrowthError") != std::string::npos) // also the ...Structured ones
   {
     return Unit::Degrees;
   }
@@ -121,7 +121,8 @@ const std::vector<std::string>& DocumentedComponentNames()
 {
   static const std::vector<std::string> names = { "MeanOddyDistortion", "P99OddyDistortion",
     "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
-    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds" };
+    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds", "MaxGrowthErrorStructured",
+    "MeanAbsGrowthErrorStructured" };
   return names;
 }
 
