@@ -38,8 +38,6 @@ ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 print("ranks: %d" % ranks)
 checks.check("more than one rank", ranks > 1, ranks)
 data_dir, meshes = arguments[0], arguments[1:]
-# QualitySummary components that must agree (all but SmoothingSeconds, the last).
-COMPARED = eqtest.SUMMARY_COMPONENTS - 1
 
 
 def serial_result(path):
@@ -57,10 +55,13 @@ def serial_result(path):
 
 
 def summary_rows(mesh):
+    """QualitySummary's two tuples, without SmoothingSeconds (a time, never equal)."""
     array = mesh.GetFieldData().GetArray(eqtest.FIELD_ARRAY)
     if array is None:
         return None
-    return [[array.GetComponent(row, c) for c in range(COMPARED)] for row in (0, 1)]
+    compared = [c for c in range(array.GetNumberOfComponents())
+                if array.GetComponentName(c) != "SmoothingSeconds"]
+    return [[array.GetComponent(row, c) for c in compared] for row in (0, 1)]
 
 
 def compare(label, original, serial, distributed):
