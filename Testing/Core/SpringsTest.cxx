@@ -63,6 +63,23 @@ std::array<Vector2, 4> RandomSpringQuad(std::mt19937_64& random)
 {
   return RandomConvexQuad(random, 0.2);
 }
+// The diagonal spring at corner 0 of a random quad: rest length 0.5-1.5 times the diagonal
+// (returned in `size`), m_d in [0.1, 2).
+DiagonalSpringInput RandomDiagonalSpring(std::mt19937_64& random, double& size)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::array<Vector2, 4> q = RandomSpringQuad(random);
+  size = (q[2] - q[0]).norm();
+  DiagonalSpringInput input;
+  input.P = q[0];
+  input.J = q[1];
+  input.Pi = q[2];
+  input.K = q[3];
+  input.RestLength = size * (0.5 + unit(random));
+  input.DiagonalWeight = 0.1 + 1.9 * unit(random);
+  return input;
+}
+
 } // namespace
 
 TEST(Springs, StrainDirectionMatchesLemma21)
@@ -204,15 +221,8 @@ TEST(Springs, DiagonalSpringActiveCornerJacobianMatchesFiniteDifferences)
   for (int sample = 0; sample < 3000; ++sample)
   {
     SCOPED_TRACE(CaseLabel(seed, sample));
-    const std::array<Vector2, 4> q = RandomSpringQuad(random);
-    const double size = (q[2] - q[0]).norm();
-    DiagonalSpringInput input;
-    input.P = q[0];
-    input.J = q[1];
-    input.Pi = q[2];
-    input.K = q[3];
-    input.RestLength = size * (0.5 + unit(random));
-    input.DiagonalWeight = 0.1 + 1.9 * unit(random);
+    double size = 0.0;
+    DiagonalSpringInput input = RandomDiagonalSpring(random, size);
     input.Jacobian = DiagonalJacobian::ActiveCorner;
     const Vector2 t = 0.05 * size * Vector2(unit(random) - 0.5, unit(random) - 0.5);
     auto reference = [&](const Vector2& tt) {
@@ -249,15 +259,8 @@ TEST(Springs, DiagonalShapeTermJacobianMatchesFiniteDifferences)
   for (int sample = 0; sample < 3000; ++sample)
   {
     SCOPED_TRACE(CaseLabel(seed, sample));
-    const std::array<Vector2, 4> q = RandomSpringQuad(random);
-    const double size = (q[2] - q[0]).norm();
-    DiagonalSpringInput input;
-    input.P = q[0];
-    input.J = q[1];
-    input.Pi = q[2];
-    input.K = q[3];
-    input.RestLength = size * (0.5 + unit(random));
-    input.DiagonalWeight = 0.1 + 1.9 * unit(random);
+    double size = 0.0;
+    DiagonalSpringInput input = RandomDiagonalSpring(random, size);
     input.ShapeWeight = 0.05 + 2.0 * unit(random);
     input.ShapeExponent = sample % 3 == 0 ? 1.5 : sample % 3 == 1 ? 2.0 : 3.0;
     input.Jacobian = DiagonalJacobian::ActiveCorner;
@@ -318,15 +321,8 @@ TEST(Springs, DiagonalSpringPaperSecantIsSection4Matrix)
   for (int sample = 0; sample < 2000; ++sample)
   {
     SCOPED_TRACE(CaseLabel(seed, sample));
-    const std::array<Vector2, 4> q = RandomSpringQuad(random);
-    const double size = (q[2] - q[0]).norm();
-    DiagonalSpringInput input;
-    input.P = q[0];
-    input.J = q[1];
-    input.Pi = q[2];
-    input.K = q[3];
-    input.RestLength = size * (0.5 + unit(random));
-    input.DiagonalWeight = 0.1 + 1.9 * unit(random);
+    double size = 0.0;
+    DiagonalSpringInput input = RandomDiagonalSpring(random, size);
     input.Jacobian = DiagonalJacobian::PaperSecant;
     input.OptimalPosition = input.P + (unit(random) - 0.5) * (input.Pi - input.P);
     input.OptimalDistortion = 0.5 * unit(random);
