@@ -175,16 +175,19 @@ SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, const QuadMesh& mesh
   return run;
 }
 
-// The desired sizes of the merged mesh: the pieces' point array if they gave one, else the
-// constant or the mesh's own local size. Sets `description` for the "SizeSource" array.
-std::vector<double> DesiredSizes(vtkElasticQuadSmoother* filter, const MergedMesh& merged,
-  const QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& description)
+// The desired sizes of the merged mesh: the pieces' point array if they gave one (moved out
+// of `merged`), else the constant or the mesh's own local size (`computed`). Sets
+// `description` for the "SizeSource" array.
+std::vector<double> DesiredSizes(vtkElasticQuadSmoother* filter, MergedMesh& merged,
+  const QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& description,
+  bool& computed)
 {
-  if (!merged.Size.empty())
+  computed = merged.Size.empty();
+  if (!computed)
   {
     const std::string name = SelectedArrayName(filter, 0);
     description = "point array '" + (name.empty() ? std::string("size") : name) + "'";
-    return merged.Size;
+    return std::move(merged.Size);
   }
   if (filter->GetSizeSource() == vtkElasticQuadSmoother::SIZE_CONSTANT)
   {
@@ -247,8 +250,18 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
                                       << " quads were clockwise and have been re-oriented "
                                          "counter-clockwise");
   }
+  // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b}; the merged quads are
+  // not needed beyond this.
+  std::vector<std::uint8_t> flipped(mesh.Quads.size());
+  for (std::size_t k = 0; k < flipped.size(); ++k)
+  {
+    flipped[k] = mesh.Quads[k][1] != merged.Quads[k][1] ? 1 : 0;
+  }
+  std::vector<Quad>().swap(merged.Quads);
   std::string sizeDescription;
-  const std::vector<double> size = DesiredSizes(filter, merged, mesh, positions, sizeDescription);
+  bool sizeComputed = false;
+  const std::vector<double> size =
+    DesiredSizes(filter, merged, mesh, positions, sizeDescription, sizeComputed);
 
   stage = "smoothing";
   const SmoothingSettings settings = SettingsOf(filter);
@@ -277,14 +290,13 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
   vtkNew<vtkPoints> storage; // one point, of the output's type: what storing does to a value
   storage->SetDataType(pointType);
   storage->SetNumberOfPoints(1);
-  std::vector<Vector3> smoothed(numberOfPoints);
+  auto smoothed = [&](Index v) { return frame.Frame.FromPlane(positions[v], merged.Points[v]); };
   std::vector<Vector2> measured = positions;
   for (Index v = 0; v < numberOfPoints; ++v)
   {
     if (movable[v])
     {
-      smoothed[v] = frame.Frame.FromPlane(positions[v], merged.Points[v]);
-      storage->SetPoint(0, smoothed[v].data());
+      storage->SetPoint(0, smoothed(v).data());
       Vector3 stored;
       storage->GetPoint(0, stored.data());
       measured[v] = frame.Frame.ToPlane(stored);
@@ -297,6 +309,9 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
   std::vector<double> summary = SummaryRow(before, nullptr, 0.0);
   const std::vector<double> afterRow = SummaryRow(after, &run, seconds);
   summary.insert(summary.end(), afterRow.begin(), afterRow.end());
+  // What the pieces' results take is all that is needed now (BENCHMARKS.md, memory).
+  mesh = QuadMesh();
+  std::vector<Vector2>().swap(measured);
 
   for (std::size_t p = 0; p < results.size(); ++p)
   {
@@ -304,7 +319,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     const std::vector<Index>& pointOf = merged.PointOf[p];
     const std::vector<Index>& quadOf = merged.QuadOf[p];
     result.Points.assign(3 * pointOf.size(), 0.0);
-    if (merged.Size.empty())
+    if (sizeComputed)
     {
       result.DesiredSize.assign(pointOf.size(), std::nan(""));
     }
@@ -318,7 +333,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
       result.Moved[i] = movable[m];
       if (movable[m])
       {
-        std::copy_n(smoothed[m].data(), 3, &result.Points[3 * i]);
+        std::copy_n(smoothed(m).data(), 3, &result.Points[3 * i]);
       }
       if (!result.DesiredSize.empty())
       {
@@ -338,8 +353,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
       result.CellValues[3 * q] = oddy[k];
       result.CellValues[3 * q + 1] = sideSize[k];
       result.CellValues[3 * q + 2] = growth[k];
-      // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b}.
-      result.Flipped[q] = mesh.Quads[k][1] != merged.Quads[k][1] ? 1 : 0;
+      result.Flipped[q] = flipped[k];
     }
     result.Summary = summary;
     result.SizeDescription = sizeDescription;
@@ -351,9 +365,11 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
 // points that did not move are copied untouched), re-oriented quads if any were flipped, the
 // quality cell arrays (NaN on the cells that are not quads), DesiredSize when the size was
 // computed, and the QualitySummary and SizeSource field arrays.
-void WriteOutput(vtkPointSet* input, const InputPiece& piece, const PieceResult& result,
+void WriteOutput(vtkPointSet* input, const InputPiece& piece, PieceResult& result,
   vtkPointSet* output)
 {
+  // Each part of the result is freed once written: beside the output's arrays it would set
+  // the filter's peak memory (BENCHMARKS.md, memory).
   output->ShallowCopy(input);
   if (result.Summary.empty())
   {
@@ -374,6 +390,7 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, const PieceResult&
     }
     output->SetPoints(points);
   }
+  std::vector<double>().swap(result.Points);
 
   if (std::find(result.Flipped.begin(), result.Flipped.end(), 1) != result.Flipped.end())
   {
@@ -410,6 +427,7 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, const PieceResult&
     desiredSize->SetNumberOfTuples(numberOfPoints);
     std::copy(result.DesiredSize.begin(), result.DesiredSize.end(), desiredSize->GetPointer(0));
     output->GetPointData()->AddArray(desiredSize);
+    std::vector<double>().swap(result.DesiredSize);
   }
   const vtkIdType numberOfCells = input->GetNumberOfCells();
   const char* const names[3] = { "OddyDistortion", "SideSizeError", "GrowthError" };

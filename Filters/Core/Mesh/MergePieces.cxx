@@ -125,6 +125,12 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
 
   // The used points, and the box the curve runs through.
   std::vector<PointEntry> entries;
+  std::size_t given = 0;
+  for (const MeshPiece& piece : pieces)
+  {
+    given += piece.Points.size();
+  }
+  entries.reserve(given);
   Vector3 low = Vector3::Constant(std::numeric_limits<double>::infinity());
   Vector3 high = -low;
   merged.PointOf.resize(pieces.size());
@@ -160,6 +166,12 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     entry.Morton = MortonCode(entry.Position, low, high);
   }
   std::sort(entries.begin(), entries.end(), Before);
+  merged.Points.reserve(entries.size()); // exact without seams: one entry per point
+  merged.Pinned.reserve(entries.size());
+  if (sizes)
+  {
+    merged.Size.reserve(entries.size());
+  }
 
   // Equal positions and keys in a row are one point.
   for (std::size_t e = 0; e < entries.size(); ++e)
@@ -223,6 +235,12 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     Index Local;
   };
   std::vector<QuadEntry> quads;
+  std::size_t quadsGiven = 0;
+  for (const MeshPiece& piece : pieces)
+  {
+    quadsGiven += piece.Quads.size();
+  }
+  quads.reserve(quadsGiven);
   merged.QuadOf.resize(pieces.size());
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
@@ -240,6 +258,7 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
   std::sort(quads.begin(), quads.end(), [](const QuadEntry& a, const QuadEntry& b) {
     return std::tie(a.Corners, a.Piece, a.Local) < std::tie(b.Corners, b.Piece, b.Local);
   });
+  merged.Quads.reserve(quads.size());
   for (std::size_t e = 0; e < quads.size(); ++e)
   {
     if (e == 0 || quads[e].Corners != quads[e - 1].Corners)
@@ -248,6 +267,11 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     }
     merged.QuadOf[quads[e].Piece][quads[e].Local] = static_cast<Index>(merged.Quads.size() - 1);
   }
+  // Shared points and quads were given more than once: hand back the room they took.
+  merged.Points.shrink_to_fit();
+  merged.Pinned.shrink_to_fit();
+  merged.Size.shrink_to_fit();
+  merged.Quads.shrink_to_fit();
   return merged;
 }
 } // namespace ElasticQuad
