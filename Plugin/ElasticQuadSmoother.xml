@@ -23,16 +23,19 @@
         own, in sweeps over the mesh (see Sweep Mode), until every vertex's move falls below
         Convergence Tolerance, the measured quality has not improved for Quality Patience
         sweeps, or Maximum Number Of Sweeps is reached.
-        Input: a vtkPolyData made only of quads lying in one plane (any plane), with a
-        one-component point array giving the desired side length at every vertex (Size
-        Array). Vertices on the boundary (edges used by a single quad) and vertices flagged in
+        Input: a vtkPolyData or vtkUnstructuredGrid (RedistributeDataSet's output, say) of
+        quads lying in one plane (any plane), with an optional one-component point array
+        giving the desired side length at every vertex (Size Source). Triangles, vertex and
+        line cells pass through and their points never move. On pvserver or pvbatch with
+        several ranks the whole mesh is smoothed as one: the result is the serial one. The
+        output is of the input's type. Vertices on the boundary (edges used by a single quad) and vertices flagged in
         the optional Fixed Points Array never move: their coordinates are copied exactly.
-        Clockwise quads are re-oriented, with a warning. Bad input (cells that are not quads,
+        Clockwise quads are re-oriented, with a warning. Bad input (other cells,
         sizes that are missing, zero, negative or not finite, coordinates that are not
         finite, a non-planar mesh, a quad that names a point twice, an edge shared by more
         than two quads) is reported as an error in the Output Messages window and gives an
         empty output. A valid input never gives an inverted cell, and the result is the same
-        for any number of threads.
+        for any number of threads or ranks and any numbering of the input.
         Output: the input with moved points (same precision as the input's) and its point,
         cell and field data, plus the cell arrays OddyDistortion (the largest of the four
         corner values 2(Q^2 - 1), Q = (|a|^2 + |b|^2) / (2 a x b) for the corner's edges a and
@@ -69,10 +72,10 @@
         <!-- The mask is optional, so its domain must not make the filter unavailable. -->
         <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
                           optional="1" />
-        <Documentation>A vtkPolyData whose polygons are quads lying in one plane. Vertex and
-        line cells (gmsh writes its point and boundary line elements with the mesh) pass
-        through unchanged and their points never move. A point array of desired side lengths
-        is optional (Size Source).</Documentation>
+        <Documentation>A vtkPolyData or vtkUnstructuredGrid of quads lying in one plane.
+        Triangles, vertex and line cells (gmsh writes its point and boundary line elements
+        with the mesh) pass through unchanged and their points never move. A point array of
+        desired side lengths is optional (Size Source).</Documentation>
       </InputProperty>
 
       <!-- ================================== Size ================================== -->
