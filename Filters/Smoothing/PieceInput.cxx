@@ -323,12 +323,13 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
   piece.PointType = input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_DOUBLE;
   CellReader reader{ numberOfPoints, piece };
   // Room for every quad at once: growing by doubling would set the peak memory.
-  auto* polys = vtkPolyData::SafeDownCast(input);
-  const vtkIdType quadsAtMost = polys ? polys->GetNumberOfPolys() : input->GetNumberOfCells();
+  auto* polyData = vtkPolyData::SafeDownCast(input);
+  const vtkIdType quadsAtMost =
+    polyData ? polyData->GetNumberOfPolys() : input->GetNumberOfCells();
   piece.Mesh.Quads.reserve(quadsAtMost);
   piece.QuadCells.reserve(quadsAtMost);
   std::string error;
-  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  if (polyData)
   {
     error = ReadPolyDataCells(polyData, reader);
   }

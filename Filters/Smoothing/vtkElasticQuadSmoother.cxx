@@ -461,6 +461,51 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, PieceResult& resul
   output->SetFieldData(fieldData);
 }
 
+// A distributed run, on every rank: every rank's piece (or the error that stopped reading
+// it) to rank 0, the whole mesh smoothed there once, each rank's share of the result back;
+// the serial result on any number of ranks (Mesh/MergePieces.h). Returns the error every rank
+// reports, or "".
+std::string SmoothDistributed(vtkElasticQuadSmoother* filter, vtkMultiProcessController* controller,
+  InputPiece& piece, const std::string& localError, PieceResult& result, const char*& stage)
+{
+  std::vector<MeshPiece> pieces;
+  std::vector<std::string> errors;
+  int pointType = piece.PointType;
+  GatherPieces(controller, piece, localError, pieces, errors, pointType);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    return ReceiveResult(controller, result);
+  }
+  std::string error;
+  for (std::size_t rank = 0; rank < errors.size() && error.empty(); ++rank)
+  {
+    if (!errors[rank].empty())
+    {
+      error = "rank " + std::to_string(rank) + ": " + errors[rank];
+    }
+  }
+  std::vector<PieceResult> results;
+  try
+  {
+    if (error.empty())
+    {
+      error = SmoothPieces(filter, pieces, pointType, results, stage);
+    }
+  }
+  catch (...)
+  {
+    // Release the ranks waiting for their results before RequestData reports the failure.
+    SendResults(controller, results, std::string("rank 0 failed while ") + stage);
+    throw;
+  }
+  SendResults(controller, results, error);
+  if (error.empty())
+  {
+    result = std::move(results[0]);
+  }
+  return error;
+}
+
 } // namespace
 
 vtkCxxSetObjectMacro(vtkElasticQuadSmoother, Controller, vtkMultiProcessController);
@@ -631,64 +676,26 @@ int vtkElasticQuadSmoother::SmoothInput(
     vtkWarningMacro(<< piece.Triangles << " triangles pass through unchanged and their points "
                     << "stay fixed: only quads are smoothed");
   }
-  std::vector<PieceResult> results;
   PieceResult result;
-  if (!controller)
+  if (error.empty() && !controller)
   {
+    std::vector<MeshPiece> pieces(1);
+    pieces[0] = std::move(piece.Mesh);
+    std::vector<PieceResult> results;
+    error = SmoothPieces(this, pieces, piece.PointType, results, stage);
     if (error.empty())
     {
-      std::vector<MeshPiece> pieces(1);
-      pieces[0] = std::move(piece.Mesh);
-      error = SmoothPieces(this, pieces, piece.PointType, results, stage);
+      result = std::move(results[0]);
     }
   }
-  else if (controller->GetLocalProcessId() == 0)
+  else if (controller)
   {
-    // Every rank's piece to rank 0, the whole mesh smoothed there once, each rank's share of
-    // the result back: the serial result, on any number of ranks (Mesh/MergePieces.h).
-    std::vector<MeshPiece> pieces;
-    std::vector<std::string> errors;
-    int pointType = piece.PointType;
-    GatherPieces(controller, piece, error, pieces, errors, pointType);
-    error.clear();
-    for (std::size_t rank = 0; rank < errors.size() && error.empty(); ++rank)
-    {
-      if (!errors[rank].empty())
-      {
-        error = "rank " + std::to_string(rank) + ": " + errors[rank];
-      }
-    }
-    try
-    {
-      if (error.empty())
-      {
-        error = SmoothPieces(this, pieces, pointType, results, stage);
-      }
-    }
-    catch (...)
-    {
-      // Release the ranks waiting for their results before RequestData reports the failure.
-      SendResults(controller, results, std::string("rank 0 failed while ") + stage);
-      throw;
-    }
-    SendResults(controller, results, error);
-  }
-  else
-  {
-    std::vector<MeshPiece> none;
-    std::vector<std::string> errors;
-    int pointType = 0;
-    GatherPieces(controller, piece, error, none, errors, pointType);
-    error = ReceiveResult(controller, result);
+    error = SmoothDistributed(this, controller, piece, error, result, stage);
   }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return 0;
-  }
-  if (!results.empty())
-  {
-    result = std::move(results[0]);
   }
   stage = "writing the output";
   WriteOutput(input, piece, result, output);
