@@ -188,6 +188,32 @@
         way.</Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="BoundarySliding"
+                         label="Boundary Sliding"
+                         command="SetBoundarySliding"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Boundary points slide along the input's boundary polyline instead of
+        staying fixed (not in the paper), so the cells along the boundary are sized and shaped
+        too while the domain keeps its outline. These stay fixed: corners where the boundary
+        turns by more than Feature Angle, points of the Fixed Points mask, of vertex cells
+        (gmsh's point elements) and of triangles, points of line cells off the boundary, and
+        one point of each closed boundary loop without a corner. Off by default.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="FeatureAngle"
+                            label="Feature Angle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="30.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180" />
+        <Documentation>With Boundary Sliding: a boundary point where the boundary turns by
+        more than this many degrees is a corner and stays fixed.</Documentation>
+      </DoubleVectorProperty>
+
       <!-- ================================= Method ================================= -->
 
       <IntVectorProperty name="Method"
@@ -589,6 +615,8 @@
       </PropertyGroup>
       <PropertyGroup label="Fixed Points">
         <Property name="FixedPointsArray" />
+        <Property name="BoundarySliding" />
+        <Property name="FeatureAngle" />
       </PropertyGroup>
       <PropertyGroup label="Method">
         <Property name="Method" />

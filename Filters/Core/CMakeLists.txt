@@ -1,18 +1,21 @@
 # The smoothing core: plain C++17 and Eigen, no VTK, so GoogleTest can test it alone and a
 # later distributed or GPU driver can reuse it. One folder per role; includes name the folder
 # ("Mesh/QuadMesh.h"). Dependencies run one way, each folder using only those above it:
-#   Mesh/       topology (CSR adjacency), geometry, the plane of the mesh, orientation
+#   Mesh/       topology (CSR adjacency), geometry, the plane of the mesh, orientation,
+#               the boundary as curves
 #   Quality/    Oddy distortion, the quality measures of Table 1, the quality stopping rule
 #   Elastic/    the paper's springs, ideal diagonals and per-vertex semi-smooth Newton solve
 #   Baselines/  the methods of Table 1 the paper compares against
 #   Untangle/   the untangling stage SmoothMesh runs first on a tangled input (regularised
 #               distortion, per-vertex minimiser, colored sweeps)
-#   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping
+#   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping,
+#               boundary sliding
 # (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
 # which reads only Elastic/VertexSprings.h; Baselines/VertexStar.cxx and Untangle/Untangling.cxx
 # take their Newton step from the header-only Solve/NewtonStep.h; Untangling.cxx uses
 # Solve/'s ParallelFor and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
 add_library(ElasticQuadCore STATIC
+  Mesh/BoundaryCurves.cxx
   Mesh/LocalSize.cxx
   Mesh/MergePieces.cxx
   Mesh/Orientation.cxx
@@ -32,6 +35,7 @@ add_library(ElasticQuadCore STATIC
   Baselines/ProductSmoothing.cxx
   Baselines/SarrateHuertaSmoothing.cxx
   Baselines/VertexStar.cxx
+  Solve/BoundarySliding.cxx
   Solve/Guard.cxx
   Solve/OscillationDamping.cxx
   Solve/ParallelFor.cxx

@@ -44,7 +44,8 @@ const char* const OnlyQuads =
 // One cell's points: a quad goes to the piece, the points of vertex, line and triangle cells
 // are pinned (a gmsh line element marks a boundary or an embedded curve, a point element a
 // geometric point: they stay where they are; the triangles of a quad-dominant mesh pass
-// through unchanged, since only quads have springs).
+// through unchanged, since only quads have springs). With boundary sliding a line's points
+// are only flagged (OnLineCell): on the boundary they may slide along it.
 struct CellReader
 {
   vtkIdType NumberOfPoints;
@@ -74,17 +75,21 @@ struct CellReader
     return error;
   }
 
-  std::string Pin(vtkIdType cellId, vtkIdType size, const vtkIdType* ids)
+  std::string Pin(
+    vtkIdType cellId, vtkIdType size, const vtkIdType* ids, std::uint8_t flag = PinnedPoint)
   {
     std::string error = this->CheckIds(cellId, size, ids);
     std::vector<std::uint8_t>& pinned = this->Piece.Mesh.Pinned;
     for (vtkIdType i = 0; i < size && error.empty(); ++i)
     {
       pinned.resize(this->NumberOfPoints, 0);
-      pinned[ids[i]] = 1;
+      pinned[ids[i]] |= flag;
     }
     return error;
   }
+
+  /// How a line cell's points are flagged.
+  std::uint8_t LineFlag = PinnedPoint;
 };
 
 // The polys, verts and lines of a vtkPolyData (cell ids: verts, then lines, then polys).
@@ -103,6 +108,7 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
       continue;
     }
     const bool polys = cells == input->GetPolys();
+    const std::uint8_t flag = cells == input->GetLines() ? reader.LineFlag : PinnedPoint;
     auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
     for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
          iterator->GoToNextCell(), ++cellId)
@@ -116,7 +122,7 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
           "; only quads and triangles are accepted";
       }
       std::string error =
-        polys && size == 4 ? reader.AddQuad(cellId, ids) : reader.Pin(cellId, size, ids);
+        polys && size == 4 ? reader.AddQuad(cellId, ids) : reader.Pin(cellId, size, ids, flag);
       reader.Piece.Triangles += polys && size == 3 ? 1 : 0;
       if (!error.empty())
       {
@@ -144,9 +150,11 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
         break;
       case VTK_VERTEX:
       case VTK_POLY_VERTEX:
+        error = reader.Pin(cellId, size, ids);
+        break;
       case VTK_LINE:
       case VTK_POLY_LINE:
-        error = reader.Pin(cellId, size, ids);
+        error = reader.Pin(cellId, size, ids, reader.LineFlag);
         break;
       case VTK_TRIANGLE:
         error = reader.Pin(cellId, size, ids);
@@ -276,7 +284,7 @@ std::string ReadFixedPoints(
   {
     if (mask->GetComponent(v, 0) != 0.0)
     {
-      pinned[v] = 1;
+      pinned[v] |= PinnedPoint;
     }
   }
   return {};
@@ -322,6 +330,7 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
   }
   piece.PointType = input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_DOUBLE;
   CellReader reader{ numberOfPoints, piece };
+  reader.LineFlag = options.BoundarySliding ? OnLineCell : PinnedPoint;
   // Room for every quad at once: growing by doubling would set the peak memory.
   auto* polyData = vtkPolyData::SafeDownCast(input);
   const vtkIdType quadsAtMost =

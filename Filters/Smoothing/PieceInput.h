@@ -26,12 +26,22 @@ struct SelectedArray
   int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
 };
 
+/// The flags of MeshPiece::Pinned (MergePieces ORs them).
+enum PointFlag : std::uint8_t
+{
+  PinnedPoint = 1, ///< never moves: the fixed-point mask, vertex and triangle cells, lines
+  /// With boundary sliding: a point of a line cell, which may slide where it is on the
+  /// quads' boundary and stays fixed elsewhere (an embedded curve).
+  OnLineCell = 2,
+};
+
 struct PieceOptions
 {
   SelectedArray Size;  ///< read when SizeFromArray
   bool SizeFromArray = false;
   SelectedArray Fixed; ///< the fixed-point mask, if Name is set
   bool GlobalIds = false; ///< take the point data's global ids as the points' identity
+  bool BoundarySliding = false; ///< line cells flag their points OnLineCell, not PinnedPoint
 };
 
 struct InputPiece
@@ -44,9 +54,8 @@ struct InputPiece
 
 /// Reads a vtkPolyData or vtkUnstructuredGrid: its quads, the points, the sizes (when
 /// SizeFromArray), the pins (the fixed-point mask and the points of vertex, line and
-/// triangle cells),
-/// and checks that the quads form a valid, planar, consistently orientable mesh. Returns an
-/// error message, or "" on success.
+/// triangle cells; PointFlag), and checks that the quads form a valid, planar, consistently
+/// orientable mesh. Returns an error message, or "" on success.
 std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, InputPiece& piece);
 } // namespace ElasticQuadPiece
 

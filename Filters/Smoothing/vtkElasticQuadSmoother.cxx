@@ -14,6 +14,7 @@
 #include "Mesh/PlanarFrame.h"
 #include "Quality/OddyDistortion.h"
 #include "Quality/QualityMeasures.h"
+#include "Solve/BoundarySliding.h"
 #include "Solve/Sweeps.h"
 
 #include "vtkCellArray.h"
@@ -141,6 +142,26 @@ std::vector<double> SummaryRow(const QualitySummary& quality, const SmoothingRes
     quality.MaxGrowthErrorStructured, quality.MeanAbsGrowthErrorStructured };
 }
 
+// The movable mask of the merged mesh (Solve/Sweeps.h): the interior points not pinned and,
+// with boundary sliding, the boundary points that may slide (Solve/BoundarySliding.h). A
+// point of a line cell (OnLineCell) stays fixed unless it is on the boundary.
+std::vector<std::uint8_t> MovablePoints(vtkElasticQuadSmoother* filter, const QuadMesh& mesh,
+  const std::vector<Vector2>& positions, const std::vector<std::uint8_t>& flags)
+{
+  if (!filter->GetBoundarySliding())
+  {
+    return MovableVertices(mesh, flags); // every flag is PinnedPoint
+  }
+  std::vector<std::uint8_t> pinned(flags.size(), 0);
+  for (std::size_t v = 0; v < flags.size(); ++v)
+  {
+    pinned[v] = (flags[v] & PinnedPoint) || ((flags[v] & OnLineCell) && !mesh.OnBoundary[v]);
+  }
+  std::vector<std::uint8_t> movable = MovableVertices(mesh, pinned);
+  MarkSlidingVertices(mesh, positions, pinned, filter->GetFeatureAngle(), movable);
+  return movable;
+}
+
 // Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort.
 SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, const QuadMesh& mesh,
   const std::vector<double>& size, const std::vector<std::uint8_t>& movable,
@@ -266,7 +287,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
   stage = "smoothing";
   const SmoothingSettings settings = SettingsOf(filter);
   const QualitySummary before = SummarizeQuality(mesh, positions, size);
-  const std::vector<std::uint8_t> movable = MovableVertices(mesh, merged.Pinned);
+  const std::vector<std::uint8_t> movable = MovablePoints(filter, mesh, positions, merged.Pinned);
   const auto start = std::chrono::steady_clock::now();
   const SmoothingResult run = SmoothOnSMP(filter, mesh, size, movable, settings, positions);
   const double seconds =
@@ -656,6 +677,7 @@ int vtkElasticQuadSmoother::SmoothInput(
     options.Fixed.Array = this->GetInputArrayToProcess(1, inputVector, options.Fixed.Association);
   }
   options.GlobalIds = controller != nullptr;
+  options.BoundarySliding = this->BoundarySliding;
   InputPiece piece;
   std::string error;
   try
@@ -777,6 +799,8 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QualityPatience: " << this->QualityPatience << "\n";
   os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
   os << indent << "Untangling: " << (this->Untangling ? "On" : "Off") << "\n";
+  os << indent << "BoundarySliding: " << (this->BoundarySliding ? "On" : "Off") << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";
   os << indent << "ShapePhaseSweeps: " << this->ShapePhaseSweeps << "\n";
   os << indent << "ShapePhaseThreshold: " << this->ShapePhaseThreshold << "\n";

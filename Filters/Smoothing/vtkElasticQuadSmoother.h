@@ -278,6 +278,25 @@ public:
 
   ///@{
   /**
+   * Boundary sliding (not in the paper): when on, boundary points move along the input's
+   * boundary polyline instead of staying fixed, so the cells along the boundary get sized and
+   * shaped too while the domain keeps its outline. Each takes the step of a free point and
+   * goes to the nearest point of the polyline between its two boundary neighbours, after
+   * every sweep of the interior. These stay fixed: corners where the boundary turns by more
+   * than FeatureAngle degrees, points of the Fixed Points mask, of vertex cells (gmsh's
+   * geometric points) and of triangles, points of line cells that are not on the boundary
+   * (embedded curves), and one point of each closed boundary loop without a corner. Line
+   * cells on the boundary no longer pin their points. Default off, feature angle 30.
+   */
+  vtkSetMacro(BoundarySliding, bool);
+  vtkGetMacro(BoundarySliding, bool);
+  vtkBooleanMacro(BoundarySliding, bool);
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Final shape phase (not in the paper): after the sweeps, ShapePhaseSweeps sweeps in which
    * every movable vertex of a quad with Oddy distortion above ShapePhaseThreshold takes the
    * small move (1-10 % of its edge length) that lowers its quads' worst distortion most
@@ -472,6 +491,8 @@ protected:
   int QualityPatience = 10;
   bool OscillationDamping = true;
   bool Untangling = true;
+  bool BoundarySliding = false;
+  double FeatureAngle = 30.0;
   bool PaperPreset = false;
   int ShapePhaseSweeps = 0;
   double ShapePhaseThreshold = 0.5;

@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <gmsh.h>
 
@@ -85,6 +86,10 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   points->SetDataType(VTK_DOUBLE);
   vtkNew<vtkIdTypeArray> nodeTags;
   nodeTags->SetName("GmshNodeTag");
+  // 1 for the nodes gmsh classifies on a geometric point (an entity of dimension 0): the
+  // ends of its curves, which a boundary-sliding run must keep (Fixed Points).
+  vtkNew<vtkUnsignedCharArray> onPoint;
+  onPoint->SetName("GmshGeometricPoint");
   CellsOfOneKind verts, lines, polys;
   try
   {
@@ -101,6 +106,19 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
       points->SetPoint(static_cast<vtkIdType>(i), &coordinates[3 * i]);
       nodeTags->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(tags[i]));
       pointOfTag[tags[i]] = static_cast<vtkIdType>(i);
+    }
+    onPoint->SetNumberOfTuples(static_cast<vtkIdType>(tags.size()));
+    onPoint->FillValue(0);
+    gmsh::vectorpair geometricPoints;
+    gmsh::model::getEntities(geometricPoints, 0);
+    for (const auto& [dim, tag] : geometricPoints)
+    {
+      std::vector<std::size_t> onEntity;
+      gmsh::model::mesh::getNodes(onEntity, coordinates, parametric, dim, tag, false, false);
+      for (const std::size_t node : onEntity)
+      {
+        onPoint->SetValue(pointOfTag.at(node), 1);
+      }
     }
     gmsh::vectorpair entities;
     gmsh::model::getEntities(entities);
@@ -174,6 +192,7 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
 
   output->SetPoints(points);
   output->GetPointData()->AddArray(nodeTags);
+  output->GetPointData()->AddArray(onPoint);
   output->SetVerts(verts.Cells);
   output->SetLines(lines.Cells);
   output->SetPolys(polys.Cells);

@@ -7,6 +7,9 @@
  * 3-node triangles and 4-node quads as polygons. What a solver needs to find its way back is
  * kept as arrays:
  * - point array "GmshNodeTag": the node's tag;
+ * - point array "GmshGeometricPoint": 1 for a node on a geometric point (an entity of
+ *   dimension 0, where gmsh's curves end), else 0; the Fixed Points mask that keeps those
+ *   nodes in place when the smoother's boundary points slide;
  * - cell arrays "GmshElementTag", "GmshEntityDimension", "GmshEntityTag" (the geometric
  *   entity the element is classified on) and "GmshPhysicalTag" (the entity's first physical
  *   group, 0 for none);

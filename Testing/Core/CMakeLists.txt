@@ -8,6 +8,7 @@ add_executable(ElasticQuadCoreTests
   TestMeshes.cxx
   BaselineObjectivesTest.cxx
   BaselineSweepsTest.cxx
+  BoundarySlidingTest.cxx
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   LocalSizeTest.cxx

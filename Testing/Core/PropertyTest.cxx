@@ -3,7 +3,9 @@
 //
 //   - a valid input (every quad strictly convex) gives a valid output;
 //   - a tangled input never gets more inverted cells (and QualitySummary counts them right);
-//   - boundary, pinned and unused vertices are unchanged bit for bit;
+//   - boundary, pinned and unused vertices are unchanged bit for bit (in the boundary-sliding
+//     lines: boundary vertices stay on the input's boundary, and corners sharper than the
+//     feature angle are unchanged bit for bit);
 //   - every coordinate stays finite;
 //   - one and two threads give the same result bit for bit.
 //
@@ -15,6 +17,7 @@
 #include "RandomMeshes.h"
 
 #include "Quality/QualityMeasures.h"
+#include "Solve/BoundarySliding.h"
 #include "Solve/Sweeps.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +42,8 @@ struct SmoothingConfiguration
 {
   const char* Name;
   std::function<void(SmoothingSettings&)> Apply;
+  /// >= 0: boundary vertices slide (MarkSlidingVertices with this feature angle).
+  double SlideFeatureAngle = -1.0;
 };
 
 const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
@@ -61,6 +66,9 @@ const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
     { "product/jacobi", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Product; s.Mode = SweepMode::Jacobi; } },
     { "product/colored-gauss-seidel", [](SmoothingSettings& s) { s.Method = SmoothingMethod::Product; s.Mode = SweepMode::ColoredGaussSeidel; } },
     { "colored-gauss-seidel/no-untangling", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; s.Untangle = false; } },
+    { "colored-gauss-seidel/slide-boundary",
+      [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; }, 30.0 },
+    { "jacobi/slide-boundary", [](SmoothingSettings& s) { s.Mode = SweepMode::Jacobi; }, 30.0 },
   };
   return configurations;
 }
@@ -133,12 +141,76 @@ struct RunOutcome
 };
 
 RunOutcome Run(const QuadMesh& mesh, const RandomMesh& random, const SmoothingSettings& settings,
-  int threads)
+  double slideFeatureAngle, int threads)
 {
   RunOutcome outcome{ random.Mesh.Positions, {} };
-  outcome.Result = SmoothMesh(mesh, random.Mesh.Size, MovableVertices(mesh, random.Pinned),
-    settings, ThreadedFor(threads), nullptr, outcome.Positions);
+  std::vector<std::uint8_t> movable = MovableVertices(mesh, random.Pinned);
+  if (slideFeatureAngle >= 0.0)
+  {
+    MarkSlidingVertices(mesh, random.Mesh.Positions, random.Pinned, slideFeatureAngle, movable);
+  }
+  outcome.Result = SmoothMesh(
+    mesh, random.Mesh.Size, movable, settings, ThreadedFor(threads), nullptr, outcome.Positions);
   return outcome;
+}
+
+// For the boundary-sliding lines, from the quad list alone: the input's boundary sides, and
+// for each vertex whether it may slide at all (unpinned, on exactly two boundary sides, where
+// the boundary turns by at most `featureAngle` degrees, with a small margin for rounding).
+struct BoundaryReference
+{
+  std::vector<std::pair<Index, Index>> Sides;
+  std::vector<std::uint8_t> MaySlide;
+};
+BoundaryReference ReferenceBoundary(const RandomMesh& random, double featureAngle)
+{
+  const PlanarMesh& mesh = random.Mesh;
+  std::map<std::pair<Index, Index>, int> uses;
+  for (const Quad& quad : mesh.Quads)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      ++uses[{ std::min(quad[i], quad[(i + 1) % 4]), std::max(quad[i], quad[(i + 1) % 4]) }];
+    }
+  }
+  BoundaryReference reference;
+  std::vector<std::vector<Index>> ends(mesh.Positions.size());
+  for (const auto& [side, count] : uses)
+  {
+    if (count == 1)
+    {
+      reference.Sides.push_back(side);
+      ends[side.first].push_back(side.second);
+      ends[side.second].push_back(side.first);
+    }
+  }
+  reference.MaySlide.assign(mesh.Positions.size(), 0);
+  for (std::size_t v = 0; v < ends.size(); ++v)
+  {
+    if (ends[v].size() == 2 && !random.Pinned[v])
+    {
+      const Vector2 in = mesh.Positions[v] - mesh.Positions[ends[v][0]];
+      const Vector2 out = mesh.Positions[ends[v][1]] - mesh.Positions[v];
+      const double turn =
+        std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)) * 180.0 / M_PI;
+      reference.MaySlide[v] = turn <= featureAngle + 1e-6 ? 1 : 0;
+    }
+  }
+  return reference;
+}
+
+// Distance from p to the nearest input boundary side, written out.
+double DistanceToBoundary(
+  const Vector2& p, const PlanarMesh& mesh, const BoundaryReference& reference)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : reference.Sides)
+  {
+    const Vector2 ab = mesh.Positions[b] - mesh.Positions[a];
+    const double t = std::clamp((p - mesh.Positions[a]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    nearest = std::min(nearest, (mesh.Positions[a] + t * ab - p).norm());
+  }
+  return nearest;
 }
 
 // Every property of one run; returns what broke ("" when nothing did).
@@ -154,11 +226,28 @@ std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
     settings.Untangle = false;
   }
   settings.MaximumSweeps = sweepCap;
-  const RunOutcome one = Run(mesh, random, settings, 1);
-  const RunOutcome two = Run(mesh, random, settings, 2);
-  const std::vector<Vector2>& input = random.Mesh.Positions;
-  const std::vector<std::uint8_t> fixed = FixedVertices(random);
   std::ostringstream problems;
+  const double slide = configuration.SlideFeatureAngle;
+  const RunOutcome one = Run(mesh, random, settings, slide, 1);
+  const RunOutcome two = Run(mesh, random, settings, slide, 2);
+  const std::vector<Vector2>& input = random.Mesh.Positions;
+  std::vector<std::uint8_t> fixed = FixedVertices(random);
+  BoundaryReference boundary;
+  if (slide >= 0.0)
+  {
+    boundary = ReferenceBoundary(random, slide);
+    for (std::size_t v = 0; v < input.size(); ++v)
+    {
+      fixed[v] = fixed[v] && !boundary.MaySlide[v];
+      // Rounding in a + t (b - a): a few ulps of the coordinates' magnitude.
+      const double tolerance = 1e-12 * (input[v].norm() + random.Mesh.Size[v]);
+      if (boundary.MaySlide[v] &&
+        DistanceToBoundary(one.Positions[v], random.Mesh, boundary) > tolerance)
+      {
+        problems << "sliding vertex " << v << " left the boundary; ";
+      }
+    }
+  }
   for (std::size_t v = 0; v < input.size(); ++v)
   {
     const Vector2& p = one.Positions[v];

@@ -192,6 +192,54 @@ TEST(GmshInput, AnEmbeddedLineStaysWhereItIs)
   EXPECT_EQ(run.Output->GetPointData()->GetArray("DesiredSize"), nullptr);
 }
 
+TEST(GmshInput, WithBoundarySlidingBoundaryLinesSlideAndTheRestStays)
+{
+  // A 6 x 6 grid whose bottom side's points are bunched to the left, with gmsh's kind of
+  // cells: the bottom side as line cells, an embedded line across the interior and a vertex
+  // cell in the middle of the bottom side. With sliding the bottom points slide along it,
+  // the vertex cell's point, the embedded line and the corners stay; without, the whole
+  // boundary stays.
+  auto input = MakeGrid(6, 6, 0.2);
+  for (vtkIdType i = 1; i < 6; ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    x[0] = 6.0 * (i / 6.0) * (i / 6.0);
+    input->GetPoints()->SetPoint(i, x);
+  }
+  vtkNew<vtkCellArray> lines;
+  for (vtkIdType i = 0; i < 6; ++i)
+  {
+    const vtkIdType side[2] = { i, i + 1 };
+    lines->InsertNextCell(2, side);
+  }
+  const vtkIdType embedded[3] = { 8, 9, 10 };
+  lines->InsertNextCell(3, embedded);
+  input->SetLines(lines);
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType middle = 3;
+  verts->InsertNextCell(1, &middle);
+  input->SetVerts(verts);
+
+  const Outcome fixed = Smooth(input);
+  ASSERT_TRUE(fixed.Errors.empty()) << fixed.Errors.front();
+  EXPECT_TRUE(SamePointsBitwise(input, fixed.Output, BoundaryPoints(input)));
+  const Outcome slid = Smooth(input, [](vtkElasticQuadSmoother* s) { s->BoundarySlidingOn(); });
+  ASSERT_TRUE(slid.Errors.empty()) << slid.Errors.front();
+  EXPECT_TRUE(SamePointsBitwise(input, slid.Output, { 0, 3, 6, 42, 48, 8, 9, 10 }));
+  for (const vtkIdType p : { 1, 2, 4, 5 })
+  {
+    double before[3], after[3];
+    input->GetPoint(p, before);
+    slid.Output->GetPoint(p, after);
+    EXPECT_NE(after[0], before[0]) << "bottom point " << p << " did not slide";
+    EXPECT_EQ(after[1], 0.0) << "bottom point " << p << " left the bottom side";
+  }
+  EXPECT_EQ(CountInvertedQuads(slid.Output), 0);
+  EXPECT_LT(
+    Summary(slid.Output, 1, "MeanSideSizeError"), Summary(fixed.Output, 1, "MeanSideSizeError"));
+}
+
 TEST(GmshInput, SizeSources)
 {
   auto input = MakeGrid(5, 5, 0.2);

@@ -35,6 +35,13 @@ add_test(NAME gmsh.quadsmooth_msh_to_msh
     && \"$0\" '${out}/out.msh' '${out}/again.vtp' -q" "$<TARGET_FILE:quadsmooth>")
 add_test(NAME gmsh.quadsmooth_msh_needs_a_msh_input
   COMMAND sh -c "\"$0\" '${PROJECT_SOURCE_DIR}/Data/l_shape.vtp' '${out}/no.msh' 2>&1; test $? -eq 2" "$<TARGET_FILE:quadsmooth>")
+# --slide-boundary on a .msh: the reader's GmshGeometricPoint (the ends of gmsh's curves)
+# becomes the Fixed Points mask, as the metrics record.
+add_test(NAME gmsh.quadsmooth_slide_boundary
+  COMMAND sh -c "mkdir -p '${out}' && \"$0\" '${msh}' '${out}/slid.msh' --slide-boundary --metrics '${out}/slid.json' -q \
+    && grep -q '\"fixed_array\": \"GmshGeometricPoint\"' '${out}/slid.json' \
+    && grep -q '\"boundary_sliding\": true' '${out}/slid.json'" "$<TARGET_FILE:quadsmooth>")
+set_tests_properties(gmsh.quadsmooth_slide_boundary PROPERTIES FIXTURES_REQUIRED gmsh_meshes LABELS gmsh)
 set_tests_properties(gmsh.quadsmooth_msh_to_msh gmsh.quadsmooth_msh_needs_a_msh_input PROPERTIES
   FIXTURES_REQUIRED gmsh_meshes LABELS gmsh)
 set_tests_properties(gmsh.quadsmooth_msh_needs_a_msh_input PROPERTIES

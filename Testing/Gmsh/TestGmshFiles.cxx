@@ -18,7 +18,10 @@
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -44,6 +47,8 @@ struct GmshModel
   std::map<std::pair<int, int>, std::string> PhysicalNames;
   /// node tags on curves and points (classified on entities of dimension < 2)
   std::vector<std::size_t> BoundaryNodes;
+  /// node tags on points (entities of dimension 0: where curves end)
+  std::vector<std::size_t> PointNodes;
 };
 
 GmshModel OpenWithGmsh(const std::string& path)
@@ -76,6 +81,10 @@ GmshModel OpenWithGmsh(const std::string& path)
       std::vector<std::size_t> onEntity;
       gmsh::model::mesh::getNodes(onEntity, coordinates, parametric, dim, tag, false, false);
       model.BoundaryNodes.insert(model.BoundaryNodes.end(), onEntity.begin(), onEntity.end());
+      if (dim == 0)
+      {
+        model.PointNodes.insert(model.PointNodes.end(), onEntity.begin(), onEntity.end());
+      }
     }
   }
   gmsh::vectorpair groups;
@@ -133,13 +142,22 @@ int CountInvertedQuads(vtkPolyData* mesh)
 }
 
 // gmsh file -> reader -> smoother (defaults: no size array in a .msh, so the mesh's own
-// size) -> writer into `written`; the output's QualitySummary, or null if the write failed.
-vtkSmartPointer<vtkDoubleArray> SmoothIntoMsh(const std::string& path, const std::string& written)
+// size; with `slide`, boundary sliding with the reader's GmshGeometricPoint as the Fixed
+// Points mask) -> writer into `written`; the output's QualitySummary, or null if the write
+// failed.
+vtkSmartPointer<vtkDoubleArray> SmoothIntoMsh(
+  const std::string& path, const std::string& written, bool slide = false)
 {
   vtkNew<vtkGmshReader> reader;
   reader->SetFileName(path.c_str());
   vtkNew<vtkElasticQuadSmoother> smoother;
   smoother->SetInputConnection(reader->GetOutputPort());
+  if (slide)
+  {
+    smoother->BoundarySlidingOn();
+    smoother->SetInputArrayToProcess(
+      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "GmshGeometricPoint");
+  }
   vtkNew<vtkGmshWriter> writer;
   writer->SetInputConnection(smoother->GetOutputPort());
   writer->SetFileName(written.c_str());
@@ -275,6 +293,68 @@ TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
   EXPECT_GT(moved, before.Nodes.size() / 4) << "the quads' interior nodes must have moved";
   EXPECT_EQ(CountInvertedQuads(Read(written)), 0) << "no quad or triangle inverted";
   std::remove(written.c_str());
+}
+
+// Boundary sliding on the channel (straight walls, a spline bump, physical curves, no point
+// elements): the nodes on gmsh's curves move along the input's boundary polyline, the nodes
+// on its geometric points (the curves' ends, GmshGeometricPoint) stay bit for bit, the file
+// keeps its elements and groups, and the cells come out better than with the boundary fixed.
+TEST(GmshBoundarySliding, CurveNodesSlideAlongTheBoundaryAndTheCurveEndsStay)
+{
+  const std::string path = MeshPath("channel_with_groups-ascii");
+  const std::string fixedOut = testing::TempDir() + "/fixed-boundary.msh";
+  const std::string slidOut = testing::TempDir() + "/slid-boundary.msh";
+  vtkSmartPointer<vtkDoubleArray> fixed = SmoothIntoMsh(path, fixedOut);
+  vtkSmartPointer<vtkDoubleArray> slid = SmoothIntoMsh(path, slidOut, true);
+  ASSERT_NE(fixed, nullptr);
+  ASSERT_NE(slid, nullptr);
+  EXPECT_EQ(slid->GetComponent(1, 6), 0.0) << "inverted cells";
+  EXPECT_LT(slid->GetComponent(1, 1), slid->GetComponent(0, 1)) << "p99 Oddy must improve";
+  EXPECT_LT(slid->GetComponent(1, 0), fixed->GetComponent(1, 0)) << "mean Oddy, against fixed";
+  EXPECT_LT(slid->GetComponent(1, 2), fixed->GetComponent(1, 2))
+    << "mean side error, against fixed";
+
+  const GmshModel before = OpenWithGmsh(path);
+  const GmshModel after = OpenWithGmsh(slidOut);
+  EXPECT_EQ(after.Elements, before.Elements);
+  EXPECT_EQ(after.Physicals, before.Physicals);
+  ASSERT_GE(before.PointNodes.size(), 6u);
+  for (const std::size_t tag : before.PointNodes)
+  {
+    EXPECT_EQ(after.Nodes.at(tag), before.Nodes.at(tag))
+      << "node " << tag << " on a geometric point";
+  }
+  // The input's boundary: every line element's segment, as gmsh wrote it.
+  std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> segments;
+  for (const auto& [entity, blocks] : before.Elements)
+  {
+    for (const auto& [type, tags, nodes] : blocks)
+    {
+      for (std::size_t i = 0; type == 1 && i + 1 < nodes.size(); i += 2)
+      {
+        segments.emplace_back(before.Nodes.at(nodes[i]), before.Nodes.at(nodes[i + 1]));
+      }
+    }
+  }
+  std::size_t moved = 0;
+  for (const std::size_t tag : before.BoundaryNodes)
+  {
+    const auto& p = after.Nodes.at(tag);
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : segments)
+    {
+      const double ab[2] = { b[0] - a[0], b[1] - a[1] };
+      const double t = std::clamp(((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) /
+          (ab[0] * ab[0] + ab[1] * ab[1]), 0.0, 1.0);
+      nearest = std::min(nearest, std::hypot(a[0] + t * ab[0] - p[0], a[1] + t * ab[1] - p[1]));
+    }
+    EXPECT_LE(nearest, 1e-13) << "boundary node " << tag << " left the boundary";
+    moved += p != before.Nodes.at(tag);
+  }
+  EXPECT_GT(moved, before.BoundaryNodes.size() / 3) << "of " << before.BoundaryNodes.size();
+  EXPECT_EQ(CountInvertedQuads(Read(slidOut)), 0);
+  std::remove(fixedOut.c_str());
+  std::remove(slidOut.c_str());
 }
 
 TEST(GmshWriter, AFailedWriteLeavesAnExistingFileUntouched)

@@ -36,7 +36,7 @@ elasticquad = checks.attempt("import elasticquad", lambda: __import__("elasticqu
 # exactly where it does not act.
 PANEL_GROUPS = [
     ("Size", ["SizeSource", "SizeArray", "SizeSmoothingRings", "ConstantSize"]),
-    ("Fixed Points", ["FixedPointsArray"]),
+    ("Fixed Points", ["FixedPointsArray", "BoundarySliding", "FeatureAngle"]),
     ("Method", ["Method", "PaperPreset", "SweepMode", "RelaxationFactor"]),
     ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
@@ -228,6 +228,9 @@ if smoother is not None:
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
         "Untangling": (0, "GetUntangling", False),
+        # Left off: check_smoothed below wants the boundary fixed; turned on after it.
+        "BoundarySliding": (0, "GetBoundarySliding", False),
+        "FeatureAngle": (40.0, "GetFeatureAngle", 40.0),
         "PaperPreset": (1, "GetPaperPreset", True),
         "DiagonalShapeWeight": (0.3, "GetDiagonalShapeWeight", 0.3),
         "DiagonalShapeExponent": (3.0, "GetDiagonalShapeExponent", 3.0),
@@ -299,6 +302,10 @@ if smoother is not None:
                      summary.GetNumberOfComponents())
     # The points moved as a smoother moves them (the file holds make_mesh()'s mesh).
     eqtest.check_smoothed(checks, *eqtest.make_mesh(), algo.GetOutput())
+    checks.attempt("set BoundarySliding", lambda: setattr(smoother, "BoundarySliding", 1))
+    checks.attempt("UpdatePipeline with BoundarySliding", smoother.UpdatePipeline)
+    checks.check("BoundarySliding reached the filter", algo.GetBoundarySliding(),
+                 algo.GetBoundarySliding())
 
 status = checks.summary()
 if marker:

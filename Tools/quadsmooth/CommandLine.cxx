@@ -252,6 +252,13 @@ const std::vector<OptionSpec>& OptionTable()
         o.NoUntangling = true;
         return {};
       } },
+    { "--slide-boundary", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.SlideBoundary = true;
+        return {};
+      } },
+    // The filter's clamp, so what the metrics print is what ran.
+    RealOption("--feature-angle", 0.0, 180.0, "a number from 0 to 180", &Options::FeatureAngle),
     RealOption("--shape-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::ShapeWeight),
     RealOption("--shape-exponent", 1.0, 4.0, "a number from 1 to 4", &Options::ShapeExponent),
     IntegerOption(
@@ -657,6 +664,12 @@ Options (before or after the paths; '--name=value' also works):
                           around the moving vertex and B (filter default 2; not in the paper)
   --no-untangling         leave inverted input cells to the smoothing (default: untangle
                           them first; not in the paper)
+  --slide-boundary        boundary nodes slide along the input's boundary polyline instead
+                          of staying fixed; corners sharper than --feature-angle (default
+                          30 degrees), fixed points, gmsh's geometric points (the ends of
+                          its curves) and one node of each closed loop without a corner
+                          stay (default: boundary fixed; not in the paper)
+  --feature-angle DEG     with --slide-boundary: the boundary turn that makes a corner
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
                           m_d D + 1 + m_s D^p (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)

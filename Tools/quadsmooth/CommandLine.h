@@ -59,6 +59,7 @@ struct Options
   std::optional<double> Relaxation;
   std::optional<double> DiagonalWeight;
   std::optional<double> DistortionBound;
+  std::optional<double> FeatureAngle;
   std::optional<double> ShapeWeight;
   std::optional<double> ShapeExponent;
   std::optional<int> ShapePhaseSweeps;
@@ -68,6 +69,7 @@ struct Options
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
   bool NoUntangling = false;
+  bool SlideBoundary = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;
 

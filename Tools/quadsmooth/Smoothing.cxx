@@ -53,7 +53,22 @@ std::string CheckArrays(vtkPolyData* mesh, const Options& options)
   return {};
 }
 
-void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
+// The Fixed Points mask: --fixed-array, or for a boundary-sliding run on a gmsh mesh the
+// reader's GmshGeometricPoint, so the nodes where gmsh's curves end stay where gmsh put
+// them; "" for none.
+std::string FixedArrayName(const Options& options, vtkPolyData* mesh)
+{
+  if (options.FixedArray)
+  {
+    return *options.FixedArray;
+  }
+  const char* const geometricPoints = "GmshGeometricPoint";
+  return options.SlideBoundary && mesh->GetPointData()->GetAbstractArray(geometricPoints)
+    ? geometricPoints
+    : "";
+}
+
+void Configure(vtkElasticQuadSmoother* smoother, const Options& options, vtkPolyData* mesh)
 {
   smoother->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, options.SizeArray.c_str());
@@ -61,10 +76,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->SetSizeSourceToPointArray();
   }
-  if (options.FixedArray)
+  if (const std::string fixed = FixedArrayName(options, mesh); !fixed.empty())
   {
     smoother->SetInputArrayToProcess(
-      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, options.FixedArray->c_str());
+      1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, fixed.c_str());
   }
   if (options.Method)
   {
@@ -114,6 +129,11 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
   {
     smoother->UntanglingOff();
   }
+  smoother->SetBoundarySliding(options.SlideBoundary);
+  if (options.FeatureAngle)
+  {
+    smoother->SetFeatureAngle(*options.FeatureAngle);
+  }
   if (options.ShapeWeight)
   {
     smoother->SetDiagonalShapeWeight(*options.ShapeWeight);
@@ -135,11 +155,11 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options)
 
 // Read back from the filter, not from the options, so the metrics record what actually ran
 // (including defaults the user did not set).
-Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options)
+Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options, const std::string& fixed)
 {
   return Json::object({
     { "size_array", options.SizeArray },
-    { "fixed_array", options.FixedArray ? Json(*options.FixedArray) : Json() },
+    { "fixed_array", fixed.empty() ? Json() : Json(fixed) },
     { "method", vtkElasticQuadSmoother::GetMethodName(s->GetMethod()) },
     { "sweep", vtkElasticQuadSmoother::GetSweepModeName(s->GetSweepMode()) },
     { "max_sweeps", s->GetMaximumNumberOfSweeps() },
@@ -148,6 +168,8 @@ Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options)
     { "quality_patience", s->GetEffectiveQualityPatience() },
     { "oscillation_damping", s->GetEffectiveOscillationDamping() },
     { "untangling", s->GetEffectiveUntangling() },
+    { "boundary_sliding", s->GetBoundarySliding() },
+    { "feature_angle", JsonNumber(s->GetFeatureAngle()) },
     { "threads", s->GetNumberOfThreads() },
     { "relaxation", JsonNumber(s->GetRelaxationFactor()) },
     { "diagonal_weight", JsonNumber(s->GetDiagonalWeight()) },
@@ -223,8 +245,8 @@ SmoothingOutcome Smooth(
   }
 
   vtkNew<vtkElasticQuadSmoother> smoother;
-  Configure(smoother, options);
-  outcome.Settings = EffectiveSettings(smoother, options);
+  Configure(smoother, options, input);
+  outcome.Settings = EffectiveSettings(smoother, options, FixedArrayName(options, input));
   vtkNew<ErrorCapture> capture;
   capture->Observe(smoother);
   progress.Watch(smoother);

@@ -196,9 +196,9 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     }
     const Index m = static_cast<Index>(merged.Points.size() - 1);
     merged.PointOf[entry.Piece][entry.Local] = m;
-    if (!piece.Pinned.empty() && piece.Pinned[entry.Local])
+    if (!piece.Pinned.empty())
     {
-      merged.Pinned[m] = 1;
+      merged.Pinned[m] |= piece.Pinned[entry.Local];
     }
     if (sizes)
     {

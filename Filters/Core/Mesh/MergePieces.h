@@ -26,7 +26,9 @@ struct MeshPiece
   /// What makes two points of different pieces the same point: a global id per point, or
   /// empty to take equal coordinates (bit for bit) as the same point.
   std::vector<std::int64_t> Identity;
-  std::vector<std::uint8_t> Pinned; ///< non-zero: the point must not move; empty: none
+  /// Flags per point, the caller's (0: none; the VTK filter's are ElasticQuadPiece::PointFlag),
+  /// merged by bitwise OR; empty: none.
+  std::vector<std::uint8_t> Pinned;
   std::vector<double> Size;         ///< desired size per point; empty: none given
   std::vector<Quad> Quads;          ///< in the piece's point numbers, orientation as given
 };
@@ -35,7 +37,7 @@ struct MeshPiece
 struct MergedMesh
 {
   std::vector<Vector3> Points;
-  std::vector<std::uint8_t> Pinned; ///< one per point: pinned in any piece
+  std::vector<std::uint8_t> Pinned; ///< one per point: the OR of its pieces' flags
   std::vector<double> Size;         ///< one per point, or empty when no piece gave sizes
   /// Each quad rotated so its smallest point comes first (its cyclic order, so its
   /// orientation, kept), all sorted.

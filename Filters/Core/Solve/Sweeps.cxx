@@ -1,6 +1,7 @@
 #include "Solve/Sweeps.h"
 
 #include "Quality/StoppingRule.h"
+#include "Solve/BoundarySliding.h"
 #include "Solve/Guard.h"
 #include "Solve/OscillationDamping.h"
 #include "Solve/VertexStep.h"
@@ -190,28 +191,38 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
 {
   SmoothingResult result;
+  // The sliding boundary vertices get their own pass after each sweep (BoundarySliding.h);
+  // everything else sees them as fixed.
+  BoundarySlider slider(mesh, positions, movable);
+  std::vector<std::uint8_t> freeOnly;
+  if (!slider.Empty())
+  {
+    freeOnly = movable;
+    std::replace(freeOnly.begin(), freeOnly.end(), SlidesAlongBoundary, std::uint8_t(0));
+  }
+  const std::vector<std::uint8_t>& freeVertices = slider.Empty() ? movable : freeOnly;
   if (settings.Untangle) // does nothing on a mesh without inverted cells
   {
     result.UntanglingSweeps =
-      UntangleMesh(mesh, movable, settings.Untangling, parallelFor, positions).Sweeps;
+      UntangleMesh(mesh, freeVertices, settings.Untangling, parallelFor, positions).Sweeps;
   }
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
   std::vector<Index> movableList;
   movableList.reserve(
-    std::count_if(movable.begin(), movable.end(), [](std::uint8_t m) { return m != 0; }));
+    std::count_if(freeVertices.begin(), freeVertices.end(), [](std::uint8_t m) { return m != 0; }));
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
-    if (movable[v])
+    if (freeVertices[v])
     {
       movableList.push_back(v);
     }
   }
-  const bool anyMovable = !movableList.empty();
+  const bool anyMovable = !movableList.empty() || !slider.Empty();
   std::vector<std::vector<Index>> colorClasses;
   if (settings.Mode == SweepMode::ColoredGaussSeidel)
   {
-    const std::vector<int> color = ColorMovableVertices(mesh, movable);
+    const std::vector<int> color = ColorMovableVertices(mesh, freeVertices);
     std::vector<std::size_t> classSizes;
     for (const Index v : movableList)
     {
@@ -251,6 +262,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     keeper.emplace(
       mesh, size, settings.QualityPatience, settings.QualityPlateau, positions, parallelFor);
   }
+  VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {
     switch (settings.Mode)
@@ -265,6 +277,15 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       case SweepMode::ColoredGaussSeidel:
         result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
         break;
+    }
+    if (!slider.Empty())
+    {
+      result.LargestRelativeMove = std::max(result.LargestRelativeMove,
+        slider.Sweep(mesh, size, settings, sliderSprings, positions));
+      if (settings.Mode == SweepMode::Jacobi)
+      {
+        slider.CopyPositions(positions, next);
+      }
     }
     damping.EndSweep(parallelFor);
     result.Sweeps = sweep;
@@ -294,7 +315,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   }
   if (!result.Aborted && settings.MaximumSweeps > 0)
   {
-    result.ShapePhaseMoves = RunShapePhase(mesh, size, movable, settings.ShapePhase, positions);
+    result.ShapePhaseMoves =
+      RunShapePhase(mesh, size, freeVertices, settings.ShapePhase, positions);
   }
   return result;
 }

@@ -45,8 +45,10 @@ struct SmoothingResult
   Index ShapePhaseMoves = 0;
 };
 
-/// Moves the Movable vertices of `positions` in place. The observer sees every sweep; with
-/// QualityPatience the positions left are those of the best sweep, also after an abort.
+/// Moves the movable vertices of `positions` in place: those marked 1 freely, those marked
+/// SlidesAlongBoundary (Solve/BoundarySliding.h) along the boundary. The observer sees every
+/// sweep; with QualityPatience the positions left are those of the best sweep, also after an
+/// abort.
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions);
