@@ -81,6 +81,14 @@ foreach (ranks IN ITEMS 2 3)
     "${PROJECT_SOURCE_DIR}/Data" ${sample_meshes})
   set_tests_properties(Python.Distributed.pvbatch.mpi${ranks} PROPERTIES PROCESSORS 2)
 endforeach ()
+# Boundary sliding on 2 ranks: the boundary moves too, still the serial result bit for bit
+# (two_holes: closed loops without a corner, whose fixed vertex must not depend on the cut).
+elasticquad_python_test(Python.Distributed.pvbatch.mpi2.sliding
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" holdout_channel.vtp two_holes.vtp)
+set_tests_properties(Python.Distributed.pvbatch.mpi2.sliding PROPERTIES PROCESSORS 2
+  ENVIRONMENT "${test_env};ELASTICQUAD_TEST_BOUNDARY_SLIDING=1")
 elasticquad_python_test(Python.Distributed.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
   "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" 2 "${distributed_script}"

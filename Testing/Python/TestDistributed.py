@@ -4,7 +4,8 @@ DATA_DIR MESH...`, or as `pvpython TestDistributed.py --server PORT DATA_DIR MES
 the serial result bit for bit, point by point, matched through an "Ids" point array made
 before the cut. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
 makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
-written in parallel and read back.
+written in parallel and read back. With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
+and distributed, has Boundary Sliding on.
 The serial reference is the wrapped filter alone in this process, on the file itself.
 """
 import os
@@ -38,6 +39,8 @@ ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 print("ranks: %d" % ranks)
 checks.check("more than one rank", ranks > 1, ranks)
 data_dir, meshes = arguments[0], arguments[1:]
+sliding = os.environ.get("ELASTICQUAD_TEST_BOUNDARY_SLIDING") == "1"
+print("boundary sliding: %s" % ("on" if sliding else "off"))
 
 
 def serial_result(path):
@@ -49,6 +52,7 @@ def serial_result(path):
     ids.SetCellIds(False)
     smoother = elasticquad.vtkElasticQuadSmoother()
     smoother.SetController(None)  # this process alone
+    smoother.SetBoundarySliding(sliding)
     smoother.SetInputConnection(ids.GetOutputPort())
     smoother.Update()
     return reader.GetOutput(), smoother.GetOutput()
@@ -110,6 +114,10 @@ try:
         checks.check("%s: serial run smoothed it" % mesh,
                      serial.GetNumberOfPoints() == original.GetNumberOfPoints() and
                      summary_rows(serial) is not None)
+        boundary = eqtest.boundary_points(original)
+        slid = [v for v in boundary if original.GetPoint(v) != serial.GetPoint(v)]
+        checks.check("%s: %s" % (mesh, "boundary points slid" if sliding else "boundary fixed"),
+                     bool(slid) == sliding, "%d of %d boundary points moved" % (len(slid), len(boundary)))
         reader = XMLPolyDataReader(FileName=[path])
         ids = GenerateIds(Input=reader, PointIdsArrayName="Ids", GenerateCellIds=0)
         cut = ProcessIdScalars(Input=RedistributeDataSet(Input=ids))
@@ -123,7 +131,8 @@ try:
                               ("%s as polydata" % mesh, surface),
                               ("%s with a ghost layer" % mesh, ghosts),
                               ("%s from a .pvtp" % mesh, parallel_file)):
-            smoother = ElasticQuadSmoother(Input=source)  # noqa: F821 - from LoadPlugin
+            smoother = ElasticQuadSmoother(  # noqa: F821 - from LoadPlugin
+                Input=source, BoundarySliding=int(sliding))
             smoother.UpdatePipeline()
             kind = smoother.GetDataInformation().GetDataClassName()
             expected = "vtkUnstructuredGrid" if source is cut else "vtkPolyData"
