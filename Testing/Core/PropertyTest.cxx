@@ -12,6 +12,7 @@
 // ctest runs a fast subset. The long run and a replay:
 //   ELASTICQUAD_PROPERTY_MESHES=10000 ElasticQuadCoreTests --gtest_filter='Property.*'
 //   ELASTICQUAD_PROPERTY_SEED=1234    ElasticQuadCoreTests --gtest_filter='Property.*'
+//   ELASTICQUAD_PROPERTY_ONLY=slide   (only the lines whose name contains "slide")
 // (scripts/property-test.sh N does the first, split over the cores). Every failure prints
 // its seed, the mesh family and the configuration.
 #include "RandomMeshes.h"
@@ -77,6 +78,15 @@ long EnvironmentNumber(const char* name, long fallback)
 {
   const char* text = std::getenv(name);
   return (text != nullptr && *text != '\0') ? std::strtol(text, nullptr, 10) : fallback;
+}
+
+// ELASTICQUAD_PROPERTY_ONLY=TEXT runs only the configurations whose name contains TEXT (a new
+// line alone, say); unset: all.
+bool Selected(std::size_t c)
+{
+  const char* only = std::getenv("ELASTICQUAD_PROPERTY_ONLY");
+  return only == nullptr || std::string(SmoothingConfigurations()[c].Name).find(only) !=
+    std::string::npos;
 }
 
 // The seeds to run: ELASTICQUAD_PROPERTY_SEED alone (replay), else `count` seeds from
@@ -361,6 +371,10 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
     totals.FixableMeshes += fixable ? 1 : 0;
     for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
     {
+      if (!Selected(c))
+      {
+        continue;
+      }
       Index before = 0;
       Index after = 0;
       Index reachable = 0;
@@ -391,8 +405,13 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
 
 void PrintTotals(const char* what, const Totals& totals, double seconds)
 {
-  std::cout << "property: " << what << ": " << totals.Meshes << " meshes x "
-            << SmoothingConfigurations().size() << " configurations = " << totals.Runs
+  std::size_t selected = 0;
+  for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
+  {
+    selected += Selected(c) ? 1 : 0;
+  }
+  std::cout << "property: " << what << ": " << totals.Meshes << " meshes x " << selected
+            << " configurations = " << totals.Runs
             << " runs, " << totals.Failures << " failures, " << seconds << " s\n";
 }
 
@@ -419,6 +438,10 @@ TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
             << " tangled meshes are fixable (every thrown vertex movable)\n";
   for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
   {
+    if (!Selected(c))
+    {
+      continue;
+    }
     std::cout << "property: " << SmoothingConfigurations()[c].Name << ": inverted cells "
               << totals.InvertedBefore[c] << " -> " << totals.InvertedAfter[c] << " ("
               << totals.InvertedAfter[c] - totals.ReachableAfter[c]
@@ -430,6 +453,10 @@ TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
   // Item 2 of the robustness promise: the default smoother untangles, not only "does not
   // tangle more". Index 3 is the default, colored Gauss-Seidel.
   ASSERT_STREQ(SmoothingConfigurations()[3].Name, "colored-gauss-seidel");
+  if (!Selected(3))
+  {
+    return;
+  }
   EXPECT_LT(totals.InvertedAfter[3], totals.InvertedBefore[3]);
   // With the untangling stage (on by default) every fixable tangle comes out untangled.
   if (EnvironmentNumber("ELASTICQUAD_PROPERTY_NO_UNTANGLING", 0) == 0)
