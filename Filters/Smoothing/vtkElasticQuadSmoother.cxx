@@ -351,7 +351,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
       {
         continue;
       }
-      result.Moved[i] = movable[m];
+      result.Moved[i] = movable[m] ? 1 : 0; // free or sliding
       if (movable[m])
       {
         std::copy_n(smoothed(m).data(), 3, &result.Points[3 * i]);

@@ -240,6 +240,24 @@ TEST(GmshInput, WithBoundarySlidingBoundaryLinesSlideAndTheRestStays)
     Summary(slid.Output, 1, "MeanSideSizeError"), Summary(fixed.Output, 1, "MeanSideSizeError"));
 }
 
+TEST(GmshInput, WithBoundarySlidingAMeshWithoutInteriorPointsStillMoves)
+{
+  // One row of quads: every point is on the boundary, so only sliding points move.
+  auto strip = MakeGrid(6, 1, 0.0);
+  for (vtkIdType i = 1; i < 6; ++i)
+  {
+    double x[3];
+    strip->GetPoint(i, x);
+    x[0] = 6.0 * (i / 6.0) * (i / 6.0);
+    strip->GetPoints()->SetPoint(i, x);
+  }
+  const Outcome slid = Smooth(strip, [](vtkElasticQuadSmoother* s) { s->BoundarySlidingOn(); });
+  ASSERT_TRUE(slid.Errors.empty()) << slid.Errors.front();
+  EXPECT_FALSE(SamePointsBitwise(strip, slid.Output, { 1, 2, 4, 5 }));
+  EXPECT_TRUE(SamePointsBitwise(strip, slid.Output, { 0, 6, 7, 13 })); // the corners
+  EXPECT_EQ(CountInvertedQuads(slid.Output), 0);
+}
+
 TEST(GmshInput, SizeSources)
 {
   auto input = MakeGrid(5, 5, 0.2);
