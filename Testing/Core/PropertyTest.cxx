@@ -23,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -80,13 +81,20 @@ long EnvironmentNumber(const char* name, long fallback)
   return (text != nullptr && *text != '\0') ? std::strtol(text, nullptr, 10) : fallback;
 }
 
-// ELASTICQUAD_PROPERTY_ONLY=TEXT runs only the configurations whose name contains TEXT (a new
-// line alone, say); unset: all.
+// ELASTICQUAD_PROPERTY_ONLY=TEXT runs only the configuration named TEXT if there is one,
+// else those whose name contains TEXT (a new line alone, say); unset: all.
 bool Selected(std::size_t c)
 {
   const char* only = std::getenv("ELASTICQUAD_PROPERTY_ONLY");
-  return only == nullptr || std::string(SmoothingConfigurations()[c].Name).find(only) !=
-    std::string::npos;
+  if (only == nullptr)
+  {
+    return true;
+  }
+  const std::vector<SmoothingConfiguration>& all = SmoothingConfigurations();
+  const bool exact = std::any_of(all.begin(), all.end(),
+    [&](const SmoothingConfiguration& configuration) { return configuration.Name == std::string(only); });
+  const std::string name = all[c].Name;
+  return exact ? name == only : name.find(only) != std::string::npos;
 }
 
 // The seeds to run: ELASTICQUAD_PROPERTY_SEED alone (replay), else `count` seeds from
@@ -389,6 +397,12 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
         totals.FixableBefore[c] += before;
         totals.FixableAfter[c] += after;
         totals.FixableLeftTangled[c] += after > 0 ? 1 : 0;
+        if (after > 0)
+        {
+          std::cout << "property: seed " << seed << " [" << random.Description << "] "
+                    << SmoothingConfigurations()[c].Name << ": a fixable tangle left with "
+                    << after << " inverted cells\n";
+        }
       }
       if (!problems.empty())
       {

@@ -143,7 +143,7 @@ VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings&
         continue; // overflow on coordinates near the largest double
       }
       const int invertedAtTrial = InvertedQuadsAround(star, trial);
-      if (invertedAtTrial > inverted)
+      if (settings.KeepCountAround && invertedAtTrial > inverted)
       {
         continue;
       }
@@ -185,9 +185,9 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
   int sweepsWithoutProgress = 0;
   std::vector<std::uint8_t> active(mesh.NumberOfPoints, 0);
   std::vector<std::uint8_t> visited(mesh.NumberOfPoints, 0);
-  for (int sweep = 1; sweep <= settings.MaximumSweeps && result.InvertedAfter > 0; ++sweep)
-  {
-    // The movable vertices of the quads that touch an inverted quad's vertices.
+  // Marks the movable vertices of the quads that touch an inverted quad's vertices; false
+  // when there are none (every inverted quad is made of fixed vertices only).
+  auto markActive = [&]() {
     std::fill(active.begin(), active.end(), 0);
     bool anyActive = false;
     for (const Quad& quad : mesh.Quads)
@@ -212,9 +212,13 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
         }
       }
     }
-    if (!anyActive)
+    return anyActive;
+  };
+  for (int sweep = 1; sweep <= settings.MaximumSweeps && result.InvertedAfter > 0; ++sweep)
+  {
+    if (!markActive())
     {
-      break; // every inverted quad is made of fixed vertices only
+      break;
     }
     UntangleSweep(mesh, ColorClasses(mesh, active), unitSize, settings, parallelFor, positions);
     result.Sweeps = sweep;
@@ -228,6 +232,30 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
     {
       break;
     }
+  }
+  if (result.InvertedAfter > 0 && settings.EscapeSweeps > 0)
+  {
+    // The lowest count seen is kept (the positions the phase starts from if none is lower),
+    // so the mesh's count never rises.
+    UntangleSettings escape = settings;
+    escape.KeepCountAround = false;
+    std::vector<Vector2> best = positions;
+    for (int sweep = 1; sweep <= settings.EscapeSweeps && result.InvertedAfter > 0; ++sweep)
+    {
+      if (!markActive())
+      {
+        break;
+      }
+      UntangleSweep(mesh, ColorClasses(mesh, active), unitSize, escape, parallelFor, positions);
+      result.EscapeSweeps = sweep;
+      const Index count = CountInvertedQuads(mesh, positions);
+      if (count < result.InvertedAfter)
+      {
+        result.InvertedAfter = count;
+        best = positions;
+      }
+    }
+    positions = std::move(best);
   }
   if (result.Sweeps > 0 && settings.ShapeSweeps > 0)
   {

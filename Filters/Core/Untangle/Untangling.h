@@ -43,12 +43,22 @@ struct UntangleSettings
   /// (delta = 0 where the star is valid): the thrown points get a good shape before the
   /// smoothing starts from them ("simultaneous untangling and smoothing").
   int ShapeSweeps = 10;
+  /// Sweeps of the escape phase, run only when inverted cells are left after the sweeps
+  /// above: the same visits without the rule that the count of inverted quads around the
+  /// vertex may not rise, so a fold that no single count-keeping move can open (two
+  /// neighbours that must pass each other) can still open; the positions with the lowest
+  /// count seen are kept, so the mesh's count still never rises.
+  int EscapeSweeps = 50;
+  /// Whether a visit refuses a step that raises the count of inverted quads around the
+  /// vertex (off only inside the escape phase).
+  bool KeepCountAround = true;
 };
 
 struct UntangleResult
 {
   int Sweeps = 0; ///< untangling sweeps, without the ShapeSweeps
   int ShapeSweeps = 0;
+  int EscapeSweeps = 0;
   Index InvertedBefore = 0;
   Index InvertedAfter = 0;
 };
@@ -69,7 +79,8 @@ int InvertedQuadsAround(const VertexSprings& star, const Vector2& p);
 VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings& settings);
 
 /// The stage: sweeps until no inverted cell is left, MaximumSweeps, or Patience sweeps
-/// without progress, then ShapeSweeps over every vertex visited. Only `movable` vertices move. Returns at once, without touching
+/// without progress, then (only if inverted cells are left) EscapeSweeps, then ShapeSweeps
+/// over every vertex visited. Only `movable` vertices move. Returns at once, without touching
 /// `positions`, when no cell is inverted.
 UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   const UntangleSettings& settings, const ParallelFor& parallelFor,
