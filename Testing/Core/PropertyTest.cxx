@@ -397,7 +397,10 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
         totals.FixableBefore[c] += before;
         totals.FixableAfter[c] += after;
         totals.FixableLeftTangled[c] += after > 0 ? 1 : 0;
-        if (after > 0)
+        // Named where the stage should have untangled it (the no-untangling line leaves
+        // thousands).
+        if (after > 0 && std::string(SmoothingConfigurations()[c].Name).find("no-untangling") ==
+            std::string::npos)
         {
           std::cout << "property: seed " << seed << " [" << random.Description << "] "
                     << SmoothingConfigurations()[c].Name << ": a fixable tangle left with "
