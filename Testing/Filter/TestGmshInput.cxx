@@ -192,6 +192,22 @@ TEST(GmshInput, AnEmbeddedLineStaysWhereItIs)
   EXPECT_EQ(run.Output->GetPointData()->GetArray("DesiredSize"), nullptr);
 }
 
+namespace
+{
+// Moves the inner points of the bottom side of a MakeGrid(6, n) mesh to x = 6 (i / 6)^2:
+// bunched to the left, so the bottom cells are badly sized and sliding has work to do.
+void BunchBottomSide(vtkPolyData* grid)
+{
+  for (vtkIdType i = 1; i < 6; ++i)
+  {
+    double x[3];
+    grid->GetPoint(i, x);
+    x[0] = 6.0 * (i / 6.0) * (i / 6.0);
+    grid->GetPoints()->SetPoint(i, x);
+  }
+}
+} // namespace
+
 TEST(GmshInput, WithBoundarySlidingBoundaryLinesSlideAndTheRestStays)
 {
   // A 6 x 6 grid whose bottom side's points are bunched to the left, with gmsh's kind of
@@ -200,13 +216,7 @@ TEST(GmshInput, WithBoundarySlidingBoundaryLinesSlideAndTheRestStays)
   // the vertex cell's point, the embedded line and the corners stay; without, the whole
   // boundary stays.
   auto input = MakeGrid(6, 6, 0.2);
-  for (vtkIdType i = 1; i < 6; ++i)
-  {
-    double x[3];
-    input->GetPoint(i, x);
-    x[0] = 6.0 * (i / 6.0) * (i / 6.0);
-    input->GetPoints()->SetPoint(i, x);
-  }
+  BunchBottomSide(input);
   vtkNew<vtkCellArray> lines;
   for (vtkIdType i = 0; i < 6; ++i)
   {
@@ -244,13 +254,7 @@ TEST(GmshInput, WithBoundarySlidingAMeshWithoutInteriorPointsStillMoves)
 {
   // One row of quads: every point is on the boundary, so only sliding points move.
   auto strip = MakeGrid(6, 1, 0.0);
-  for (vtkIdType i = 1; i < 6; ++i)
-  {
-    double x[3];
-    strip->GetPoint(i, x);
-    x[0] = 6.0 * (i / 6.0) * (i / 6.0);
-    strip->GetPoints()->SetPoint(i, x);
-  }
+  BunchBottomSide(strip);
   const Outcome slid = Smooth(strip, [](vtkElasticQuadSmoother* s) { s->BoundarySlidingOn(); });
   ASSERT_TRUE(slid.Errors.empty()) << slid.Errors.front();
   EXPECT_FALSE(SamePointsBitwise(strip, slid.Output, { 1, 2, 4, 5 }));
