@@ -209,8 +209,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
   std::vector<Index> movableList;
-  movableList.reserve(
-    std::count_if(freeVertices.begin(), freeVertices.end(), [](std::uint8_t m) { return m != 0; }));
+  movableList.reserve(std::count_if(
+    freeVertices.begin(), freeVertices.end(), [](std::uint8_t m) { return m != 0; }));
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
     if (freeVertices[v])
