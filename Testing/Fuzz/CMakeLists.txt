@@ -17,12 +17,16 @@ target_link_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
 # The filter through VTK (FuzzFilter.cxx): the filter's source and the core's compiled in
 # with the same instrumentation, linked with VTK itself rather than the
 # ElasticQuad::Smoothing library, so libFuzzer sees the coverage of the filter's code too.
+# The module's sources, its VTK class and its private helpers, as Filters/Smoothing lists them.
+set(smoothing_dir "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
 add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx MeshBytes.cxx
-  "${PROJECT_SOURCE_DIR}/Filters/Smoothing/vtkElasticQuadSmoother.cxx" ${core_sources})
+  "${smoothing_dir}/vtkElasticQuadSmoother.cxx" "${smoothing_dir}/PieceExchange.cxx"
+  "${smoothing_dir}/PieceInput.cxx" ${core_sources})
 target_include_directories(ElasticQuadFuzzFilter PRIVATE "${core_dir}"
   "${PROJECT_SOURCE_DIR}/Filters/Smoothing"
   "${PROJECT_BINARY_DIR}/Filters/Smoothing") # ElasticQuadSmoothingModule.h, generated
 target_link_libraries(ElasticQuadFuzzFilter PRIVATE
-  Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::ParallelCore)
 target_compile_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)
 target_link_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)
