@@ -37,6 +37,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -318,7 +319,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       Finding("a coordinate became non-finite");
     }
   }
-  if (SummaryInvertedCells(output, 1) > SummaryInvertedCells(output, 0))
+  // Without a quad nothing is smoothed: the points stay where they were (checked above) and
+  // there is no QualitySummary (ROBUSTNESS.md, "cells but no quad").
+  const bool anyQuad = std::any_of(decoded.Cells.begin(), decoded.Cells.end(),
+    [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4; });
+  if (anyQuad && SummaryInvertedCells(output, 1) > SummaryInvertedCells(output, 0))
   {
     Finding("the number of inverted cells rose");
   }
