@@ -238,11 +238,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
+  // Without a quad nothing is smoothed: the points stay where they were (checked below), the
+  // size array and the mask are not read (as for a rank's empty piece), and there is no
+  // QualitySummary (ROBUSTNESS.md, "cells but no quad").
+  const bool anyQuad = std::any_of(decoded.Cells.begin(), decoded.Cells.end(),
+    [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4; });
   if (numberOfCells > 0)
   {
     // Vertex, line and triangle cells are accepted (they pass through and pin their points).
-    const bool badOnTheVTKSide = maskMode >= 2 || twoComponentSizes ||
-      static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints || !quadsAndTriangles;
+    const bool badArrays = maskMode >= 2 || twoComponentSizes ||
+      static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints;
+    const bool badOnTheVTKSide = (anyQuad && badArrays) || !quadsAndTriangles;
     if (badOnTheVTKSide)
     {
       Finding("a bad mask, size array or cell type was accepted without an error");
@@ -319,10 +325,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       Finding("a coordinate became non-finite");
     }
   }
-  // Without a quad nothing is smoothed: the points stay where they were (checked above) and
-  // there is no QualitySummary (ROBUSTNESS.md, "cells but no quad").
-  const bool anyQuad = std::any_of(decoded.Cells.begin(), decoded.Cells.end(),
-    [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4; });
   if (anyQuad && SummaryInvertedCells(output, 1) > SummaryInvertedCells(output, 0))
   {
     Finding("the number of inverted cells rose");
