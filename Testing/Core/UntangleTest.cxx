@@ -6,6 +6,7 @@
 
 #include "Baselines/VertexStar.h"
 
+#include "RandomMeshes.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -347,5 +348,28 @@ TEST(Untangle, ScaleInvariantBitForBitForPowersOfTwo)
     {
       ASSERT_EQ(scaled[v], Vector2(std::ldexp(1.0, exponent) * reference[v])) << v;
     }
+  }
+}
+
+// The escape phase: three tangles of the 10,000-seed property run (ROBUSTNESS.md §1) that the
+// count-keeping sweeps leave tangled come out untangled with it, and the count is never
+// higher than without it.
+TEST(Untangle, EscapePhaseOpensFoldsThatCountKeepingSweepsLeave)
+{
+  for (const std::uint64_t seed : { 2499u, 5256u, 7314u })
+  {
+    const RandomMesh random = RandomTangledMesh(seed);
+    const QuadMesh mesh = BuildMeshOrFail(random.Mesh);
+    const std::vector<std::uint8_t> movable = MovableVertices(mesh, random.Pinned);
+    UntangleSettings without;
+    without.EscapeSweeps = 0;
+    std::vector<Vector2> stuck = random.Mesh.Positions;
+    const UntangleResult before = UntangleMesh(mesh, movable, without, SerialFor, stuck);
+    std::vector<Vector2> escaped = random.Mesh.Positions;
+    const UntangleResult after = UntangleMesh(mesh, movable, UntangleSettings{}, SerialFor, escaped);
+    EXPECT_GT(before.InvertedAfter, 0) << "seed " << seed << " no longer needs the escape";
+    EXPECT_EQ(after.InvertedAfter, 0) << "seed " << seed;
+    EXPECT_GT(after.EscapeSweeps, 0) << "seed " << seed;
+    EXPECT_EQ(CountInvertedQuads(mesh, escaped), 0) << "seed " << seed;
   }
 }
