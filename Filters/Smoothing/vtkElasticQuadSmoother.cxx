@@ -323,6 +323,40 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
       measured[v] = frame.Frame.ToPlane(stored);
     }
   }
+  // Rounding to float points can turn a corner the guard left with a tiny positive area
+  // non-positive. Such a quad's moved points go back to where the input had them, until no
+  // quad is inverted that the input had valid: the count never rises (the input itself is the
+  // end of the worst case). `written` says which points the output takes from the run.
+  std::vector<std::uint8_t> written = movable;
+  for (bool reverted = pointType != VTK_DOUBLE; reverted;)
+  {
+    reverted = false;
+    for (const Quad& quad : mesh.Quads)
+    {
+      if (!IsInvertedQuad(QuadCorners(measured, quad)))
+      {
+        continue;
+      }
+      std::array<Vector2, 4> input;
+      for (int i = 0; i < 4; ++i)
+      {
+        input[i] = frame.Frame.ToPlane(merged.Points[quad[i]]);
+      }
+      if (IsInvertedQuad(input))
+      {
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if (written[quad[i]])
+        {
+          written[quad[i]] = 0;
+          measured[quad[i]] = input[i];
+          reverted = true;
+        }
+      }
+    }
+  }
   const std::size_t numberOfQuads = mesh.Quads.size();
   std::vector<double> oddy(numberOfQuads), sideSize(numberOfQuads), growth(numberOfQuads);
   MeasureCellsInto(mesh, measured, size, { oddy.data(), sideSize.data(), growth.data() });
@@ -351,8 +385,8 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
       {
         continue;
       }
-      result.Moved[i] = movable[m] ? 1 : 0; // free or sliding
-      if (movable[m])
+      result.Moved[i] = written[m] ? 1 : 0; // free or sliding, and kept
+      if (written[m])
       {
         std::copy_n(smoothed(m).data(), 3, &result.Points[3 * i]);
       }
