@@ -9,6 +9,7 @@ add_executable(ElasticQuadCoreTests
   BaselineObjectivesTest.cxx
   BaselineSweepsTest.cxx
   BoundarySlidingTest.cxx
+  EscapeTangles.cxx
   GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   LocalSizeTest.cxx

@@ -6,7 +6,7 @@
 
 #include "Baselines/VertexStar.h"
 
-#include "RandomMeshes.h"
+#include "EscapeTangles.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -352,24 +353,24 @@ TEST(Untangle, ScaleInvariantBitForBitForPowersOfTwo)
 }
 
 // The escape phase: three tangles of the 10,000-seed property run (ROBUSTNESS.md §1) that the
-// count-keeping sweeps leave tangled come out untangled with it, and the count is never
-// higher than without it.
+// count-keeping sweeps leave tangled come out untangled with it.
 TEST(Untangle, EscapePhaseOpensFoldsThatCountKeepingSweepsLeave)
 {
-  for (const std::uint64_t seed : { 2499u, 5256u, 7314u })
+  for (const EscapeTangle& tangle : EscapeTangles())
   {
-    const RandomMesh random = RandomTangledMesh(seed);
-    const QuadMesh mesh = BuildMeshOrFail(random.Mesh);
-    const std::vector<std::uint8_t> movable = MovableVertices(mesh, random.Pinned);
+    SCOPED_TRACE("seed " + std::to_string(tangle.Seed));
+    const QuadMesh mesh = BuildMeshOrFail(tangle.Mesh);
+    const std::vector<std::uint8_t> movable = MovableVertices(mesh, tangle.Pinned);
     UntangleSettings without;
     without.EscapeSweeps = 0;
-    std::vector<Vector2> stuck = random.Mesh.Positions;
+    std::vector<Vector2> stuck = tangle.Mesh.Positions;
     const UntangleResult before = UntangleMesh(mesh, movable, without, SerialFor, stuck);
-    std::vector<Vector2> escaped = random.Mesh.Positions;
+    std::vector<Vector2> escaped = tangle.Mesh.Positions;
     const UntangleResult after = UntangleMesh(mesh, movable, UntangleSettings{}, SerialFor, escaped);
-    EXPECT_GT(before.InvertedAfter, 0) << "seed " << seed << " no longer needs the escape";
-    EXPECT_EQ(after.InvertedAfter, 0) << "seed " << seed;
-    EXPECT_GT(after.EscapeSweeps, 0) << "seed " << seed;
-    EXPECT_EQ(CountInvertedQuads(mesh, escaped), 0) << "seed " << seed;
+    EXPECT_GT(before.InvertedAfter, 0) << "no longer needs the escape";
+    EXPECT_EQ(after.InvertedAfter, 0);
+    EXPECT_GT(after.EscapeSweeps, 0);
+    EXPECT_EQ(CountInvertedQuads(mesh, escaped), 0);
+    ExpectOnlyMovableVerticesMoved(tangle.Mesh.Positions, escaped, movable);
   }
 }
