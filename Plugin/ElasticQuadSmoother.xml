@@ -25,11 +25,13 @@
         sweeps, or Maximum Number Of Sweeps is reached.
         Input: a vtkPolyData or vtkUnstructuredGrid (RedistributeDataSet's output, say) of
         quads lying in one plane (any plane), with an optional one-component point array
-        giving the desired side length at every vertex (Size Source). Triangles, vertex and
-        line cells pass through and their points never move. On pvserver or pvbatch with
-        several ranks the whole mesh is smoothed as one: the result is the serial one. The
-        output is of the input's type. Vertices on the boundary (edges used by a single quad) and vertices flagged in
-        the optional Fixed Points Array never move: their coordinates are copied exactly.
+        giving the desired side length at every vertex (Size Source). The triangles of a
+        quad-dominant mesh are smoothed with the quads (the baselines leave their points
+        fixed); vertex and line cells pass through and their points never move. On pvserver
+        or pvbatch with several ranks the whole mesh is smoothed as one: the result is the
+        serial one. The output is of the input's type. Vertices on the boundary (edges used
+        by a single cell) and vertices flagged in the optional Fixed Points Array never move:
+        their coordinates are copied exactly.
         Clockwise quads are re-oriented, with a warning. Bad input (other cells,
         sizes that are missing, zero, negative or not finite, coordinates that are not
         finite, a non-planar mesh, a quad that names a point twice, an edge shared by more
@@ -73,8 +75,9 @@
         <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
                           optional="1" />
         <Documentation>A vtkPolyData or vtkUnstructuredGrid of quads lying in one plane.
-        Triangles, vertex and line cells (gmsh writes its point and boundary line elements
-        with the mesh) pass through unchanged and their points never move. A point array of
+        Triangles are smoothed with the quads; vertex and line cells (gmsh writes its point
+        and boundary line elements with the mesh) pass through unchanged and their points
+        never move. A point array of
         desired side lengths is optional (Size Source).</Documentation>
       </InputProperty>
 

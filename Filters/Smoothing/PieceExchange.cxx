@@ -12,6 +12,7 @@ namespace
 using ElasticQuad::Index;
 using ElasticQuad::MeshPiece;
 using ElasticQuad::Quad;
+using ElasticQuad::Triangle;
 
 // One tag per message kind, so a message can never be taken for another.
 enum Tag : int
@@ -23,6 +24,7 @@ enum Tag : int
   PiecePinned,
   PieceSize,
   PieceQuads,
+  PieceTriangles,
   ResultHeader,
   ResultError,
   ResultDescription,
@@ -67,7 +69,7 @@ std::string ReceiveString(vtkMultiProcessController* controller, std::size_t siz
   return std::string(text.begin(), text.end());
 }
 
-// Points, quads and Eigen vectors travel as flat arrays of their scalars.
+// Points, cells and Eigen vectors travel as flat arrays of their scalars.
 std::vector<double> FlatPoints(const std::vector<ElasticQuad::Vector3>& points)
 {
   std::vector<double> flat;
@@ -88,15 +90,16 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
   if (controller->GetLocalProcessId() != 0)
   {
     const MeshPiece& mesh = local.Mesh;
-    long header[7] = { static_cast<long>(localError.size()), static_cast<long>(mesh.Points.size()),
+    long header[8] = { static_cast<long>(localError.size()), static_cast<long>(mesh.Points.size()),
       static_cast<long>(mesh.Quads.size()), static_cast<long>(mesh.Identity.size()),
       static_cast<long>(mesh.Pinned.size()), static_cast<long>(mesh.Size.size()),
-      local.PointType };
+      local.PointType, static_cast<long>(mesh.Triangles.size()) };
     if (!localError.empty())
     {
       std::fill(header + 1, header + 6, 0L);
+      header[7] = 0;
     }
-    controller->Send(header, 7, 0, PieceHeader);
+    controller->Send(header, 8, 0, PieceHeader);
     if (!localError.empty())
     {
       SendString(controller, localError, 0, PieceError);
@@ -113,6 +116,13 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
       quads.insert(quads.end(), quad.begin(), quad.end());
     }
     SendVector(controller, quads, 0, PieceQuads);
+    std::vector<Index> triangles;
+    triangles.reserve(3 * mesh.Triangles.size());
+    for (const Triangle& triangle : mesh.Triangles)
+    {
+      triangles.insert(triangles.end(), triangle.begin(), triangle.end());
+    }
+    SendVector(controller, triangles, 0, PieceTriangles);
     return;
   }
   pieces.clear();
@@ -124,8 +134,8 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
   bool typeFromAPiece = !pieces[0].Quads.empty();
   for (int rank = 1; rank < ranks; ++rank)
   {
-    long header[7];
-    controller->Receive(header, 7, rank, PieceHeader);
+    long header[8];
+    controller->Receive(header, 8, rank, PieceHeader);
     if (!typeFromAPiece && header[2] > 0)
     {
       pointType = static_cast<int>(header[6]); // the first piece with quads says
@@ -153,6 +163,13 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
     for (long q = 0; q < header[2]; ++q)
     {
       mesh.Quads[q] = { quads[4 * q], quads[4 * q + 1], quads[4 * q + 2], quads[4 * q + 3] };
+    }
+    std::vector<Index> triangles;
+    ReceiveVector(controller, triangles, 3 * header[7], rank, PieceTriangles);
+    mesh.Triangles.resize(header[7]);
+    for (long t = 0; t < header[7]; ++t)
+    {
+      mesh.Triangles[t] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
     }
   }
 }

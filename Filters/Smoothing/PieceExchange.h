@@ -19,8 +19,9 @@ struct PieceResult
   std::vector<std::uint8_t> Moved;   ///< per piece point: it has a new position
   std::vector<double> Points;        ///< 3 per piece point: the new position where Moved
   std::vector<double> DesiredSize;   ///< per piece point when the size was computed, else empty
-  std::vector<double> CellValues;    ///< 3 per piece quad: Oddy, side size error, growth error
-  std::vector<std::uint8_t> Flipped; ///< per piece quad: re-oriented counter-clockwise
+  /// 3 per piece quad, then per piece triangle: Oddy, side size error, growth error.
+  std::vector<double> CellValues;
+  std::vector<std::uint8_t> Flipped; ///< per piece quad, then triangle: re-oriented
   std::vector<double> Summary;       ///< the QualitySummary tuples, input then output
   std::string SizeDescription;
 };

@@ -39,12 +39,11 @@ std::string DescribeCellSize(vtkIdType size)
 }
 
 const char* const OnlyQuads =
-  "only quads are smoothed (triangle, vertex and line cells pass through)";
+  "only quads and triangles are smoothed (vertex and line cells pass through)";
 
-// One cell's points: a quad goes to the piece, the points of vertex, line and triangle cells
-// are pinned (a gmsh line element marks a boundary or an embedded curve, a point element a
-// geometric point: they stay where they are; the triangles of a quad-dominant mesh pass
-// through unchanged, since only quads have springs). With boundary sliding a line's points
+// One cell's points: a quad or a triangle goes to the piece, the points of vertex and line
+// cells are pinned (a gmsh line element marks a boundary or an embedded curve, a point
+// element a geometric point: they stay where they are). With boundary sliding a line's points
 // are only flagged (OnLineCell): on the boundary they may slide along it.
 struct CellReader
 {
@@ -71,6 +70,18 @@ struct CellReader
       this->Piece.Mesh.Quads.push_back({ static_cast<Index>(ids[0]), static_cast<Index>(ids[1]),
         static_cast<Index>(ids[2]), static_cast<Index>(ids[3]) });
       this->Piece.QuadCells.push_back(cellId);
+    }
+    return error;
+  }
+
+  std::string AddTriangle(vtkIdType cellId, const vtkIdType* ids)
+  {
+    std::string error = this->CheckIds(cellId, 3, ids);
+    if (error.empty())
+    {
+      this->Piece.Mesh.Triangles.push_back({ static_cast<Index>(ids[0]),
+        static_cast<Index>(ids[1]), static_cast<Index>(ids[2]) });
+      this->Piece.TriangleCells.push_back(cellId);
     }
     return error;
   }
@@ -121,9 +132,9 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
         return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
           "; only quads and triangles are accepted";
       }
-      std::string error =
-        polys && size == 4 ? reader.AddQuad(cellId, ids) : reader.Pin(cellId, size, ids, flag);
-      reader.Piece.Triangles += polys && size == 3 ? 1 : 0;
+      std::string error = !polys ? reader.Pin(cellId, size, ids, flag)
+        : size == 4             ? reader.AddQuad(cellId, ids)
+                                : reader.AddTriangle(cellId, ids);
       if (!error.empty())
       {
         return error;
@@ -157,8 +168,7 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
         error = reader.Pin(cellId, size, ids, reader.LineFlag);
         break;
       case VTK_TRIANGLE:
-        error = reader.Pin(cellId, size, ids);
-        ++reader.Piece.Triangles;
+        error = reader.AddTriangle(cellId, ids);
         break;
       case VTK_POLYGON:
         return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
@@ -175,10 +185,9 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
   return {};
 }
 
-std::string ReadPoints(vtkPointSet* input, MeshPiece& mesh)
+// 1 for each point a quad or a triangle uses.
+void MarkUsedPoints(const MeshPiece& mesh, std::vector<std::uint8_t>& used)
 {
-  const vtkIdType count = input->GetNumberOfPoints();
-  std::vector<std::uint8_t> used(count, 0);
   for (const Quad& quad : mesh.Quads)
   {
     for (Index v : quad)
@@ -186,6 +195,20 @@ std::string ReadPoints(vtkPointSet* input, MeshPiece& mesh)
       used[v] = 1;
     }
   }
+  for (const Triangle& triangle : mesh.Triangles)
+  {
+    for (Index v : triangle)
+    {
+      used[v] = 1;
+    }
+  }
+}
+
+std::string ReadPoints(vtkPointSet* input, MeshPiece& mesh)
+{
+  const vtkIdType count = input->GetNumberOfPoints();
+  std::vector<std::uint8_t> used(count, 0);
+  MarkUsedPoints(mesh, used);
   mesh.Points.resize(count);
   for (vtkIdType v = 0; v < count; ++v)
   {
@@ -219,13 +242,7 @@ std::string ReadSizes(const SelectedArray& selected, const MeshPiece& mesh, std:
       " values for " + std::to_string(numberOfPoints) + " points";
   }
   std::vector<std::uint8_t> used(numberOfPoints, 0);
-  for (const Quad& quad : mesh.Quads)
-  {
-    for (Index v : quad)
-    {
-      used[v] = 1;
-    }
-  }
+  MarkUsedPoints(mesh, used);
   size.resize(numberOfPoints);
   for (vtkIdType v = 0; v < numberOfPoints; ++v)
   {
@@ -291,17 +308,18 @@ std::string ReadFixedPoints(
 }
 
 // What the smoothing of the merged mesh would find wrong with this piece, said in the piece's
-// own ids: a quad naming a point twice, an edge shared by more than two quads, no area, not
-// planar, quads that cannot be oriented consistently.
+// own ids: a cell naming a point twice, an edge shared by more than two cells, no area, not
+// planar, cells that cannot be oriented consistently.
 std::string CheckTopologyAndPlane(const MeshPiece& piece)
 {
   QuadMeshOrError built =
-    BuildQuadMesh(static_cast<Index>(piece.Points.size()), piece.Quads);
+    BuildQuadMesh(static_cast<Index>(piece.Points.size()), piece.Quads, piece.Triangles);
   if (!built.Error.empty())
   {
     return built.Error;
   }
-  const PlanarFrameOrError frame = FitPlanarFrame(piece.Points, built.Mesh.Quads);
+  const PlanarFrameOrError frame =
+    FitPlanarFrame(piece.Points, built.Mesh.Quads, built.Mesh.Triangles);
   if (!frame.Error.empty())
   {
     return frame.Error;
@@ -337,6 +355,7 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
     polyData ? polyData->GetNumberOfPolys() : input->GetNumberOfCells();
   piece.Mesh.Quads.reserve(quadsAtMost);
   piece.QuadCells.reserve(quadsAtMost);
+  // Triangles are few in a quad-dominant mesh: no room is kept for them.
   std::string error;
   if (polyData)
   {

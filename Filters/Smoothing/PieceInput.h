@@ -29,7 +29,7 @@ struct SelectedArray
 /// The flags of MeshPiece::Pinned (MergePieces ORs them).
 enum PointFlag : std::uint8_t
 {
-  PinnedPoint = 1, ///< never moves: the fixed-point mask, vertex and triangle cells, lines
+  PinnedPoint = 1, ///< never moves: the fixed-point mask, vertex cells, lines
   /// With boundary sliding: a point of a line cell, which may slide where it is on the
   /// quads' boundary and stays fixed elsewhere (an embedded curve).
   OnLineCell = 2,
@@ -47,15 +47,15 @@ struct PieceOptions
 struct InputPiece
 {
   ElasticQuad::MeshPiece Mesh;
-  std::vector<vtkIdType> QuadCells; ///< the input cell id of each of Mesh.Quads
-  int PointType = VTK_DOUBLE;       ///< the input points' data type
-  vtkIdType Triangles = 0;          ///< triangles passed through, their points pinned
+  std::vector<vtkIdType> QuadCells;     ///< the input cell id of each of Mesh.Quads
+  std::vector<vtkIdType> TriangleCells; ///< the input cell id of each of Mesh.Triangles
+  int PointType = VTK_DOUBLE;           ///< the input points' data type
 };
 
-/// Reads a vtkPolyData or vtkUnstructuredGrid: its quads, the points, the sizes (when
-/// SizeFromArray), the pins (the fixed-point mask and the points of vertex, line and
-/// triangle cells; PointFlag), and checks that the quads form a valid, planar, consistently
-/// orientable mesh. Returns an error message, or "" on success.
+/// Reads a vtkPolyData or vtkUnstructuredGrid: its quads and triangles, the points, the sizes
+/// (when SizeFromArray), the pins (the fixed-point mask and the points of vertex and line
+/// cells; PointFlag), and checks that the cells form a valid, planar, consistently orientable
+/// mesh. Returns an error message, or "" on success.
 std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, InputPiece& piece);
 } // namespace ElasticQuadPiece
 

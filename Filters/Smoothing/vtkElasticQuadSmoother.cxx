@@ -221,6 +221,48 @@ std::vector<double> DesiredSizes(vtkElasticQuadSmoother* filter, MergedMesh& mer
   return MeshLocalSize(mesh, positions, rings);
 }
 
+// Puts the cell's written points back to the input's positions when it is inverted at
+// `measured` (the smoothed points as the output stores them) but valid in the input; true if
+// it put any back.
+template <std::size_t N>
+bool RevertRoundingInversion(const std::array<Index, N>& cell, const PlanarFrame& frame,
+  const std::vector<Vector3>& inputPoints, std::vector<std::uint8_t>& written,
+  std::vector<Vector2>& measured)
+{
+  std::array<Vector2, N> now;
+  std::array<Vector2, N> input;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    now[i] = measured[cell[i]];
+    input[i] = frame.ToPlane(inputPoints[cell[i]]);
+  }
+  const auto inverted = [](const std::array<Vector2, N>& corners) {
+    if constexpr (N == 4)
+    {
+      return IsInvertedQuad(corners);
+    }
+    else
+    {
+      return IsInvertedTriangle(corners);
+    }
+  };
+  if (!inverted(now) || inverted(input))
+  {
+    return false;
+  }
+  bool reverted = false;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    if (written[cell[i]])
+    {
+      written[cell[i]] = 0;
+      measured[cell[i]] = input[i];
+      reverted = true;
+    }
+  }
+  return reverted;
+}
+
 // Merges the pieces, smooths the whole mesh and gives each piece its share of the result (an
 // empty Summary when no piece has a quad: nothing to smooth). Returns an error, or "".
 std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>& pieces,
@@ -244,13 +286,13 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     return {};
   }
   const Index numberOfPoints = static_cast<Index>(merged.Points.size());
-  QuadMeshOrError built = BuildQuadMesh(numberOfPoints, merged.Quads);
+  QuadMeshOrError built = BuildQuadMesh(numberOfPoints, merged.Quads, merged.Triangles);
   if (!built.Error.empty())
   {
     return where + built.Error;
   }
   QuadMesh& mesh = built.Mesh;
-  const PlanarFrameOrError frame = FitPlanarFrame(merged.Points, mesh.Quads);
+  const PlanarFrameOrError frame = FitPlanarFrame(merged.Points, mesh.Quads, mesh.Triangles);
   if (!frame.Error.empty())
   {
     return where + frame.Error;
@@ -271,14 +313,28 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
                                       << " quads were clockwise and have been re-oriented "
                                          "counter-clockwise");
   }
-  // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b}; the merged quads are
-  // not needed beyond this.
-  std::vector<std::uint8_t> flipped(mesh.Quads.size());
-  for (std::size_t k = 0; k < flipped.size(); ++k)
+  if (orientation.FlippedTriangles > 0)
+  {
+    vtkWarningWithObjectMacro(filter, << orientation.FlippedTriangles << " of "
+                                      << mesh.Triangles.size()
+                                      << " triangles were clockwise and have been re-oriented "
+                                         "counter-clockwise");
+  }
+  // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b} and {a, b, c} into
+  // {a, c, b}; the merged cells are not needed beyond this. Cells: quads, then triangles.
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  const std::size_t numberOfCells = numberOfQuads + mesh.Triangles.size();
+  std::vector<std::uint8_t> flipped(numberOfCells);
+  for (std::size_t k = 0; k < numberOfQuads; ++k)
   {
     flipped[k] = mesh.Quads[k][1] != merged.Quads[k][1] ? 1 : 0;
   }
+  for (std::size_t k = 0; k < mesh.Triangles.size(); ++k)
+  {
+    flipped[numberOfQuads + k] = mesh.Triangles[k][1] != merged.Triangles[k][1] ? 1 : 0;
+  }
   std::vector<Quad>().swap(merged.Quads);
+  std::vector<Triangle>().swap(merged.Triangles);
   std::string sizeDescription;
   bool sizeComputed = false;
   const std::vector<double> size =
@@ -324,8 +380,8 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     }
   }
   // Rounding to float points can turn a corner the guard left with a tiny positive area
-  // non-positive. Such a quad's moved points go back to where the input had them, until no
-  // quad is inverted that the input had valid: the count never rises (the input itself is the
+  // non-positive. Such a cell's moved points go back to where the input had them, until no
+  // cell is inverted that the input had valid: the count never rises (the input itself is the
   // end of the worst case). `written` says which points the output takes from the run.
   std::vector<std::uint8_t> written = movable;
   for (bool reverted = pointType != VTK_DOUBLE; reverted;)
@@ -333,32 +389,14 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     reverted = false;
     for (const Quad& quad : mesh.Quads)
     {
-      if (!IsInvertedQuad(QuadCorners(measured, quad)))
-      {
-        continue;
-      }
-      std::array<Vector2, 4> input;
-      for (int i = 0; i < 4; ++i)
-      {
-        input[i] = frame.Frame.ToPlane(merged.Points[quad[i]]);
-      }
-      if (IsInvertedQuad(input))
-      {
-        continue;
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        if (written[quad[i]])
-        {
-          written[quad[i]] = 0;
-          measured[quad[i]] = input[i];
-          reverted = true;
-        }
-      }
+      reverted |= RevertRoundingInversion(quad, frame.Frame, merged.Points, written, measured);
+    }
+    for (const Triangle& triangle : mesh.Triangles)
+    {
+      reverted |= RevertRoundingInversion(triangle, frame.Frame, merged.Points, written, measured);
     }
   }
-  const std::size_t numberOfQuads = mesh.Quads.size();
-  std::vector<double> oddy(numberOfQuads), sideSize(numberOfQuads), growth(numberOfQuads);
+  std::vector<double> oddy(numberOfCells), sideSize(numberOfCells), growth(numberOfCells);
   MeasureCellsInto(mesh, measured, size, { oddy.data(), sideSize.data(), growth.data() });
   const QualitySummary after = SummarizeQuality(mesh, measured, size);
   std::vector<double> summary = SummaryRow(before, nullptr, 0.0);
@@ -400,15 +438,20 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     {
       std::fill(result.DesiredSize.begin(), result.DesiredSize.end(), filter->GetConstantSize());
     }
-    result.CellValues.resize(3 * quadOf.size());
-    result.Flipped.resize(quadOf.size());
-    for (std::size_t q = 0; q < quadOf.size(); ++q)
+    const std::vector<Index>& triangleOf = merged.TriangleOf[p];
+    const std::size_t pieceCells = quadOf.size() + triangleOf.size();
+    result.CellValues.resize(3 * pieceCells);
+    result.Flipped.resize(pieceCells);
+    for (std::size_t c = 0; c < pieceCells; ++c)
     {
-      const Index k = quadOf[q];
-      result.CellValues[3 * q] = oddy[k];
-      result.CellValues[3 * q + 1] = sideSize[k];
-      result.CellValues[3 * q + 2] = growth[k];
-      result.Flipped[q] = flipped[k];
+      // The piece's quads, then its triangles, as the merged cells they became.
+      const std::size_t k = c < quadOf.size()
+        ? static_cast<std::size_t>(quadOf[c])
+        : numberOfQuads + static_cast<std::size_t>(triangleOf[c - quadOf.size()]);
+      result.CellValues[3 * c] = oddy[k];
+      result.CellValues[3 * c + 1] = sideSize[k];
+      result.CellValues[3 * c + 2] = growth[k];
+      result.Flipped[c] = flipped[k];
     }
     result.Summary = summary;
     result.SizeDescription = sizeDescription;
@@ -455,15 +498,23 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, PieceResult& resul
     cells->DeepCopy(polyData ? polyData->GetPolys() : grid->GetCells());
     // Poly cell ids come after the vertex and line cells.
     const vtkIdType offset = polyData ? polyData->GetNumberOfVerts() + polyData->GetNumberOfLines() : 0;
-    for (std::size_t q = 0; q < result.Flipped.size(); ++q)
+    for (std::size_t c = 0; c < result.Flipped.size(); ++c)
     {
-      if (result.Flipped[q])
+      if (result.Flipped[c])
       {
+        const std::size_t quads = piece.QuadCells.size();
+        const vtkIdType id =
+          (c < quads ? piece.QuadCells[c] : piece.TriangleCells[c - quads]) - offset;
         vtkIdType size;
-        const vtkIdType* quad;
-        cells->GetCellAtId(piece.QuadCells[q] - offset, size, quad);
-        const vtkIdType reversed[4] = { quad[0], quad[3], quad[2], quad[1] };
-        cells->ReplaceCellAtId(piece.QuadCells[q] - offset, 4, reversed);
+        const vtkIdType* corners;
+        cells->GetCellAtId(id, size, corners);
+        // {a, b, c, d} -> {a, d, c, b}; {a, b, c} -> {a, c, b}.
+        vtkIdType reversed[4] = { corners[0], corners[size - 1], corners[size - 2], 0 };
+        if (size == 4)
+        {
+          reversed[3] = corners[1];
+        }
+        cells->ReplaceCellAtId(id, size, reversed);
       }
     }
     if (polyData)
@@ -493,6 +544,11 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, PieceResult& resul
     for (std::size_t q = 0; q < piece.QuadCells.size(); ++q)
     {
       array->SetValue(piece.QuadCells[q], result.CellValues[3 * q + measure]);
+    }
+    for (std::size_t t = 0; t < piece.TriangleCells.size(); ++t)
+    {
+      const std::size_t c = piece.QuadCells.size() + t;
+      array->SetValue(piece.TriangleCells[t], result.CellValues[3 * c + measure]);
     }
     output->GetCellData()->AddArray(array);
   }
@@ -727,10 +783,12 @@ int vtkElasticQuadSmoother::SmoothInput(
     // The other ranks wait for this one: it must take part in the exchange, with its error.
     error = std::string("failed while reading the input: ") + exception.what();
   }
-  if (error.empty() && piece.Triangles > 0)
+  if (error.empty() && !piece.Mesh.Triangles.empty() && this->Method != ELASTIC)
   {
-    vtkWarningMacro(<< piece.Triangles << " triangles pass through unchanged and their points "
-                    << "stay fixed: only quads are smoothed");
+    vtkWarningMacro(<< "the points of the " << piece.Mesh.Triangles.size()
+                    << " triangles stay fixed: only the elastic method has springs for "
+                       "triangles, the "
+                    << this->GetMethodName() << " method moves the other points");
   }
   PieceResult result;
   if (error.empty() && !controller)

@@ -22,8 +22,9 @@
  * back). The output is of the input's type. The result depends on the mesh alone, not on
  * the order of its points and cells (they are numbered by their geometry before smoothing),
  * nor, in a distributed run, on the number of ranks or the partition (SetController).
- * Triangles (of a quad-dominant mesh) pass through unchanged with a warning, and their
- * points never move: only quads have springs. Vertex and line cells (gmsh writes
+ * Triangles (of a quad-dominant mesh) are smoothed with the quads by the elastic method (side
+ * springs and a shape spring per triangle, docs/method.md); the baselines leave their points
+ * fixed, with a warning. Vertex and line cells (gmsh writes
  * its point and boundary line elements along with the mesh) pass through unchanged, and
  * their points never move. The desired element side length per vertex comes from the
  * point-data array selected with
@@ -46,7 +47,9 @@
  * - field array "QualitySummary": 2 tuples (0 = input, 1 = output), one named component
  *   per figure of the paper's Table 1 plus bookkeeping (see QualitySummaryComponents).
  *
- * The three cell arrays hold NaN on vertex, line and triangle cells.
+ * The three cell arrays hold NaN on vertex and line cells; a triangle holds its Oddy-like
+ * triangle distortion (0 for an equilateral triangle), its worst side's size error, and NaN
+ * for the growth error.
  *
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
  * (polygons of 5 or more points, triangle strips, other cell types, a missing size array where one is required,

@@ -28,6 +28,7 @@ add_executable(ElasticQuadCoreTests
   StoppingRuleTest.cxx
   SweepsTest.cxx
   SweepReferenceTest.cxx
+  TriangleTest.cxx
   UntangleTest.cxx
   VertexSolverTest.cxx
 )

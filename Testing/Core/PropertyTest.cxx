@@ -7,7 +7,9 @@
 //     lines: boundary vertices stay on the input's boundary, and corners sharper than the
 //     feature angle are unchanged bit for bit);
 //   - every coordinate stays finite;
-//   - one and two threads give the same result bit for bit.
+//   - one and two threads give the same result bit for bit;
+//   - the same for quad-dominant meshes (some quads of a valid mesh split into triangles):
+//     no quad or triangle inverted, and the baselines leave the triangles' vertices put.
 //
 // ctest runs a fast subset. The long run and a replay:
 //   ELASTICQUAD_PROPERTY_MESHES=10000 ElasticQuadCoreTests --gtest_filter='Property.*'
@@ -484,6 +486,127 @@ TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
 }
 
 // The generators themselves: the families they claim, valid meshes valid, tangled ones not.
+namespace
+{
+// Some quads of a valid random mesh split into two triangles along the diagonal from their
+// first corner (both triangles valid: the quads are strictly convex): about one in four,
+// which ones depending on the seed.
+struct QuadDominantCells
+{
+  std::vector<Quad> Quads;
+  std::vector<Triangle> Triangles;
+};
+QuadDominantCells SplitSomeQuads(const PlanarMesh& mesh, std::uint64_t seed)
+{
+  QuadDominantCells cells;
+  for (std::size_t q = 0; q < mesh.Quads.size(); ++q)
+  {
+    const Quad& quad = mesh.Quads[q];
+    if ((q + seed) % 4 != 0)
+    {
+      cells.Quads.push_back(quad);
+      continue;
+    }
+    cells.Triangles.push_back({ quad[0], quad[1], quad[2] });
+    cells.Triangles.push_back({ quad[0], quad[2], quad[3] });
+  }
+  return cells;
+}
+
+// Quads with an invalid corner and triangles with area <= 0, from the reference formulas.
+Index CountInvertedMixed(const std::vector<Vector2>& positions, const QuadDominantCells& cells)
+{
+  Index inverted = CountInvertedCells(positions, cells.Quads);
+  for (const Triangle& t : cells.Triangles)
+  {
+    const double area =
+      CrossReference(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
+    inverted += area <= 0.0 ? 1 : 0;
+  }
+  return inverted;
+}
+} // namespace
+
+TEST(Property, QuadDominantMeshesStayValid)
+{
+  const auto start = std::chrono::steady_clock::now();
+  long runs = 0;
+  long failures = 0;
+  long triangleVerticesMoved = 0;
+  for (const std::uint64_t seed : Seeds(100))
+  {
+    const RandomMesh random = RandomValidMesh(seed);
+    const QuadDominantCells cells = SplitSomeQuads(random.Mesh, seed);
+    ElasticQuad::QuadMeshOrError built = BuildQuadMesh(
+      static_cast<Index>(random.Mesh.Positions.size()), cells.Quads, cells.Triangles);
+    ASSERT_EQ(built.Error, "") << "seed " << seed;
+    // The split keeps the boundary: FixedVertices of the all-quad mesh still holds.
+    const std::vector<std::uint8_t> fixed = FixedVertices(random);
+    const std::vector<std::uint8_t> onTriangle = TriangleVertices(built.Mesh);
+    const std::vector<Vector2>& input = random.Mesh.Positions;
+    for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
+    {
+      const SmoothingConfiguration& configuration = SmoothingConfigurations()[c];
+      if (!Selected(c))
+      {
+        continue;
+      }
+      SmoothingSettings settings;
+      configuration.Apply(settings);
+      settings.MaximumSweeps = SweepCap(seed);
+      const double slide = configuration.SlideFeatureAngle;
+      const RunOutcome one = ::Run(built.Mesh, random, settings, slide, 1);
+      const RunOutcome two = ::Run(built.Mesh, random, settings, slide, 2);
+      ++runs;
+      std::ostringstream problems;
+      const bool elastic = settings.Method == SmoothingMethod::Elastic;
+      for (std::size_t v = 0; v < input.size(); ++v)
+      {
+        const Vector2& p = one.Positions[v];
+        // Sliding lines may move the boundary vertices of quads along the boundary, never
+        // those of triangles.
+        const bool mayMove = (!fixed[v] && (elastic || !onTriangle[v])) ||
+          (slide >= 0.0 && built.Mesh.OnBoundary[v] && !onTriangle[v] && !random.Pinned[v]);
+        if (!p.allFinite())
+        {
+          problems << "vertex " << v << " is not finite; ";
+        }
+        if (!mayMove && !(p.x() == input[v].x() && p.y() == input[v].y()))
+        {
+          problems << "vertex " << v << (onTriangle[v] ? " (of a triangle)" : "")
+                   << " moved though it may not; ";
+        }
+        if (!(p.x() == two.Positions[v].x() && p.y() == two.Positions[v].y()))
+        {
+          problems << "vertex " << v << " differs between 1 and 2 threads; ";
+        }
+        triangleVerticesMoved += elastic && onTriangle[v] && p != input[v] ? 1 : 0;
+      }
+      const Index inverted = CountInvertedMixed(one.Positions, cells);
+      if (inverted > 0)
+      {
+        problems << inverted << " cells inverted from a valid input; ";
+      }
+      if (SummarizeQuality(built.Mesh, one.Positions, random.Mesh.Size).InvertedCells != inverted)
+      {
+        problems << "QualitySummary miscounts the inverted cells; ";
+      }
+      if (!problems.str().empty())
+      {
+        ADD_FAILURE() << "quad-dominant seed " << seed << " [" << random.Description << "] "
+                      << configuration.Name << ": " << problems.str();
+        if (++failures >= 20)
+        {
+          return;
+        }
+      }
+    }
+  }
+  std::cout << "property: quad-dominant meshes: " << runs << " runs, " << failures
+            << " failures, " << SecondsSince(start) << " s\n";
+  EXPECT_GT(triangleVerticesMoved, 0) << "the elastic lines never moved a triangle's vertex";
+}
+
 TEST(Property, GeneratorsMakeWhatTheySay)
 {
   int valence3 = 0;

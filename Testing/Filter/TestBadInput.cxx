@@ -50,7 +50,7 @@ TEST(BadInput, TriangleStripsAreRejected)
   const vtkIdType strip[4] = { 0, 4, 1, 5 };
   strips->InsertNextCell(4, strip);
   mesh->SetStrips(strips);
-  ExpectRejected(mesh, "the input has 1 triangle strips; only quads are smoothed (triangle, vertex and line cells pass through)");
+  ExpectRejected(mesh, "the input has 1 triangle strips; only quads and triangles are smoothed (vertex and line cells pass through)");
 }
 
 TEST(BadInput, SizeArrayOfTheWrongLengthIsRejected)

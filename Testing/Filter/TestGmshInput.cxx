@@ -123,16 +123,43 @@ TEST(GmshInput, SaveAllVtkIsSmoothedWithItsOwnSizeAndKeepsEveryCell)
   }
 }
 
-TEST(GmshInput, TrianglesOfAQuadDominantMeshPassThroughWithTheirPointsFixed)
+namespace
 {
-  // A jittered grid whose middle quad is split into two triangles: the triangles and their
-  // points stay as they are, with a warning and NaN quality; the other quads are smoothed.
+// Oddy's value of a triangle through its mean ratio eta = 4 sqrt(3) A / (sum of squared
+// sides): D = 2 (1/eta^2 - 1), computed here from the output's points.
+double MeanRatioDistortion(vtkPolyData* mesh, vtkIdType cell)
+{
+  vtkNew<vtkIdList> ids;
+  mesh->GetCellPoints(cell, ids);
+  double p[3][3];
+  for (int i = 0; i < 3; ++i)
+  {
+    mesh->GetPoint(ids->GetId(i), p[i]);
+  }
+  const double area =
+    0.5 * ((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]));
+  double squares = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const int j = (i + 1) % 3;
+    squares += std::pow(p[j][0] - p[i][0], 2) + std::pow(p[j][1] - p[i][1], 2);
+  }
+  const double q = squares / (4.0 * std::sqrt(3.0) * area);
+  return 2.0 * (q * q - 1.0);
+}
+} // namespace
+
+TEST(GmshInput, TrianglesOfAQuadDominantMeshAreSmoothedToo)
+{
+  // A jittered grid whose middle quad is split into two triangles: the elastic method moves
+  // their points too (their own shape springs), inverts nothing and gives them their
+  // triangle distortion; a baseline leaves their points fixed and says so.
   auto grid = MakeGrid(5, 5, 0.2);
   auto input = vtkSmartPointer<vtkPolyData>::New();
   input->DeepCopy(grid);
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdList> ids;
-  const vtkIdType split = 12; // the middle quad: points 14, 15, 21, 20
+  const vtkIdType split = 12; // the middle quad: points 14, 15, 21, 20, all interior
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
   {
     grid->GetCellPoints(c, ids);
@@ -154,25 +181,41 @@ TEST(GmshInput, TrianglesOfAQuadDominantMeshPassThroughWithTheirPointsFixed)
     ids->GetId(3) };
   const Outcome run = Smooth(input);
   ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
-  ASSERT_EQ(run.Warnings.size(), 1u);
-  EXPECT_NE(run.Warnings[0].find("2 triangles pass through unchanged and their points stay fixed"),
-    std::string::npos)
-    << run.Warnings[0];
+  EXPECT_TRUE(run.Warnings.empty()) << run.Warnings.front();
   EXPECT_EQ(run.Output->GetNumberOfCells(), input->GetNumberOfCells());
-  EXPECT_TRUE(SamePointsBitwise(input, run.Output, corners));
+  for (const vtkIdType corner : corners)
+  {
+    EXPECT_FALSE(SamePointsBitwise(input, run.Output, { corner })) << "point " << corner;
+  }
   EXPECT_TRUE(SamePointsBitwise(input, run.Output, BoundaryPoints(grid)));
-  EXPECT_FALSE(SamePointsBitwise(input, run.Output, { 7, 8, 9, 13, 16, 19 })) << "nothing moved";
-  EXPECT_EQ(Summary(run.Output, 1, "InvertedCells"), 0.0); // the triangles' points are fixed
+  EXPECT_EQ(Summary(run.Output, 1, "InvertedCells"), 0.0);
+  EXPECT_LT(
+    Summary(run.Output, 1, "P99OddyDistortion"), Summary(run.Output, 0, "P99OddyDistortion"));
   vtkDataArray* oddy = run.Output->GetCellData()->GetArray("OddyDistortion");
+  vtkDataArray* growth = run.Output->GetCellData()->GetArray("GrowthError");
   ASSERT_NE(oddy, nullptr);
-  vtkIdType nan = 0;
+  ASSERT_NE(growth, nullptr);
   for (vtkIdType c = 0; c < oddy->GetNumberOfTuples(); ++c)
   {
-    nan += std::isnan(oddy->GetComponent(c, 0)) ? 1 : 0;
+    EXPECT_TRUE(std::isfinite(oddy->GetComponent(c, 0))) << "cell " << c;
   }
-  EXPECT_EQ(nan, 2) << "NaN on the two triangles, a value on every quad";
-  EXPECT_TRUE(std::isnan(oddy->GetComponent(split, 0)));
-  EXPECT_TRUE(std::isnan(oddy->GetComponent(split + 1, 0)));
+  for (const vtkIdType triangle : { split, split + 1 })
+  {
+    const double reference = MeanRatioDistortion(run.Output, triangle);
+    EXPECT_NEAR(oddy->GetComponent(triangle, 0), reference, 1e-9 * (1.0 + reference));
+    EXPECT_TRUE(std::isnan(growth->GetComponent(triangle, 0)));
+  }
+
+  const Outcome laplacian = Smooth(
+    input, [](vtkElasticQuadSmoother* f) { f->SetMethod(vtkElasticQuadSmoother::LAPLACIAN); });
+  ASSERT_TRUE(laplacian.Errors.empty()) << laplacian.Errors.front();
+  ASSERT_EQ(laplacian.Warnings.size(), 1u);
+  EXPECT_NE(laplacian.Warnings[0].find("the points of the 2 triangles stay fixed: only the "
+                                       "elastic method has springs for triangles"),
+    std::string::npos)
+    << laplacian.Warnings[0];
+  EXPECT_TRUE(SamePointsBitwise(input, laplacian.Output, corners));
+  EXPECT_FALSE(SamePointsBitwise(input, laplacian.Output, { 7, 8, 9 })) << "nothing moved";
 }
 
 TEST(GmshInput, AnEmbeddedLineStaysWhereItIs)

@@ -206,8 +206,8 @@ TEST(UnstructuredGridInput, LinesPassThroughAndOtherCellsAreRefused)
   grid->InsertNextCell(VTK_HEXAHEDRON, 8, hexahedron);
   run = SmoothGrid(grid);
   ASSERT_EQ(run.Errors.size(), 1u);
-  EXPECT_NE(run.Errors[0].find("cell 17 is a vtkHexahedron; only quads are smoothed (triangle, "
-                               "vertex and line cells pass through)"),
+  EXPECT_NE(run.Errors[0].find("cell 17 is a vtkHexahedron; only quads and triangles are "
+                               "smoothed (vertex and line cells pass through)"),
     std::string::npos)
     << run.Errors[0];
   EXPECT_EQ(vtkUnstructuredGrid::SafeDownCast(run.Output)->GetNumberOfPoints(), 0);

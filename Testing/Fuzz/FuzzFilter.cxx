@@ -245,7 +245,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4; });
   if (numberOfCells > 0)
   {
-    // Vertex, line and triangle cells are accepted (they pass through and pin their points).
+    // Vertex and line cells are accepted (they pass through and pin their points), and so are
+    // triangles (smoothed with the quads).
     const bool badArrays = maskMode >= 2 || twoComponentSizes ||
       static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints;
     const bool badOnTheVTKSide = (anyQuad && badArrays) || !quadsAndTriangles;
@@ -281,10 +282,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     fixed[v] = uses[v] == 0 || pinned[v];
   }
-  // The points of triangles, vertex and line cells never move.
+  // The points of vertex and line cells never move, nor those of triangles under a baseline
+  // (only the elastic method has springs for triangles).
+  const bool trianglesMove = decoded.Method == ElasticQuad::SmoothingMethod::Elastic;
   for (const auto& cell : decoded.Cells)
   {
-    for (std::size_t i = 0; cell.size() == 3 && i < 3; ++i)
+    for (std::size_t i = 0; !trianglesMove && cell.size() == 3 && i < 3; ++i)
     {
       fixed[cell[i]] = 1;
     }

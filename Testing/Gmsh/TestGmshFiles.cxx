@@ -18,6 +18,8 @@
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -246,15 +248,15 @@ INSTANTIATE_TEST_SUITE_P(Meshes, GmshFiles,
     "channel_with_groups-binary"));
 
 // A quad-dominant mesh (gmsh's simple recombination leaves 628 triangles among 2,028 quads):
-// the triangles pass through with their nodes fixed, the quads are smoothed, and the file
-// goes back to gmsh whole. The elastic default improves the size and growth errors here but
-// not the p99 Oddy distortion of this already well-shaped mesh (issue 17's note).
-TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
+// the elastic default moves the nodes of the triangles too (their shape springs), inverts
+// nothing, improves every quality figure, and the file goes back to gmsh whole.
+TEST(GmshQuadDominant, TrianglesAndQuadsAreSmoothedTogether)
 {
   const std::string path = MeshPath("quad_dominant-ascii");
   const std::string written = testing::TempDir() + "/smoothed-quad_dominant.msh";
   vtkSmartPointer<vtkDoubleArray> summary = SmoothIntoMsh(path, written);
   ASSERT_NE(summary, nullptr);
+  EXPECT_LT(summary->GetComponent(1, 1), summary->GetComponent(0, 1)) << "p99 Oddy distortion";
   EXPECT_LT(summary->GetComponent(1, 2), summary->GetComponent(0, 2)) << "mean side size error";
   EXPECT_LT(summary->GetComponent(1, 5), summary->GetComponent(0, 5)) << "mean growth error";
   EXPECT_EQ(summary->GetComponent(1, 6), 0.0) << "inverted cells";
@@ -264,17 +266,23 @@ TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
   EXPECT_EQ(after.Elements, before.Elements);
   EXPECT_EQ(after.Physicals, before.Physicals);
   EXPECT_EQ(after.PhysicalNames, before.PhysicalNames);
-  std::size_t triangles = 0, quads = 0, moved = 0;
+  std::set<std::size_t> boundary(before.BoundaryNodes.begin(), before.BoundaryNodes.end());
+  std::size_t triangles = 0, quads = 0, moved = 0, triangleNodes = 0, triangleNodesMoved = 0;
+  std::set<std::size_t> seen;
   for (const auto& [entity, blocks] : before.Elements)
   {
     for (const auto& [type, tags, nodes] : blocks)
     {
-      if (type == 2) // 3-node triangle: its nodes stay
+      if (type == 2) // 3-node triangle
       {
         triangles += tags.size();
         for (const std::size_t node : nodes)
         {
-          ASSERT_EQ(after.Nodes.at(node), before.Nodes.at(node)) << "triangle node " << node;
+          if (!boundary.count(node) && seen.insert(node).second)
+          {
+            ++triangleNodes;
+            triangleNodesMoved += after.Nodes.at(node) != before.Nodes.at(node) ? 1 : 0;
+          }
         }
       }
       quads += type == 3 ? tags.size() : 0;
@@ -282,6 +290,7 @@ TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
   }
   EXPECT_GT(triangles, 100u);
   EXPECT_GT(quads, 1000u);
+  EXPECT_GT(triangleNodesMoved, triangleNodes / 2) << "the triangles' interior nodes must move";
   for (const std::size_t tag : before.BoundaryNodes)
   {
     EXPECT_EQ(after.Nodes.at(tag), before.Nodes.at(tag)) << "boundary node " << tag;
@@ -290,7 +299,7 @@ TEST(GmshQuadDominant, TrianglesPassThroughAndTheQuadsAreSmoothed)
   {
     moved += after.Nodes.at(tag) != x;
   }
-  EXPECT_GT(moved, before.Nodes.size() / 4) << "the quads' interior nodes must have moved";
+  EXPECT_GT(moved, before.Nodes.size() / 2) << "the interior nodes must have moved";
   EXPECT_EQ(CountInvertedQuads(Read(written)), 0) << "no quad or triangle inverted";
   std::remove(written.c_str());
 }

@@ -89,6 +89,14 @@ elasticquad_python_test(Python.Distributed.pvbatch.mpi2.sliding
   "${PROJECT_SOURCE_DIR}/Data" holdout_channel.vtp two_holes.vtp)
 set_tests_properties(Python.Distributed.pvbatch.mpi2.sliding PROPERTIES PROCESSORS 2
   ENVIRONMENT "${test_env};ELASTICQUAD_TEST_BOUNDARY_SLIDING=1")
+# A quad-dominant mesh on 3 ranks: the triangles' points move, still the serial result bit for
+# bit.
+elasticquad_python_test(Python.Distributed.pvbatch.mpi3.quad_dominant
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 3
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
+set_tests_properties(Python.Distributed.pvbatch.mpi3.quad_dominant PROPERTIES PROCESSORS 2
+  ENVIRONMENT "${test_env};ELASTICQUAD_TEST_QUAD_DOMINANT=1")
 elasticquad_python_test(Python.Distributed.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
   "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" 2 "${distributed_script}"

@@ -5,7 +5,9 @@ the serial result bit for bit, point by point, matched through an "Ids" point ar
 before the cut. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
 makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
 written in parallel and read back. With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
-and distributed, has Boundary Sliding on.
+and distributed, has Boundary Sliding on. With ELASTICQUAD_TEST_QUAD_DOMINANT=1 each mesh first
+has every fifth quad split into two triangles (a quad-dominant mesh, whose triangles' points
+move too).
 The serial reference is the wrapped filter alone in this process, on the file itself.
 """
 import os
@@ -18,8 +20,10 @@ from paraview.simple import (Connect, ExtractSurface, GenerateIds, GhostCellsGen
                              LoadPlugin, ProcessIdScalars,
                              RedistributeDataSet, SaveData, XMLPartitionedPolydataReader,
                              XMLPolyDataReader)
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkCellArray
 from vtkmodules.vtkFiltersCore import vtkIdFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 import eqtest
 
@@ -41,6 +45,40 @@ checks.check("more than one rank", ranks > 1, ranks)
 data_dir, meshes = arguments[0], arguments[1:]
 sliding = os.environ.get("ELASTICQUAD_TEST_BOUNDARY_SLIDING") == "1"
 print("boundary sliding: %s" % ("on" if sliding else "off"))
+quad_dominant = os.environ.get("ELASTICQUAD_TEST_QUAD_DOMINANT") == "1"
+print("quad-dominant: %s" % ("yes" if quad_dominant else "no"))
+
+
+def split_some_quads(path, folder):
+    """The mesh at `path` with every fifth quad split along its diagonal from its first
+    point, written to `folder`; returns the new path and the split triangles' point ids."""
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    polys = vtkCellArray()
+    ids = vtkIdList()
+    corners = set()
+    for c in range(mesh.GetNumberOfCells()):
+        mesh.GetCellPoints(c, ids)
+        quad = [ids.GetId(i) for i in range(ids.GetNumberOfIds())]
+        if c % 5 == 0:
+            for triangle in ((quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])):
+                polys.InsertNextCell(3)
+                for v in triangle:
+                    polys.InsertCellPoint(v)
+            corners.update(quad)
+        else:
+            polys.InsertNextCell(4)
+            for v in quad:
+                polys.InsertCellPoint(v)
+    mesh.SetPolys(polys)
+    split = os.path.join(folder, "quad_dominant_" + os.path.basename(path))
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(split)
+    writer.SetInputData(mesh)
+    writer.Write()
+    return split, corners
 
 
 def serial_result(path):
@@ -110,7 +148,15 @@ scratch = tempfile.mkdtemp(prefix="eq-distributed-")
 try:
     for mesh in meshes:
         path = os.path.join(data_dir, mesh)
+        if quad_dominant:
+            path, corners = split_some_quads(path, scratch)
+            mesh = os.path.basename(path)
         original, serial = serial_result(path)
+        if quad_dominant:
+            inner = corners - set(eqtest.boundary_points(original))
+            moved = [v for v in inner if original.GetPoint(v) != serial.GetPoint(v)]
+            checks.check("%s: the triangles' interior points moved" % mesh,
+                         len(moved) > len(inner) // 2, "%d of %d" % (len(moved), len(inner)))
         checks.check("%s: serial run smoothed it" % mesh,
                      serial.GetNumberOfPoints() == original.GetNumberOfPoints() and
                      summary_rows(serial) is not None)

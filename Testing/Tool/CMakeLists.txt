@@ -293,11 +293,11 @@ quadsmooth_case(empty_mesh EXPECT failure
 quadsmooth_case(legacy_image EXPECT failure
   ARGS @FIX@/image.vtk @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "image[.]vtk' is a legacy VTK STRUCTURED_POINTS data set. expected POLYDATA or UNSTRUCTURED_GRID of quads")
-# A quad-dominant mesh: its triangles pass through, their points fixed (one warning line).
-# (The output check tool counts quads only: the filter and gmsh tests check such meshes.)
+# A quad-dominant mesh: the elastic method moves the points of its triangles too, with no
+# warning; a baseline leaves them fixed and says so (one warning line). (The output check tool
+# counts quads only: the filter and gmsh tests check such meshes.)
 quadsmooth_case(vtu_with_triangle EXPECT success
   ARGS @FIX@/triangle.vtu @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
-  STDERR_MATCH "warning: 1 triangles pass through unchanged and their points stay fixed"
   STDOUT_MATCH "[(]49 points, 35 quads, 1 triangles[)]"
   JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
 # Without --size-array a mesh with no "size" array gets its own local size ...
@@ -327,7 +327,10 @@ quadsmooth_case(unwritable_metrics EXPECT failure
 # --- meshes only the filter can reject (exit 1, filter's message)
 quadsmooth_case(triangle EXPECT success
   ARGS @FIX@/triangle.vtp @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
-  STDERR_MATCH "warning: 2 triangles pass through unchanged and their points stay fixed"
+  JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
+quadsmooth_case(triangle_with_a_baseline EXPECT success
+  ARGS --method laplacian @FIX@/triangle.vtp @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
+  STDERR_MATCH "warning: the points of the 2 triangles stay fixed: only the elastic method has springs for triangles, the laplacian method moves the other points"
   JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
 quadsmooth_case(zero_size EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/zerosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp

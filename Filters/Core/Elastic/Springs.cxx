@@ -119,4 +119,11 @@ SpringForce DiagonalSpring(const DiagonalSpringInput& input, const Vector2& t)
   result.Jacobian = stiffness * g.Jacobian + g.Force * stiffnessDerivative.transpose();
   return result;
 }
+SpringForce TriangleSpring(const TriangleSpringInput& input, const Vector2& moved)
+{
+  SpringForce spring = StrainDirection(moved - 0.5 * (input.B + input.C), input.RestLength);
+  spring.Force *= input.Stiffness;
+  spring.Jacobian *= input.Stiffness;
+  return spring;
+}
 } // namespace ElasticQuad

@@ -75,6 +75,21 @@ struct DiagonalSpringInput
 };
 SpringForce DiagonalSpring(const DiagonalSpringInput& input, const Vector2& t);
 
+/// The shape spring of a triangle {P, B, C} of a quad-dominant mesh (counter-clockwise; not
+/// in the paper): from the midpoint M of BC to P, with rest length the height of the
+/// equilateral triangle on BC (sqrt(3)/2 |BC|, rescaled like a diagonal), so that with the
+/// side springs, whose rest lengths give the size, the triangle is pulled towards the
+/// equilateral triangle of the desired size. Its stiffness E = m_d D_tri + 1 takes the
+/// triangle's distortion (OddyDistortion.h) before the solve and keeps it during it, so the
+/// force E g(P + t - M) has the exact Jacobian E Dg and is the gradient of E (l - L)^2 / (2L).
+struct TriangleSpringInput
+{
+  Vector2 B, C;            ///< the triangle's other vertices, counter-clockwise after P
+  double RestLength = 0.0; ///< the equilateral height, rescaled if asked
+  double Stiffness = 1.0;  ///< E, fixed for the solve
+};
+SpringForce TriangleSpring(const TriangleSpringInput& input, const Vector2& moved);
+
 /// D_Oddy of {P + t, J, Pi, K} and its gradient with respect to t at the active corner
 /// (the corner at Pi does not depend on t; an inverted active corner has zero gradient).
 struct MovingQuadDistortion

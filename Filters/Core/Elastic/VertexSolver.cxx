@@ -37,6 +37,12 @@ SpringForce VertexForce(const VertexSprings& springs, const SpringParameters& pa
     total.Force += spring.Force;
     total.Jacobian += spring.Jacobian;
   }
+  for (const TriangleSpringInput& triangle : springs.Triangles)
+  {
+    const SpringForce spring = TriangleSpring(triangle, moved);
+    total.Force += spring.Force;
+    total.Jacobian += spring.Jacobian;
+  }
   return total;
 }
 

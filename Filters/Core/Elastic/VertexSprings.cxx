@@ -1,6 +1,7 @@
 #include "Elastic/VertexSprings.h"
 
 #include "Elastic/IdealDiagonal.h"
+#include "Quality/OddyDistortion.h"
 
 #include <cmath>
 
@@ -40,6 +41,21 @@ DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const
   return diagonal;
 }
 
+TriangleSpringInput MakeTriangleSpring(const Vector2& p, const Vector2& b, const Vector2& c,
+  double desiredSides, double actualSides, const SpringParameters& parameters)
+{
+  TriangleSpringInput triangle;
+  triangle.B = b;
+  triangle.C = c;
+  triangle.RestLength = 0.5 * std::sqrt(3.0) * (c - b).norm();
+  if (parameters.DiagonalRescaling && actualSides > 0.0)
+  {
+    triangle.RestLength *= desiredSides / actualSides;
+  }
+  triangle.Stiffness = parameters.DiagonalWeight * TriangleDistortion({ p, b, c }) + 1.0;
+  return triangle;
+}
+
 void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& positions,
   const std::vector<double>& size, const SpringParameters& parameters, Index v,
   VertexSprings& springs)
@@ -49,6 +65,7 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
   springs.SideEnds.clear();
   springs.SideRestLengths.clear();
   springs.Diagonals.clear();
+  springs.Triangles.clear();
   for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
   {
     const Index other = mesh.Neighbours[n];
@@ -74,6 +91,24 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
     const DiagonalSpringInput diagonal = MakeDiagonalSpring(
       positions[v], positions[j], positions[pi], positions[k], desiredSides, actualSides, parameters);
     springs.Diagonals.push_back(diagonal);
+  }
+  for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+  {
+    const Triangle& triangle = mesh.Triangles[mesh.VertexTriangles[n]];
+    const int corner = mesh.VertexTriangleCorners[n];
+    const Index b = triangle[(corner + 1) % 3];
+    const Index c = triangle[(corner + 2) % 3];
+    double desiredSides = 0.0;
+    double actualSides = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index from = triangle[i];
+      const Index to = triangle[(i + 1) % 3];
+      desiredSides += 0.5 * (size[from] + size[to]);
+      actualSides += (positions[from] - positions[to]).norm();
+    }
+    springs.Triangles.push_back(MakeTriangleSpring(
+      positions[v], positions[b], positions[c], desiredSides, actualSides, parameters));
   }
 }
 

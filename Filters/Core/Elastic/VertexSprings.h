@@ -1,6 +1,7 @@
 // The springs acting on one vertex for the current positions (the paper's sections 3.1 and
 // 3.2): its sides, with rest lengths from the size field, and the diagonals of its quads, with
-// the ideal lengths of Proposition 3.1. The per-vertex solve (VertexSolver.h), the guard
+// the ideal lengths of Proposition 3.1; on a quad-dominant mesh also the shape springs of its
+// triangles (Springs.h, TriangleSpringInput). The per-vertex solve (VertexSolver.h), the guard
 // (Solve/Guard.h) and the baselines' star (Baselines/VertexStar.h) all read this one record.
 #ifndef ElasticQuad_VertexSprings_h
 #define ElasticQuad_VertexSprings_h
@@ -34,6 +35,8 @@ struct VertexSprings
   std::vector<Vector2> SideEnds;
   std::vector<double> SideRestLengths;
   std::vector<DiagonalSpringInput> Diagonals;
+  /// One per triangle at the vertex (GatherVertexSprings; the baselines' star has none).
+  std::vector<TriangleSpringInput> Triangles;
   /// The baselines' view of the same star (GatherVertexStar fills it, GatherVertexSprings
   /// does not): per quad of Diagonals, the desired side length, the mean of its four
   /// vertices' sizes.
@@ -50,6 +53,11 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
 DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const Vector2& pi,
   const Vector2& k, double desiredSides, double actualSides, const SpringParameters& parameters);
 
+/// The shape spring of triangle {P, B, C} (counter-clockwise) for the current positions:
+/// rest length sqrt(3)/2 |BC|, times desiredSides / actualSides (the sums of the triangle's
+/// desired and actual side lengths) when DiagonalRescaling is on; stiffness m_d D_tri + 1.
+TriangleSpringInput MakeTriangleSpring(const Vector2& p, const Vector2& b, const Vector2& c,
+  double desiredSides, double actualSides, const SpringParameters& parameters);
 } // namespace ElasticQuad
 
 #endif

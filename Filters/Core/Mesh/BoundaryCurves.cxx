@@ -7,8 +7,9 @@ namespace ElasticQuad
 {
 namespace
 {
-// The number of v's quads with the side a -> b (in their counter-clockwise order) or b -> a.
-int QuadsWithSide(const QuadMesh& mesh, Index a, Index b)
+// The number of cells with the side a - b: quads and triangles, either direction (a quad side
+// beside a triangle is no boundary, though one quad has it).
+int CellsWithSide(const QuadMesh& mesh, Index a, Index b)
 {
   int count = 0;
   for (Index n = mesh.VertexQuadOffsets[a]; n < mesh.VertexQuadOffsets[a + 1]; ++n)
@@ -16,6 +17,12 @@ int QuadsWithSide(const QuadMesh& mesh, Index a, Index b)
     const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
     const int corner = mesh.VertexQuadCorners[n];
     count += (quad[(corner + 1) % 4] == b || quad[(corner + 3) % 4] == b) ? 1 : 0;
+  }
+  for (Index n = mesh.VertexTriangleOffsets[a]; n < mesh.VertexTriangleOffsets[a + 1]; ++n)
+  {
+    const Triangle& triangle = mesh.Triangles[mesh.VertexTriangles[n]];
+    const int corner = mesh.VertexTriangleCorners[n];
+    count += (triangle[(corner + 1) % 3] == b || triangle[(corner + 2) % 3] == b) ? 1 : 0;
   }
   return count;
 }
@@ -42,7 +49,7 @@ BoundaryLinks LinkBoundary(const QuadMesh& mesh)
       const Index a = quad[i];
       const Index b = quad[(i + 1) % 4];
       // With the quad on its left, a boundary side runs a -> b round the boundary.
-      if (mesh.OnBoundary[a] && mesh.OnBoundary[b] && QuadsWithSide(mesh, a, b) == 1)
+      if (mesh.OnBoundary[a] && mesh.OnBoundary[b] && CellsWithSide(mesh, a, b) == 1)
       {
         Link(links.Next[a], b, hasNext, a);
         Link(links.Previous[b], a, hasPrevious, b);

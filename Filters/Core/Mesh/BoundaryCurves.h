@@ -13,7 +13,8 @@ namespace ElasticQuad
 /// For each vertex, the boundary vertex after it and before it going round the boundary with
 /// the mesh on the left (quads counter-clockwise): the ends of its one outgoing and its one
 /// incoming boundary side. -1 where the vertex has no such side or more than one (interior
-/// vertices, and a vertex where two boundary loops touch).
+/// vertices, and a vertex where two boundary loops touch). Only quad sides are linked: at a
+/// triangle's boundary side the link is -1, so the vertices there do not slide.
 struct BoundaryLinks
 {
   std::vector<Index> Next;

@@ -24,6 +24,9 @@ inline constexpr Index MaximumIndex = 2147483647;
 /// A quad as four vertex indices, counter-clockwise.
 using Quad = std::array<Index, 4>;
 
+/// A triangle of a quad-dominant mesh as three vertex indices, counter-clockwise.
+using Triangle = std::array<Index, 3>;
+
 /// z component of the 3D cross product: twice the signed area of the triangle (0, a, b).
 inline double Cross(const Vector2& a, const Vector2& b)
 {
@@ -34,6 +37,13 @@ inline double Cross(const Vector2& a, const Vector2& b)
 inline std::array<Vector2, 4> QuadCorners(const std::vector<Vector2>& positions, const Quad& quad)
 {
   return { positions[quad[0]], positions[quad[1]], positions[quad[2]], positions[quad[3]] };
+}
+
+/// The positions of a triangle's three vertices, in its order.
+inline std::array<Vector2, 3> TriangleCorners(
+  const std::vector<Vector2>& positions, const Triangle& triangle)
+{
+  return { positions[triangle[0]], positions[triangle[1]], positions[triangle[2]] };
 }
 
 /// Twice the signed area of a quad (shoelace formula); positive when counter-clockwise.

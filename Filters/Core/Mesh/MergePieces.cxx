@@ -54,6 +54,11 @@ bool Before(const PointEntry& a, const PointEntry& b)
     std::tie(b.Morton, b.Position[0], b.Position[1], b.Position[2], b.Key, b.Piece, b.Local);
 }
 
+bool HasCells(const MeshPiece& piece)
+{
+  return !piece.Quads.empty() || !piece.Triangles.empty();
+}
+
 std::string CheckPieces(const std::vector<MeshPiece>& pieces, bool& sizes, bool& identities)
 {
   bool first = true;
@@ -67,18 +72,30 @@ std::string CheckPieces(const std::vector<MeshPiece>& pieces, bool& sizes, bool&
     {
       return "piece " + std::to_string(p) + " has arrays of another length than its points";
     }
-    for (const Quad& quad : piece.Quads)
-    {
-      for (Index v : quad)
+    const auto namesMissingPoint = [&](const auto& cells, const char* kind) {
+      for (const auto& cell : cells)
       {
-        if (v < 0 || static_cast<std::size_t>(v) >= n)
+        for (Index v : cell)
         {
-          return "piece " + std::to_string(p) + " has a quad naming point " + std::to_string(v) +
-            " of " + std::to_string(n);
+          if (v < 0 || static_cast<std::size_t>(v) >= n)
+          {
+            return "piece " + std::to_string(p) + " has a " + kind + " naming point " +
+              std::to_string(v) + " of " + std::to_string(n);
+          }
         }
       }
+      return std::string();
+    };
+    std::string missing = namesMissingPoint(piece.Quads, "quad");
+    if (missing.empty())
+    {
+      missing = namesMissingPoint(piece.Triangles, "triangle");
     }
-    if (piece.Quads.empty())
+    if (!missing.empty())
+    {
+      return missing;
+    }
+    if (!HasCells(piece))
     {
       continue; // an empty piece (a rank with no cells) has no say
     }
@@ -103,10 +120,71 @@ std::string CheckPieces(const std::vector<MeshPiece>& pieces, bool& sizes, bool&
   return {};
 }
 
-Quad SmallestFirst(const Quad& quad)
+template <std::size_t N>
+std::array<Index, N> SmallestFirst(const std::array<Index, N>& cell)
 {
-  const int start = static_cast<int>(std::min_element(quad.begin(), quad.end()) - quad.begin());
-  return { quad[start], quad[(start + 1) % 4], quad[(start + 2) % 4], quad[(start + 3) % 4] };
+  const std::size_t start =
+    static_cast<std::size_t>(std::min_element(cell.begin(), cell.end()) - cell.begin());
+  std::array<Index, N> rotated;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    rotated[i] = cell[(start + i) % N];
+  }
+  return rotated;
+}
+
+// The pieces' cells of one kind (CellsOf picks quads or triangles) in merged point numbers,
+// each once: rotated so the smallest point comes first, sorted; cellOf[p][c] is where piece
+// p's cell c went.
+template <std::size_t N, typename CellsOf>
+std::vector<std::array<Index, N>> MergeCells(const std::vector<MeshPiece>& pieces,
+  const std::vector<std::vector<Index>>& pointOf, CellsOf&& cellsOf,
+  std::vector<std::vector<Index>>& cellOf)
+{
+  struct CellEntry
+  {
+    std::array<Index, N> Corners;
+    Index Piece;
+    Index Local;
+  };
+  std::vector<CellEntry> cells;
+  std::size_t given = 0;
+  for (const MeshPiece& piece : pieces)
+  {
+    given += cellsOf(piece).size();
+  }
+  cells.reserve(given);
+  cellOf.resize(pieces.size());
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    const std::vector<std::array<Index, N>>& pieceCells = cellsOf(pieces[p]);
+    cellOf[p].assign(pieceCells.size(), -1);
+    for (std::size_t c = 0; c < pieceCells.size(); ++c)
+    {
+      std::array<Index, N> corners;
+      for (std::size_t i = 0; i < N; ++i)
+      {
+        corners[i] = pointOf[p][pieceCells[c][i]];
+      }
+      cells.push_back({ SmallestFirst(corners), static_cast<Index>(p), static_cast<Index>(c) });
+    }
+  }
+  std::sort(cells.begin(), cells.end(), [](const CellEntry& a, const CellEntry& b) {
+    return std::tie(a.Corners, a.Piece, a.Local) < std::tie(b.Corners, b.Piece, b.Local);
+  });
+  std::vector<std::array<Index, N>> merged;
+  merged.reserve(cells.size());
+  for (std::size_t e = 0; e < cells.size(); ++e)
+  {
+    if (e == 0 || cells[e].Corners != cells[e - 1].Corners)
+    {
+      merged.push_back(cells[e].Corners);
+    }
+    cellOf[cells[e].Piece][cells[e].Local] = static_cast<Index>(merged.size() - 1);
+  }
+  // Shared cells were given more than once: hand back the room they took.
+  merged.shrink_to_fit();
+  return merged;
 }
 } // namespace
 
@@ -121,7 +199,7 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     return merged;
   }
   const bool lonePiece = std::count_if(pieces.begin(), pieces.end(),
-                           [](const MeshPiece& piece) { return !piece.Quads.empty(); }) <= 1;
+                           HasCells) <= 1;
 
   // The used points, and the box the curve runs through.
   std::vector<PointEntry> entries;
@@ -144,6 +222,13 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
       for (Index v : quad)
       {
         pointOf[v] = 0; // used; numbered below
+      }
+    }
+    for (const Triangle& triangle : piece.Triangles)
+    {
+      for (Index v : triangle)
+      {
+        pointOf[v] = 0;
       }
     }
     for (std::size_t i = 0; i < piece.Points.size(); ++i)
@@ -227,51 +312,17 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
   }
   std::vector<PointEntry>().swap(entries);
 
-  // The quads, each once.
-  struct QuadEntry
-  {
-    Quad Corners;
-    Index Piece;
-    Index Local;
-  };
-  std::vector<QuadEntry> quads;
-  std::size_t quadsGiven = 0;
-  for (const MeshPiece& piece : pieces)
-  {
-    quadsGiven += piece.Quads.size();
-  }
-  quads.reserve(quadsGiven);
-  merged.QuadOf.resize(pieces.size());
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-  {
-    const std::vector<Index>& pointOf = merged.PointOf[p];
-    const std::vector<Quad>& pieceQuads = pieces[p].Quads;
-    merged.QuadOf[p].assign(pieceQuads.size(), -1);
-    for (std::size_t q = 0; q < pieceQuads.size(); ++q)
-    {
-      const Quad& quad = pieceQuads[q];
-      quads.push_back({ SmallestFirst({ pointOf[quad[0]], pointOf[quad[1]], pointOf[quad[2]],
-                          pointOf[quad[3]] }),
-        static_cast<Index>(p), static_cast<Index>(q) });
-    }
-  }
-  std::sort(quads.begin(), quads.end(), [](const QuadEntry& a, const QuadEntry& b) {
-    return std::tie(a.Corners, a.Piece, a.Local) < std::tie(b.Corners, b.Piece, b.Local);
-  });
-  merged.Quads.reserve(quads.size());
-  for (std::size_t e = 0; e < quads.size(); ++e)
-  {
-    if (e == 0 || quads[e].Corners != quads[e - 1].Corners)
-    {
-      merged.Quads.push_back(quads[e].Corners);
-    }
-    merged.QuadOf[quads[e].Piece][quads[e].Local] = static_cast<Index>(merged.Quads.size() - 1);
-  }
-  // Shared points and quads were given more than once: hand back the room they took.
+  // The cells, each once.
+  merged.Quads = MergeCells<4>(pieces, merged.PointOf,
+    [](const MeshPiece& piece) -> const std::vector<Quad>& { return piece.Quads; },
+    merged.QuadOf);
+  merged.Triangles = MergeCells<3>(pieces, merged.PointOf,
+    [](const MeshPiece& piece) -> const std::vector<Triangle>& { return piece.Triangles; },
+    merged.TriangleOf);
+  // Shared points were given more than once: hand back the room they took.
   merged.Points.shrink_to_fit();
   merged.Pinned.shrink_to_fit();
   merged.Size.shrink_to_fit();
-  merged.Quads.shrink_to_fit();
   return merged;
 }
 } // namespace ElasticQuad

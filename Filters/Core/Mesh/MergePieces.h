@@ -18,8 +18,8 @@
 
 namespace ElasticQuad
 {
-/// One piece of a mesh in its own numbering: every point of the piece (those no quad uses are
-/// ignored) and its quads.
+/// One piece of a mesh in its own numbering: every point of the piece (those no quad or
+/// triangle uses are ignored), its quads and its triangles.
 struct MeshPiece
 {
   std::vector<Vector3> Points;
@@ -31,6 +31,7 @@ struct MeshPiece
   std::vector<std::uint8_t> Pinned;
   std::vector<double> Size;         ///< desired size per point; empty: none given
   std::vector<Quad> Quads;          ///< in the piece's point numbers, orientation as given
+  std::vector<Triangle> Triangles;  ///< the same for the triangles of a quad-dominant mesh
 };
 
 /// The merged mesh and, for each piece, where its points and quads went.
@@ -42,10 +43,13 @@ struct MergedMesh
   /// Each quad rotated so its smallest point comes first (its cyclic order, so its
   /// orientation, kept), all sorted.
   std::vector<Quad> Quads;
-  /// PointOf[p][i]: the merged point of piece p's point i, or -1 when no quad uses it.
+  std::vector<Triangle> Triangles; ///< the same for the triangles
+  /// PointOf[p][i]: the merged point of piece p's point i, or -1 when no cell uses it.
   std::vector<std::vector<Index>> PointOf;
   /// QuadOf[p][q]: the merged quad of piece p's quad q.
   std::vector<std::vector<Index>> QuadOf;
+  /// TriangleOf[p][t]: the merged triangle of piece p's triangle t.
+  std::vector<std::vector<Index>> TriangleOf;
   std::string Error; ///< set when the pieces do not fit together; the rest is then unset
 };
 

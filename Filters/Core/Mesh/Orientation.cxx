@@ -6,11 +6,12 @@ namespace ElasticQuad
 {
 namespace
 {
-bool WalksForward(const Quad& quad, Index from, Index to)
+template <std::size_t N>
+bool WalksForward(const std::array<Index, N>& cell, Index from, Index to)
 {
-  for (int i = 0; i < 4; ++i)
+  for (std::size_t i = 0; i < N; ++i)
   {
-    if (quad[i] == from && quad[(i + 1) % 4] == to)
+    if (cell[i] == from && cell[(i + 1) % N] == to)
     {
       return true;
     }
@@ -52,6 +53,143 @@ void Flip(QuadMesh& mesh, Index q)
     }
   }
   std::swap(quad[1], quad[3]);
+}
+
+// Swaps corners 1 and 2 of triangle t, and its vertices' corner numbers.
+void FlipTriangle(QuadMesh& mesh, Index t)
+{
+  Triangle& triangle = mesh.Triangles[t];
+  for (const int corner : { 1, 2 })
+  {
+    const Index v = triangle[corner];
+    for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+    {
+      if (mesh.VertexTriangles[n] == t)
+      {
+        mesh.VertexTriangleCorners[n] = static_cast<std::uint8_t>(3 - corner);
+      }
+    }
+  }
+  std::swap(triangle[1], triangle[2]);
+}
+
+// How the cell across side a-b of triangle t walks it: +1 from a to b, -1 from b to a, 0
+// for no cell (the boundary) or, with onlyOriented, none whose orientation is settled. The
+// cell is named in `across` (quads first, then triangles).
+int WalkAcross(const QuadMesh& mesh, Index t, Index a, Index b,
+  const std::vector<std::uint8_t>* onlyOriented, Index& across)
+{
+  for (Index n = mesh.VertexQuadOffsets[a]; n < mesh.VertexQuadOffsets[a + 1]; ++n)
+  {
+    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+    if (WalksForward(quad, a, b) || WalksForward(quad, b, a))
+    {
+      across = mesh.VertexQuads[n];
+      return WalksForward(quad, a, b) ? 1 : -1;
+    }
+  }
+  for (Index n = mesh.VertexTriangleOffsets[a]; n < mesh.VertexTriangleOffsets[a + 1]; ++n)
+  {
+    const Index other = mesh.VertexTriangles[n];
+    const Triangle& triangle = mesh.Triangles[other];
+    if (other != t && (onlyOriented == nullptr || (*onlyOriented)[other]) &&
+      (WalksForward(triangle, a, b) || WalksForward(triangle, b, a)))
+    {
+      across = static_cast<Index>(mesh.Quads.size()) + other;
+      return WalksForward(triangle, a, b) ? 1 : -1;
+    }
+  }
+  return 0;
+}
+
+// Orients the triangles after the quads: each like an oriented neighbour across a side
+// (breadth-first from the ones beside quads), and a piece of triangles that touches no quad
+// by its first triangle's own area. Returns the number flipped, or sets `error`.
+Index OrientTriangles(QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& error)
+{
+  const Index numberOfTriangles = static_cast<Index>(mesh.Triangles.size());
+  std::vector<std::uint8_t> oriented(numberOfTriangles, 0);
+  Index flipped = 0;
+  std::vector<Index> queue;
+  // Orients t against the first settled cell across one of its sides; true if there was one.
+  const auto orientFromNeighbours = [&](Index t) {
+    for (int i = 0; i < 3; ++i)
+    {
+      const Index a = mesh.Triangles[t][i];
+      const Index b = mesh.Triangles[t][(i + 1) % 3];
+      Index across = -1;
+      // t walks a -> b; a consistently oriented neighbour walks b -> a.
+      if (WalkAcross(mesh, t, a, b, &oriented, across) > 0)
+      {
+        FlipTriangle(mesh, t);
+        ++flipped;
+        return true;
+      }
+      if (across >= 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (Index seed = -1;;)
+  {
+    for (Index t = 0; t < numberOfTriangles; ++t)
+    {
+      if (!oriented[t] && orientFromNeighbours(t))
+      {
+        oriented[t] = 1;
+        queue.push_back(t);
+      }
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      for (const Index v : mesh.Triangles[queue[head]])
+      {
+        for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+        {
+          const Index other = mesh.VertexTriangles[n];
+          if (!oriented[other] && orientFromNeighbours(other))
+          {
+            oriented[other] = 1;
+            queue.push_back(other);
+          }
+        }
+      }
+    }
+    queue.clear();
+    while (++seed < numberOfTriangles && oriented[seed])
+    {
+    }
+    if (seed >= numberOfTriangles)
+    {
+      break;
+    }
+    const std::array<Vector2, 3> corners = TriangleCorners(positions, mesh.Triangles[seed]);
+    if (Cross(corners[1] - corners[0], corners[2] - corners[0]) < 0.0)
+    {
+      FlipTriangle(mesh, seed);
+      ++flipped;
+    }
+    oriented[seed] = 1;
+    queue.push_back(seed);
+  }
+  for (Index t = 0; t < numberOfTriangles && error.empty(); ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      Index across = -1;
+      if (WalkAcross(mesh, t, mesh.Triangles[t][i], mesh.Triangles[t][(i + 1) % 3], nullptr,
+            across) > 0)
+      {
+        error = "cells " + std::to_string(across) + " and " +
+          std::to_string(static_cast<Index>(mesh.Quads.size()) + t) +
+          " cannot be oriented consistently (the mesh is not orientable)";
+        break;
+      }
+    }
+  }
+  return flipped;
 }
 } // namespace
 
@@ -121,6 +259,7 @@ OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<
   {
     result.FlippedQuads += f;
   }
+  result.FlippedTriangles = OrientTriangles(mesh, positions, result.Error);
   return result;
 }
 } // namespace ElasticQuad

@@ -26,7 +26,8 @@ Vector3 PlanarFrame::FromPlane(const Vector2& point, const Vector3& original) co
   return this->Origin + point.x() * this->U + point.y() * this->V;
 }
 
-PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points, const std::vector<Quad>& quads)
+PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points,
+  const std::vector<Quad>& quads, const std::vector<Triangle>& triangles)
 {
   PlanarFrameOrError result;
   if (quads.empty())
@@ -37,6 +38,13 @@ PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points, const std:
   for (const Quad& quad : quads)
   {
     for (const Index v : quad)
+    {
+      used[v] = 1;
+    }
+  }
+  for (const Triangle& triangle : triangles)
+  {
+    for (const Index v : triangle)
     {
       used[v] = 1;
     }
@@ -76,6 +84,14 @@ PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points, const std:
     for (int i = 0; i < 4; ++i)
     {
       normal += (points[quad[i]] - centroid).cross(points[quad[(i + 1) % 4]] - centroid);
+    }
+  }
+  for (const Triangle& triangle : triangles)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      normal +=
+        (points[triangle[i]] - centroid).cross(points[triangle[(i + 1) % 3]] - centroid);
     }
   }
   const double diagonal = (upper - lower).norm();

@@ -38,8 +38,10 @@ struct PlanarFrameOrError
   std::string Error;
 };
 
-/// The frame of the points used by the quads; an error when they do not lie in one plane.
-PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points, const std::vector<Quad>& quads);
+/// The frame of the points used by the quads and triangles; an error when they do not lie in
+/// one plane. Without quads there is nothing to smooth and the frame is the (x, y) one.
+PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points,
+  const std::vector<Quad>& quads, const std::vector<Triangle>& triangles = {});
 } // namespace ElasticQuad
 
 #endif

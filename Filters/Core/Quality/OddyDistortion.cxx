@@ -96,4 +96,29 @@ bool IsInvertedQuad(const std::array<Vector2, 4>& corners)
   }
   return false;
 }
+
+CornerAreaAndDistortion TriangleDistortionAndArea(const std::array<Vector2, 3>& corners)
+{
+  const Vector2 a = corners[1] - corners[0];
+  const Vector2 b = corners[2] - corners[0];
+  // Cross(a, (2b - a)/sqrt(3)) = 2/sqrt(3) Cross(a, b): the same sign as the triangle's area.
+  // The area test is the triangle's own, so the distortion and IsInvertedTriangle agree to
+  // the bit even where the mapped edges round differently near a flat triangle.
+  const double area = Cross(a, b);
+  if (!(area > 0.0))
+  {
+    return { area, InvertedCornerDistortion };
+  }
+  return { area, CornerDistortion(a, (2.0 * b - a) / std::sqrt(3.0)) };
+}
+
+double TriangleDistortion(const std::array<Vector2, 3>& corners)
+{
+  return TriangleDistortionAndArea(corners).Distortion;
+}
+
+bool IsInvertedTriangle(const std::array<Vector2, 3>& corners)
+{
+  return !IsValidCorner(corners[1] - corners[0], corners[2] - corners[0]);
+}
 } // namespace ElasticQuad

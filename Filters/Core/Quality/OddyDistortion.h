@@ -55,6 +55,20 @@ double QuadDistortion(const std::array<Vector2, 4>& corners);
 
 /// True when some corner of the quad has zero or negative local area.
 bool IsInvertedQuad(const std::array<Vector2, 4>& corners);
+
+/// The Oddy distortion of a triangle (not in the paper; for the triangles of a quad-dominant
+/// mesh): eq. (12) for the Jacobian of the map from the equilateral triangle, whose columns
+/// are a and (2b - a)/sqrt(3) for the edges a, b from a corner to the next and the previous
+/// vertex. An equilateral triangle scores 0, like a square; the value is the same at all
+/// three corners (the reference is symmetric); a triangle with area <= 0 scores
+/// InvertedCornerDistortion.
+double TriangleDistortion(const std::array<Vector2, 3>& corners);
+
+/// Same, with its doubled signed area Cross(b - a, c - a), from one evaluation.
+CornerAreaAndDistortion TriangleDistortionAndArea(const std::array<Vector2, 3>& corners);
+
+/// True when the triangle has zero or negative area.
+bool IsInvertedTriangle(const std::array<Vector2, 3>& corners);
 } // namespace ElasticQuad
 
 #endif

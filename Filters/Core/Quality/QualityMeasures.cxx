@@ -108,11 +108,11 @@ bool IsStructuredVertex(const QuadMesh& mesh, Index v)
 CellQuality MeasureCells(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size)
 {
-  const std::size_t numberOfQuads = mesh.Quads.size();
+  const std::size_t numberOfCells = mesh.Quads.size() + mesh.Triangles.size();
   CellQuality quality;
-  quality.OddyDistortion.resize(numberOfQuads);
-  quality.SideSizeError.resize(numberOfQuads);
-  quality.GrowthError.resize(numberOfQuads);
+  quality.OddyDistortion.resize(numberOfCells);
+  quality.SideSizeError.resize(numberOfCells);
+  quality.GrowthError.resize(numberOfCells);
   MeasureCellsInto(mesh, positions, size,
     { quality.OddyDistortion.data(), quality.SideSizeError.data(), quality.GrowthError.data() });
   return quality;
@@ -122,19 +122,32 @@ void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& position
   const std::vector<double>& size, const CellQualityArrays& quality)
 {
   const std::size_t numberOfQuads = mesh.Quads.size();
-  std::fill_n(quality.GrowthError, numberOfQuads, std::numeric_limits<double>::quiet_NaN());
+  std::fill_n(quality.GrowthError, numberOfQuads + mesh.Triangles.size(),
+    std::numeric_limits<double>::quiet_NaN());
+  // The worst side of a cell of N vertices.
+  const auto worstSide = [&](const auto& cell) {
+    double worst = 0.0;
+    const std::size_t n = cell.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Index a = cell[i];
+      const Index b = cell[(i + 1) % n];
+      worst = std::max(worst, SideSizeError(positions[a], positions[b], size[a], size[b]));
+    }
+    return worst;
+  };
   for (std::size_t q = 0; q < numberOfQuads; ++q)
   {
     const Quad& quad = mesh.Quads[q];
     quality.OddyDistortion[q] = QuadDistortion(QuadCorners(positions, quad));
-    double worst = 0.0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const Index a = quad[i];
-      const Index b = quad[(i + 1) % 4];
-      worst = std::max(worst, SideSizeError(positions[a], positions[b], size[a], size[b]));
-    }
-    quality.SideSizeError[q] = worst;
+    quality.SideSizeError[q] = worstSide(quad);
+  }
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& triangle = mesh.Triangles[t];
+    quality.OddyDistortion[numberOfQuads + t] =
+      TriangleDistortion(TriangleCorners(positions, triangle));
+    quality.SideSizeError[numberOfQuads + t] = worstSide(triangle);
   }
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
@@ -161,12 +174,18 @@ QualitySummary SummarizeQuality(
 {
   QualitySummary summary;
   std::vector<double> distortions;
-  distortions.reserve(mesh.Quads.size());
+  distortions.reserve(mesh.Quads.size() + mesh.Triangles.size());
   for (const Quad& quad : mesh.Quads)
   {
     const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
     distortions.push_back(QuadDistortion(corners));
     summary.InvertedCells += IsInvertedQuad(corners) ? 1 : 0;
+  }
+  for (const Triangle& triangle : mesh.Triangles)
+  {
+    const std::array<Vector2, 3> corners = TriangleCorners(positions, triangle);
+    distortions.push_back(TriangleDistortion(corners));
+    summary.InvertedCells += IsInvertedTriangle(corners) ? 1 : 0;
   }
   if (!distortions.empty())
   {

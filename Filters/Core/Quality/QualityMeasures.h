@@ -1,8 +1,9 @@
 // The quality figures of the paper's Table 1, per cell and for the whole mesh.
 //
-// - Oddy distortion: eq. (13) per cell (see OddyDistortion.h).
+// - Oddy distortion: eq. (13) per cell (see OddyDistortion.h); a triangle of a quad-dominant
+//   mesh holds TriangleDistortion, the same measure against the equilateral triangle.
 // - Side size error of an edge: |length - L| / L, L the mean of the desired sizes at its ends.
-//   A cell holds the worst of its four sides; the summary averages over unique edges and
+//   A cell holds the worst of its sides; the summary averages over unique edges and
 //   counts the share of edges with error <= 10 %.
 // - Growth error. The paper measures it "by comparing the ratio between the lengths of two
 //   consecutive colinear edges, and the ratio that they should have", "as the growth slope
@@ -12,7 +13,11 @@
 //       growth error = atan((l2 - l1) / ((l1 + l2)/2)) - atan((L2 - L1) / ((L1 + L2)/2)),
 //   in degrees: the angle between the actual and the desired size-versus-distance slopes.
 //   Zero when the edges grow exactly as asked. A cell holds the largest |error| of the pairs at
-//   its corners; cells with no such corner hold NaN (undefined, as in the paper).
+//   its corners; cells with no such corner hold NaN (undefined, as in the paper), and so do
+//   triangles.
+//
+// Cells are numbered quads first, then triangles; the summary's Oddy figures and inverted
+// count take both.
 // - Growth error in structured regions, the paper's figure ("only in structured regions"):
 //   the same pairs, restricted to structured vertices (IsStructuredVertex): a vertex with
 //   four edges whose four side neighbours are interior with four edges too. The all-vertex
@@ -64,8 +69,9 @@ CellQuality MeasureCells(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size);
 
 /// Where MeasureCellsInto writes CellQuality's three measures: caller-owned arrays of
-/// mesh.Quads.size() values each, so the filter fills its output arrays in place instead of
-/// copying from vectors (which, beside the whole mesh, set the filter's peak memory).
+/// mesh.Quads.size() + mesh.Triangles.size() values each (quads, then triangles), so the
+/// filter fills its output arrays in place instead of copying from vectors (which, beside the
+/// whole mesh, set the filter's peak memory).
 struct CellQualityArrays
 {
   double* OddyDistortion;

@@ -105,22 +105,37 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
       growthErrors[block] = growthError;
     }
   });
-  const Index quadBlocks = NumberOfBlocks(mesh.Quads.size());
-  std::vector<double> shapeErrors(quadBlocks, 0.0);
-  std::vector<std::uint8_t> invertedIn(quadBlocks, 0);
-  parallelFor(quadBlocks, [&](Index firstBlock, Index endBlock) {
+  // The cells: quads, then the triangles of a quad-dominant mesh (TriangleDistortion).
+  const std::size_t numberOfQuads = mesh.Quads.size();
+  const std::size_t numberOfCells = numberOfQuads + mesh.Triangles.size();
+  const Index cellBlocks = NumberOfBlocks(numberOfCells);
+  std::vector<double> shapeErrors(cellBlocks, 0.0);
+  std::vector<std::uint8_t> invertedIn(cellBlocks, 0);
+  parallelFor(cellBlocks, [&](Index firstBlock, Index endBlock) {
     for (Index block = firstBlock; block < endBlock; ++block)
     {
       const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
-      const std::size_t end = std::min(begin + ObjectiveBlockSize, mesh.Quads.size());
+      const std::size_t end = std::min(begin + ObjectiveBlockSize, numberOfCells);
       double shapeError = 0.0;
       bool inverted = false;
-      for (std::size_t q = begin; q < end; ++q)
+      for (std::size_t c = begin; c < end; ++c)
       {
+        double distortion;
+        if (c < numberOfQuads)
+        {
+          const std::array<Vector2, 4> corners = QuadCorners(positions, mesh.Quads[c]);
+          distortion = QuadDistortion(corners);
+          inverted = inverted || IsInvertedQuad(corners);
+        }
+        else
+        {
+          const std::array<Vector2, 3> corners =
+            TriangleCorners(positions, mesh.Triangles[c - numberOfQuads]);
+          distortion = TriangleDistortion(corners);
+          inverted = inverted || IsInvertedTriangle(corners);
+        }
         // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
-        const std::array<Vector2, 4> corners = QuadCorners(positions, mesh.Quads[q]);
-        shapeError += std::sqrt(std::max(0.0, 0.5 * QuadDistortion(corners)));
-        inverted = inverted || IsInvertedQuad(corners);
+        shapeError += std::sqrt(std::max(0.0, 0.5 * distortion));
       }
       shapeErrors[block] = shapeError;
       invertedIn[block] = inverted ? 1 : 0;
@@ -132,7 +147,7 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
   };
   return mean(SumInOrder(sizeErrors), mesh.NumberOfEdges()) +
     mean(SumInOrder(growthErrors), this->NumberOfGrowthPairs) * RadiansPerDegree +
-    mean(SumInOrder(shapeErrors), mesh.Quads.size());
+    mean(SumInOrder(shapeErrors), numberOfCells);
 }
 
 bool OnPlateau(double windowFall, double totalFall, double plateau)

@@ -21,7 +21,9 @@
 //                                                         size change from one edge to the next)
 // + mean over cells of sqrt(D_Oddy / 2)                  (shape error: a rectangle of aspect
 //                                                         1 + e and a rhombus of angle 90 deg - e
-//                                                         both score about e)
+//                                                         both score about e; a triangle of a
+//                                                         quad-dominant mesh counts with its
+//                                                         TriangleDistortion)
 // The shape term keeps the rule from stopping on a mesh whose sizes are right but whose shapes
 // still need the smoother (an inverted cell scores sqrt(10^6 / 2)).
 #ifndef ElasticQuad_StoppingRule_h

@@ -45,6 +45,20 @@ bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<V
   return QuadDistortion(now) > allowed;
 }
 
+// The same for a triangle.
+bool BecomesUnacceptable(const std::vector<Vector2>& before, const std::vector<Vector2>& after,
+  const Triangle& triangle, double allowed)
+{
+  const CornerAreaAndDistortion now = TriangleDistortionAndArea(TriangleCorners(after, triangle));
+  return (!(now.Area > 0.0) && !IsInvertedTriangle(TriangleCorners(before, triangle))) ||
+    now.Distortion > allowed;
+}
+
+// The triangle {P, B, C} with P at p.
+CornerAreaAndDistortion TriangleWithVertexAt(const TriangleSpringInput& triangle, const Vector2& p)
+{
+  return TriangleDistortionAndArea({ p, triangle.B, triangle.C });
+}
 } // namespace
 
 double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2& p)
@@ -64,6 +78,10 @@ double WorstDistortionAround(const VertexSprings& springs, const Vector2& p)
   for (const DiagonalSpringInput& quad : springs.Diagonals)
   {
     worst = std::max(worst, QuadDistortionWithVertexAt(quad, p));
+  }
+  for (const TriangleSpringInput& triangle : springs.Triangles)
+  {
+    worst = std::max(worst, TriangleWithVertexAt(triangle, p).Distortion);
   }
   return worst;
 }
@@ -113,6 +131,17 @@ bool KeepsQuadsWithin(const VertexSprings& springs, double worstFixedCorner, con
       return false;
     }
   }
+  // A triangle's distortion moves with P at every corner, so it has no fixed part.
+  for (const TriangleSpringInput& triangle : springs.Triangles)
+  {
+    const CornerAreaAndDistortion after = TriangleWithVertexAt(triangle, to);
+    worst = std::max(worst, after.Distortion);
+    const bool lost = !(after.Area > 0.0) && TriangleWithVertexAt(triangle, from).Area > 0.0;
+    if (lost || after.Distortion > allowed)
+    {
+      return false;
+    }
+  }
   if (worstAtTo != nullptr)
   {
     *worstAtTo = std::max(worst, worstFixedCorner);
@@ -142,47 +171,77 @@ Index PullBackSpoilingMoves(const QuadMesh& mesh, const std::vector<Index>& mova
   double distortionBound, const ParallelFor& parallelFor, const std::vector<Vector2>& positions,
   std::vector<Vector2>& next)
 {
-  // Halve the moves of the vertices of spoilt quads a few times, then put them back where
-  // they were; repeat until no quad is spoilt. This ends: every round puts at least one more
-  // vertex back, and the old positions spoil no quad.
+  // Halve the moves of the vertices of spoilt cells a few times, then put them back where
+  // they were; repeat until no cell is spoilt. This ends: every round puts at least one more
+  // vertex back, and the old positions spoil no cell. Cells are numbered quads first, then
+  // triangles.
   const Index count = static_cast<Index>(movableList.size());
   Index total = 0;
   const Index numberOfQuads = static_cast<Index>(mesh.Quads.size());
-  std::vector<std::uint8_t> badQuad(numberOfQuads, 0);
-  // What each quad may rise to: the bound, or the worst quad around any of its vertices
-  // before the move, whichever is larger (the guard of KeepsQuadsAcceptable, mesh-wide).
-  std::vector<double> oldDistortion(numberOfQuads);
-  parallelFor(numberOfQuads, [&](Index begin, Index end) {
-    for (Index q = begin; q < end; ++q)
+  const Index numberOfCells = numberOfQuads + static_cast<Index>(mesh.Triangles.size());
+  std::vector<std::uint8_t> badCell(numberOfCells, 0);
+  // Calls visit(cell) for each quad and triangle at v.
+  const auto forEachCellAt = [&](Index v, auto&& visit) {
+    for (Index i = mesh.VertexQuadOffsets[v]; i < mesh.VertexQuadOffsets[v + 1]; ++i)
     {
-      oldDistortion[q] = QuadDistortion(QuadCorners(positions, mesh.Quads[q]));
+      visit(mesh.VertexQuads[i]);
+    }
+    for (Index i = mesh.VertexTriangleOffsets[v]; i < mesh.VertexTriangleOffsets[v + 1]; ++i)
+    {
+      visit(numberOfQuads + mesh.VertexTriangles[i]);
+    }
+  };
+  // Calls visit(v) for each vertex of the cell.
+  const auto forEachVertexOf = [&](Index cell, auto&& visit) {
+    if (cell < numberOfQuads)
+    {
+      for (const Index v : mesh.Quads[cell])
+      {
+        visit(v);
+      }
+    }
+    else
+    {
+      for (const Index v : mesh.Triangles[cell - numberOfQuads])
+      {
+        visit(v);
+      }
+    }
+  };
+  // What each cell may rise to: the bound, or the worst cell around any of its vertices
+  // before the move, whichever is larger (the guard of KeepsQuadsAcceptable, mesh-wide).
+  std::vector<double> oldDistortion(numberOfCells);
+  parallelFor(numberOfCells, [&](Index begin, Index end) {
+    for (Index c = begin; c < end; ++c)
+    {
+      oldDistortion[c] = c < numberOfQuads
+        ? QuadDistortion(QuadCorners(positions, mesh.Quads[c]))
+        : TriangleDistortion(TriangleCorners(positions, mesh.Triangles[c - numberOfQuads]));
     }
   });
-  std::vector<double> allowed(numberOfQuads);
-  parallelFor(numberOfQuads, [&](Index begin, Index end) {
-    for (Index q = begin; q < end; ++q)
+  std::vector<double> allowed(numberOfCells);
+  parallelFor(numberOfCells, [&](Index begin, Index end) {
+    for (Index c = begin; c < end; ++c)
     {
       double worst = distortionBound;
-      for (const Index v : mesh.Quads[q])
-      {
-        for (Index i = mesh.VertexQuadOffsets[v]; i < mesh.VertexQuadOffsets[v + 1];
-             ++i)
-        {
-          worst = std::max(worst, oldDistortion[mesh.VertexQuads[i]]);
-        }
-      }
-      allowed[q] = worst;
+      forEachVertexOf(c, [&](Index v) {
+        forEachCellAt(v, [&](Index other) { worst = std::max(worst, oldDistortion[other]); });
+      });
+      allowed[c] = worst;
     }
   });
   for (int pass = 0;; ++pass)
   {
     std::atomic<bool> anyBad{ false };
-    parallelFor(numberOfQuads, [&](Index begin, Index end) {
+    parallelFor(numberOfCells, [&](Index begin, Index end) {
       bool found = false;
-      for (Index q = begin; q < end; ++q)
+      for (Index c = begin; c < end; ++c)
       {
-        badQuad[q] = BecomesUnacceptable(positions, next, mesh.Quads[q], allowed[q]) ? 1 : 0;
-        found = found || badQuad[q];
+        const bool bad = c < numberOfQuads
+          ? BecomesUnacceptable(positions, next, mesh.Quads[c], allowed[c])
+          : BecomesUnacceptable(positions, next, mesh.Triangles[c - numberOfQuads], allowed[c]);
+        badCell[c] = bad ? 1 : 0;
+        found = found || bad;
       }
       if (found)
       {
@@ -201,11 +260,7 @@ Index PullBackSpoilingMoves(const QuadMesh& mesh, const std::vector<Index>& mova
       {
         const Index v = movableList[n];
         bool touchesBad = false;
-        for (Index i = mesh.VertexQuadOffsets[v]; i < mesh.VertexQuadOffsets[v + 1];
-             ++i)
-        {
-          touchesBad = touchesBad || badQuad[mesh.VertexQuads[i]];
-        }
+        forEachCellAt(v, [&](Index cell) { touchesBad = touchesBad || badCell[cell]; });
         if (touchesBad && next[v] != positions[v])
         {
           next[v] = putBack ? positions[v] : 0.5 * (positions[v] + next[v]);

@@ -15,7 +15,9 @@ namespace ElasticQuad
 {
 /// True when moving the vertex from `from` to `to` keeps, in every quad at the vertex,
 /// (1) every corner with positive area positive, and (2) the quad's Oddy distortion at most
-/// max(the worst distortion among the vertex's quads before the move, distortionBound).
+/// max(the worst distortion among the vertex's quads before the move, distortionBound). The
+/// triangles at the vertex (springs.Triangles) count as cells with one corner: a triangle
+/// with positive area keeps it, and its distortion (TriangleDistortion) joins both sides of (2).
 ///
 /// (2) is not in the paper. Without it, on rough graded meshes (thin cells along a wall) the
 /// sweeps drift: the springs trade shape for size a little more every sweep until cells
@@ -29,7 +31,7 @@ bool KeepsQuadsAcceptable(const VertexSprings& springs, const Vector2& from, con
 /// Oddy distortion of quad {P, J, Pi, K} with P at `p`.
 double QuadDistortionWithVertexAt(const DiagonalSpringInput& quad, const Vector2& p);
 
-/// The largest distortion among the vertex's quads with the vertex at `p`.
+/// The largest distortion among the vertex's quads and triangles with the vertex at `p`.
 double WorstDistortionAround(const VertexSprings& springs, const Vector2& p);
 
 /// The largest distortion of the quads' corners at Pi (opposite the vertex), which no move of
@@ -45,10 +47,10 @@ bool KeepsQuadsWithin(const VertexSprings& springs, double worstFixedCorner, con
   const Vector2& to, double allowed, std::size_t* firstQuad, double* worstAtTo);
 
 /// The mesh-wide guard of a simultaneous move from `positions` to `next` (the form of
-/// KeepsQuadsAcceptable for many vertices at once): every quad that would lose a valid corner
-/// or rise above the bound, or above the worst quad around any of its vertices before the
-/// move, has its movable vertices' moves halved a few times, then undone. Returns how many
-/// moves were cut back; `next` is changed in place.
+/// KeepsQuadsAcceptable for many vertices at once): every quad or triangle that would lose a
+/// valid corner or rise above the bound, or above the worst cell around any of its vertices
+/// before the move, has its movable vertices' moves halved a few times, then undone. Returns
+/// how many moves were cut back; `next` is changed in place.
 Index PullBackSpoilingMoves(const QuadMesh& mesh, const std::vector<Index>& movableList,
   double distortionBound, const ParallelFor& parallelFor, const std::vector<Vector2>& positions,
   std::vector<Vector2>& next);

@@ -45,6 +45,17 @@ Vector2 OscillationDamping::DampedStep(Index v, const Vector2& step)
       }
     }
   }
+  for (Index n = this->Mesh.VertexTriangleOffsets[v]; n < this->Mesh.VertexTriangleOffsets[v + 1];
+       ++n)
+  {
+    for (const Index corner : this->Mesh.Triangles[this->Mesh.VertexTriangles[n]])
+    {
+      if (corner != v)
+      {
+        factor = std::min(factor, this->CommittedFactors[corner]);
+      }
+    }
+  }
   return factor * step;
 }
 

@@ -150,18 +150,30 @@ std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<st
       continue;
     }
     taken.assign(taken.size(), 0);
+    const auto take = [&](Index other) {
+      if (other != v && color[other] >= 0)
+      {
+        if (static_cast<std::size_t>(color[other]) >= taken.size())
+        {
+          taken.resize(color[other] + 1, 0);
+        }
+        taken[color[other]] = 1;
+      }
+    };
     for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
     {
       for (const Index other : mesh.Quads[mesh.VertexQuads[n]])
       {
-        if (other != v && color[other] >= 0)
-        {
-          if (static_cast<std::size_t>(color[other]) >= taken.size())
-          {
-            taken.resize(color[other] + 1, 0);
-          }
-          taken[color[other]] = 1;
-        }
+        take(other);
+      }
+    }
+    // A triangle's other vertices are side neighbours, which on a quad-only mesh the quads
+    // above have already named.
+    for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+    {
+      for (const Index other : mesh.Triangles[mesh.VertexTriangles[n]])
+      {
+        take(other);
       }
     }
     int chosen = 0;
@@ -172,6 +184,31 @@ std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<st
     color[v] = chosen;
   }
   return color;
+}
+
+MovableByPhase SplitMovable(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
+  SmoothingMethod method)
+{
+  MovableByPhase phases;
+  phases.Sliding = movable;
+  if (!mesh.Triangles.empty())
+  {
+    const std::vector<std::uint8_t> onTriangle = TriangleVertices(mesh);
+    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+    {
+      phases.Sliding[v] = onTriangle[v] ? 0 : movable[v];
+    }
+  }
+  phases.QuadsOnly = phases.Sliding;
+  std::replace(
+    phases.QuadsOnly.begin(), phases.QuadsOnly.end(), SlidesAlongBoundary, std::uint8_t(0));
+  phases.Sweeps = movable;
+  std::replace(phases.Sweeps.begin(), phases.Sweeps.end(), SlidesAlongBoundary, std::uint8_t(0));
+  if (method != SmoothingMethod::Elastic)
+  {
+    phases.Sweeps = phases.QuadsOnly;
+  }
+  return phases;
 }
 
 std::vector<std::uint8_t> MovableVertices(
@@ -191,20 +228,18 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
 {
   SmoothingResult result;
+  // On a quad-dominant mesh only the elastic sweeps know triangles (their springs and guard):
+  // the baselines, untangling, the shape phase and boundary sliding leave the vertices of
+  // triangles where they are.
+  const MovableByPhase phases = SplitMovable(mesh, movable, settings.Method);
   // The sliding boundary vertices get their own pass after each sweep (BoundarySliding.h);
   // everything else sees them as fixed.
-  BoundarySlider slider(mesh, positions, movable);
-  std::vector<std::uint8_t> freeOnly;
-  if (!slider.Empty())
-  {
-    freeOnly = movable;
-    std::replace(freeOnly.begin(), freeOnly.end(), SlidesAlongBoundary, std::uint8_t(0));
-  }
-  const std::vector<std::uint8_t>& freeVertices = slider.Empty() ? movable : freeOnly;
+  BoundarySlider slider(mesh, positions, phases.Sliding);
+  const std::vector<std::uint8_t>& freeVertices = phases.Sweeps;
   if (settings.Untangle) // does nothing on a mesh without inverted cells
   {
     result.UntanglingSweeps =
-      UntangleMesh(mesh, freeVertices, settings.Untangling, parallelFor, positions).Sweeps;
+      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, positions).Sweeps;
   }
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
@@ -316,7 +351,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (!result.Aborted && settings.MaximumSweeps > 0)
   {
     result.ShapePhaseMoves =
-      RunShapePhase(mesh, size, freeVertices, settings.ShapePhase, positions);
+      RunShapePhase(mesh, size, phases.QuadsOnly, settings.ShapePhase, positions);
   }
   return result;
 }

@@ -54,8 +54,23 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions);
 
 /// A colour per movable vertex (-1 for the others) such that two movable vertices of one quad
-/// never share a colour: greedy, in vertex order, so it depends only on the mesh.
+/// or triangle never share a colour: greedy, in vertex order, so it depends only on the mesh.
 std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable);
+
+/// SmoothMesh's `movable` as each phase sees it. Only the elastic sweeps have springs and a
+/// guard for triangles, so every other phase leaves the vertices of triangles fixed.
+struct MovableByPhase
+{
+  /// The sweeps': 1 where the method may move the vertex (the elastic method on triangles
+  /// too), 0 for the sliding ones.
+  std::vector<std::uint8_t> Sweeps;
+  /// Untangling's and the shape phase's: 1 off triangles only.
+  std::vector<std::uint8_t> QuadsOnly;
+  /// The boundary slider's: `movable` with the vertices of triangles fixed.
+  std::vector<std::uint8_t> Sliding;
+};
+MovableByPhase SplitMovable(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
+  SmoothingMethod method);
 
 /// The vertices a smoother may move: used, interior (not on the boundary) and not pinned.
 std::vector<std::uint8_t> MovableVertices(
