@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The long property-based run: N random valid meshes and N random tangled ones (default
-# 10000), every smoothing configuration, split over $JOBS processes (default 2), in the build
+# The long property-based run: N random valid meshes, N random tangled ones and N
+# quad-dominant ones (default 10000), every smoothing configuration, split over $JOBS processes (default 2), in the build
 # at $BUILD_DIR (default build; built first if needed). Prints each part's summary and the
 # total wall time; exits non-zero on any failure, whose seed the output names
 # (replay: ELASTICQUAD_PROPERTY_SEED=<seed> build/bin/ElasticQuadCoreTests --gtest_filter='Property.*').
@@ -20,7 +20,7 @@ for ((part = 0; part < jobs; ++part)); do
   first=$((1 + part * count / jobs))
   last=$(((part + 1) * count / jobs))
   ELASTICQUAD_PROPERTY_FIRST_SEED=$first ELASTICQUAD_PROPERTY_MESHES=$((last - first + 1)) \
-    "$binary" --gtest_filter='Property.ValidMeshes*:Property.TangledMeshes*' \
+    "$binary" --gtest_filter='Property.ValidMeshes*:Property.TangledMeshes*:Property.QuadDominant*' \
     >"$logs/part$part.log" 2>&1 &
   pids+=($!)
 done

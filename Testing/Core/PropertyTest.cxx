@@ -513,15 +513,21 @@ QuadDominantCells SplitSomeQuads(const PlanarMesh& mesh, std::uint64_t seed)
   return cells;
 }
 
-// Quads with an invalid corner and triangles with area <= 0, from the reference formulas.
+// Quads and triangles with a corner of area <= 0 (each corner from its own edges), from the
+// reference formulas.
 Index CountInvertedMixed(const std::vector<Vector2>& positions, const QuadDominantCells& cells)
 {
   Index inverted = CountInvertedCells(positions, cells.Quads);
   for (const Triangle& t : cells.Triangles)
   {
-    const double area =
-      CrossReference(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
-    inverted += area <= 0.0 ? 1 : 0;
+    bool bad = false;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vector2& here = positions[t[i]];
+      bad = bad ||
+        CrossReference(positions[t[(i + 1) % 3]] - here, positions[t[(i + 2) % 3]] - here) <= 0.0;
+    }
+    inverted += bad ? 1 : 0;
   }
   return inverted;
 }
@@ -533,6 +539,7 @@ TEST(Property, QuadDominantMeshesStayValid)
   long runs = 0;
   long failures = 0;
   long triangleVerticesMoved = 0;
+  long splitsNotValid = 0;
   for (const std::uint64_t seed : Seeds(100))
   {
     const RandomMesh random = RandomValidMesh(seed);
@@ -544,6 +551,11 @@ TEST(Property, QuadDominantMeshesStayValid)
     const std::vector<std::uint8_t> fixed = FixedVertices(random);
     const std::vector<std::uint8_t> onTriangle = TriangleVertices(built.Mesh);
     const std::vector<Vector2>& input = random.Mesh.Positions;
+    if (CountInvertedMixed(input, cells) > 0)
+    {
+      ++splitsNotValid; // a near-flat quad whose split rounds to a flat triangle
+      continue;
+    }
     for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
     {
       const SmoothingConfiguration& configuration = SmoothingConfigurations()[c];
@@ -603,7 +615,8 @@ TEST(Property, QuadDominantMeshesStayValid)
     }
   }
   std::cout << "property: quad-dominant meshes: " << runs << " runs, " << failures
-            << " failures, " << SecondsSince(start) << " s\n";
+            << " failures, " << splitsNotValid << " splits with a flat triangle skipped, "
+            << SecondsSince(start) << " s\n";
   EXPECT_GT(triangleVerticesMoved, 0) << "the elastic lines never moved a triangle's vertex";
 }
 

@@ -7,6 +7,31 @@
 
 namespace ElasticQuad
 {
+namespace
+{
+// The sums of a cell's desired side lengths (each the mean size at its two ends) and of its
+// actual side lengths, in the cell's order: what DiagonalRescaling compares.
+struct SideSums
+{
+  double Desired = 0.0;
+  double Actual = 0.0;
+};
+template <std::size_t N>
+SideSums SumSides(const std::array<Index, N>& cell, const std::vector<Vector2>& positions,
+  const std::vector<double>& size)
+{
+  SideSums sums;
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    const Index a = cell[i];
+    const Index b = cell[(i + 1) % N];
+    sums.Desired += 0.5 * (size[a] + size[b]);
+    sums.Actual += (positions[a] - positions[b]).norm();
+  }
+  return sums;
+}
+} // namespace
+
 DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const Vector2& pi,
   const Vector2& k, double desiredSides, double actualSides, const SpringParameters& parameters)
 {
@@ -79,17 +104,9 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
     const Index j = quad[(corner + 1) % 4];
     const Index pi = quad[(corner + 2) % 4];
     const Index k = quad[(corner + 3) % 4];
-    double desiredSides = 0.0;
-    double actualSides = 0.0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const Index a = quad[i];
-      const Index b = quad[(i + 1) % 4];
-      desiredSides += 0.5 * (size[a] + size[b]);
-      actualSides += (positions[a] - positions[b]).norm();
-    }
-    const DiagonalSpringInput diagonal = MakeDiagonalSpring(
-      positions[v], positions[j], positions[pi], positions[k], desiredSides, actualSides, parameters);
+    const SideSums sides = SumSides(quad, positions, size);
+    const DiagonalSpringInput diagonal = MakeDiagonalSpring(positions[v], positions[j],
+      positions[pi], positions[k], sides.Desired, sides.Actual, parameters);
     springs.Diagonals.push_back(diagonal);
   }
   for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
@@ -98,17 +115,9 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
     const int corner = mesh.VertexTriangleCorners[n];
     const Index b = triangle[(corner + 1) % 3];
     const Index c = triangle[(corner + 2) % 3];
-    double desiredSides = 0.0;
-    double actualSides = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      const Index from = triangle[i];
-      const Index to = triangle[(i + 1) % 3];
-      desiredSides += 0.5 * (size[from] + size[to]);
-      actualSides += (positions[from] - positions[to]).norm();
-    }
+    const SideSums sides = SumSides(triangle, positions, size);
     springs.Triangles.push_back(MakeTriangleSpring(
-      positions[v], positions[b], positions[c], desiredSides, actualSides, parameters));
+      positions[v], positions[b], positions[c], sides.Desired, sides.Actual, parameters));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ElasticQuad
 {
@@ -99,17 +100,27 @@ bool IsInvertedQuad(const std::array<Vector2, 4>& corners)
 
 CornerAreaAndDistortion TriangleDistortionAndArea(const std::array<Vector2, 3>& corners)
 {
-  const Vector2 a = corners[1] - corners[0];
-  const Vector2 b = corners[2] - corners[0];
-  // Cross(a, (2b - a)/sqrt(3)) = 2/sqrt(3) Cross(a, b): the same sign as the triangle's area.
-  // The area test is the triangle's own, so the distortion and IsInvertedTriangle agree to
-  // the bit even where the mapped edges round differently near a flat triangle.
-  const double area = Cross(a, b);
-  if (!(area > 0.0))
+  // Each corner from its own two edges, as for a quad: the triangle is valid when all three
+  // say so, and the value is the largest of the three, so the result does not depend on which
+  // vertex comes first (the guard puts the moving vertex first, the quality arrays the cell's
+  // own first point). In exact arithmetic the three agree; near a flat triangle their rounding
+  // does not.
+  CornerAreaAndDistortion result{ std::numeric_limits<double>::infinity(), 0.0 };
+  for (int i = 0; i < 3; ++i)
   {
-    return { area, InvertedCornerDistortion };
+    const Vector2 a = corners[(i + 1) % 3] - corners[i];
+    const Vector2 b = corners[(i + 2) % 3] - corners[i];
+    result.Area = std::min(result.Area, Cross(a, b));
+    if (!(result.Area > 0.0))
+    {
+      return { result.Area, InvertedCornerDistortion };
+    }
+    // Cross(a, (2b - a)/sqrt(3)) = 2/sqrt(3) Cross(a, b): the mapped corner has the sign of
+    // the triangle's area.
+    result.Distortion =
+      std::max(result.Distortion, CornerDistortion(a, (2.0 * b - a) / std::sqrt(3.0)));
   }
-  return { area, CornerDistortion(a, (2.0 * b - a) / std::sqrt(3.0)) };
+  return result;
 }
 
 double TriangleDistortion(const std::array<Vector2, 3>& corners)
@@ -119,6 +130,13 @@ double TriangleDistortion(const std::array<Vector2, 3>& corners)
 
 bool IsInvertedTriangle(const std::array<Vector2, 3>& corners)
 {
-  return !IsValidCorner(corners[1] - corners[0], corners[2] - corners[0]);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!IsValidCorner(corners[(i + 1) % 3] - corners[i], corners[(i + 2) % 3] - corners[i]))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 } // namespace ElasticQuad

@@ -60,14 +60,16 @@ bool IsInvertedQuad(const std::array<Vector2, 4>& corners);
 /// mesh): eq. (12) for the Jacobian of the map from the equilateral triangle, whose columns
 /// are a and (2b - a)/sqrt(3) for the edges a, b from a corner to the next and the previous
 /// vertex. An equilateral triangle scores 0, like a square; the value is the same at all
-/// three corners (the reference is symmetric); a triangle with area <= 0 scores
-/// InvertedCornerDistortion.
+/// three corners in exact arithmetic (the reference is symmetric), and the largest of the
+/// three is taken, so the vertex order does not change a bit; a triangle with a corner of
+/// area <= 0 scores InvertedCornerDistortion.
 double TriangleDistortion(const std::array<Vector2, 3>& corners);
 
-/// Same, with its doubled signed area Cross(b - a, c - a), from one evaluation.
+/// Same, with the smallest of the three corners' doubled signed areas, from one evaluation.
 CornerAreaAndDistortion TriangleDistortionAndArea(const std::array<Vector2, 3>& corners);
 
-/// True when the triangle has zero or negative area.
+/// True when some corner of the triangle has zero or negative area (IsValidCorner), as for a
+/// quad: in exact arithmetic, when the triangle has.
 bool IsInvertedTriangle(const std::array<Vector2, 3>& corners);
 } // namespace ElasticQuad
 
