@@ -1,8 +1,9 @@
 """The filter on distributed data (issue 15), run as `mpiexec -n N pvbatch TestDistributed.py
 DATA_DIR MESH...`, or as `pvpython TestDistributed.py --server PORT DATA_DIR MESH...` against
 `mpiexec -n N pvserver --server-port=PORT` (run_pvserver_test.sh): each sample mesh, cut over the N ranks by RedistributeDataSet, must give
-the serial result bit for bit, point by point, matched through an "Ids" point array made
-before the cut. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
+the serial result bit for bit, point by point, matched through an "Ids" point array added
+before the cut (beside the file's arrays: GenerateIds would make it the active scalars in
+place of the "size" array, and both runs would then smooth to the mesh's own size). Every way the data arrives is tried: the unstructured grid RedistributeDataSet
 makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
 written in parallel and read back. With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
 and distributed, has Boundary Sliding on. With ELASTICQUAD_TEST_QUAD_DOMINANT=1 each mesh first
@@ -16,13 +17,12 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import (Connect, ExtractSurface, GenerateIds, GhostCellsGenerator,
+from paraview.simple import (Connect, ExtractSurface, GhostCellsGenerator,
                              LoadPlugin, ProcessIdScalars,
                              RedistributeDataSet, SaveData, XMLPartitionedPolydataReader,
                              XMLPolyDataReader)
-from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonCore import vtkIdList, vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray
-from vtkmodules.vtkFiltersCore import vtkIdFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 import eqtest
@@ -49,49 +49,53 @@ quad_dominant = os.environ.get("ELASTICQUAD_TEST_QUAD_DOMINANT") == "1"
 print("quad-dominant: %s" % ("yes" if quad_dominant else "no"))
 
 
-def split_some_quads(path, folder):
-    """The mesh at `path` with every fifth quad split along its diagonal from its first
-    point, written to `folder`; returns the new path and the split triangles' point ids."""
+def prepare_input(path, folder, split):
+    """The mesh at `path` with an "Ids" point array added, and with `split` every fifth quad
+    split along its diagonal from its first point, written to `folder`; returns the new path
+    and the split quads' point ids."""
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
     mesh = reader.GetOutput()
-    polys = vtkCellArray()
-    ids = vtkIdList()
+    ids = vtkIdTypeArray()
+    ids.SetName("Ids")
+    ids.SetNumberOfTuples(mesh.GetNumberOfPoints())
+    for v in range(mesh.GetNumberOfPoints()):
+        ids.SetValue(v, v)
+    mesh.GetPointData().AddArray(ids)
     corners = set()
-    for c in range(mesh.GetNumberOfCells()):
-        mesh.GetCellPoints(c, ids)
-        quad = [ids.GetId(i) for i in range(ids.GetNumberOfIds())]
-        if c % 5 == 0:
-            for triangle in ((quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])):
-                polys.InsertNextCell(3)
-                for v in triangle:
+    if split:
+        polys = vtkCellArray()
+        cell = vtkIdList()
+        for c in range(mesh.GetNumberOfCells()):
+            mesh.GetCellPoints(c, cell)
+            quad = [cell.GetId(i) for i in range(cell.GetNumberOfIds())]
+            if c % 5 == 0:
+                for triangle in ((quad[0], quad[1], quad[2]), (quad[0], quad[2], quad[3])):
+                    polys.InsertNextCell(3)
+                    for v in triangle:
+                        polys.InsertCellPoint(v)
+                corners.update(quad)
+            else:
+                polys.InsertNextCell(4)
+                for v in quad:
                     polys.InsertCellPoint(v)
-            corners.update(quad)
-        else:
-            polys.InsertNextCell(4)
-            for v in quad:
-                polys.InsertCellPoint(v)
-    mesh.SetPolys(polys)
-    split = os.path.join(folder, "quad_dominant_" + os.path.basename(path))
+        mesh.SetPolys(polys)
+    prepared = os.path.join(folder, ("quad_dominant_" if split else "") + os.path.basename(path))
     writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(split)
+    writer.SetFileName(prepared)
     writer.SetInputData(mesh)
     writer.Write()
-    return split, corners
+    return prepared, corners
 
 
 def serial_result(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
-    ids = vtkIdFilter()
-    ids.SetInputConnection(reader.GetOutputPort())
-    ids.SetPointIdsArrayName("Ids")
-    ids.SetCellIds(False)
     smoother = elasticquad.vtkElasticQuadSmoother()
     smoother.SetController(None)  # this process alone
     smoother.SetBoundarySliding(sliding)
-    smoother.SetInputConnection(ids.GetOutputPort())
+    smoother.SetInputConnection(reader.GetOutputPort())
     smoother.Update()
     return reader.GetOutput(), smoother.GetOutput()
 
@@ -147,11 +151,13 @@ def compare(label, original, serial, distributed):
 scratch = tempfile.mkdtemp(prefix="eq-distributed-")
 try:
     for mesh in meshes:
-        path = os.path.join(data_dir, mesh)
-        if quad_dominant:
-            path, corners = split_some_quads(path, scratch)
-            mesh = os.path.basename(path)
+        path, corners = prepare_input(os.path.join(data_dir, mesh), scratch, quad_dominant)
+        mesh = os.path.basename(path)
         original, serial = serial_result(path)
+        source = serial.GetFieldData().GetAbstractArray("SizeSource")
+        checks.check("%s: sized by the file's size array" % mesh,
+                     source is not None and source.GetValue(0) == "point array 'size'",
+                     source.GetValue(0) if source is not None else None)
         if quad_dominant:
             inner = corners - set(eqtest.boundary_points(original))
             moved = [v for v in inner if original.GetPoint(v) != serial.GetPoint(v)]
@@ -165,8 +171,7 @@ try:
         checks.check("%s: %s" % (mesh, "boundary points slid" if sliding else "boundary fixed"),
                      bool(slid) == sliding, "%d of %d boundary points moved" % (len(slid), len(boundary)))
         reader = XMLPolyDataReader(FileName=[path])
-        ids = GenerateIds(Input=reader, PointIdsArrayName="Ids", GenerateCellIds=0)
-        cut = ProcessIdScalars(Input=RedistributeDataSet(Input=ids))
+        cut = ProcessIdScalars(Input=RedistributeDataSet(Input=reader))
         surface = ExtractSurface(Input=cut)
         pvtp = os.path.join(scratch, mesh.replace(".vtp", ".pvtp"))
         SaveData(pvtp, proxy=surface)
