@@ -1,5 +1,6 @@
 #include "Mesh/Orientation.h"
 
+#include <array>
 #include <string>
 
 namespace ElasticQuad
@@ -36,41 +37,36 @@ Index QuadAcross(const QuadMesh& mesh, Index q, Index a, Index b)
   return -1;
 }
 
-// Swaps corners 1 and 3 of quad q, and the corner numbers its vertices 1 and 3 are listed
-// with in the vertex -> quad lists.
-void Flip(QuadMesh& mesh, Index q)
+// Reverses cell c of N corners by swapping its corners 1 and N - 1 ({a, b, c, d} ->
+// {a, d, c, b}, {a, b, c} -> {a, c, b}), and the corner numbers those two vertices are listed
+// with in the vertex -> cell lists.
+template <std::size_t N>
+void FlipCell(std::array<Index, N>& cell, Index c, const std::vector<Index>& offsets,
+  const std::vector<Index>& vertexCells, std::vector<std::uint8_t>& corners)
 {
-  Quad& quad = mesh.Quads[q];
-  for (const int corner : { 1, 3 })
+  for (const std::size_t corner : { std::size_t(1), N - 1 })
   {
-    const Index v = quad[corner];
-    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    const Index v = cell[corner];
+    for (Index n = offsets[v]; n < offsets[v + 1]; ++n)
     {
-      if (mesh.VertexQuads[n] == q)
+      if (vertexCells[n] == c)
       {
-        mesh.VertexQuadCorners[n] = static_cast<std::uint8_t>(4 - corner);
+        corners[n] = static_cast<std::uint8_t>(N - corner);
       }
     }
   }
-  std::swap(quad[1], quad[3]);
+  std::swap(cell[1], cell[N - 1]);
 }
 
-// Swaps corners 1 and 2 of triangle t, and its vertices' corner numbers.
+void Flip(QuadMesh& mesh, Index q)
+{
+  FlipCell(mesh.Quads[q], q, mesh.VertexQuadOffsets, mesh.VertexQuads, mesh.VertexQuadCorners);
+}
+
 void FlipTriangle(QuadMesh& mesh, Index t)
 {
-  Triangle& triangle = mesh.Triangles[t];
-  for (const int corner : { 1, 2 })
-  {
-    const Index v = triangle[corner];
-    for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
-    {
-      if (mesh.VertexTriangles[n] == t)
-      {
-        mesh.VertexTriangleCorners[n] = static_cast<std::uint8_t>(3 - corner);
-      }
-    }
-  }
-  std::swap(triangle[1], triangle[2]);
+  FlipCell(mesh.Triangles[t], t, mesh.VertexTriangleOffsets, mesh.VertexTriangles,
+    mesh.VertexTriangleCorners);
 }
 
 // How the cell across side a-b of triangle t walks it: +1 from a to b, -1 from b to a, 0
