@@ -2,6 +2,7 @@
 # Regenerate the sample quad meshes Data/*.vtp from their gmsh scripts.
 #
 #   bash Data/make_sample_meshes.sh            (from anywhere)
+#   bash Data/make_sample_meshes.sh heldout    the held-out meshes Data/heldout/*.vtp
 #
 # Needs Debian's gmsh (apt-get install gmsh; tested with 4.8.4) and ParaView's
 # pvpython (for VTK's Python modules).  For each NAME.geo this runs
@@ -14,7 +15,12 @@ set -euo pipefail
 DATA_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 GMSH="${GMSH:-gmsh}"
 PVPYTHON="${PVPYTHON:-pvpython}"
-MESHES="rectangle_circle plate_with_hole l_shape holdout_channel two_holes"
+TOOLS="$DATA_DIR"   # gmsh_to_vtp.py and check_vtp.py
+case "${1:-samples}" in
+    samples) MESHES="rectangle_circle plate_with_hole l_shape holdout_channel two_holes" ;;
+    heldout) MESHES="ellipse_wake shear_layer notched_disc"; DATA_DIR="$DATA_DIR/heldout" ;;
+    *) echo "usage: $0 [samples|heldout]" >&2; exit 2 ;;
+esac
 
 TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
@@ -28,10 +34,10 @@ for name in $MESHES; do
         exit 1
     fi
     grep -E '^(Warning|Error)' "$TMP/$name.log" >&2 || true
-    "$PVPYTHON" gmsh_to_vtp.py "$TMP/$name.msh" "$name.geo" "$name.vtp"
+    "$PVPYTHON" "$TOOLS/gmsh_to_vtp.py" "$TMP/$name.msh" "$name.geo" "$name.vtp"
 done
 
 vtps=""
 for name in $MESHES; do vtps="$vtps $name.vtp"; done
 # shellcheck disable=SC2086
-"$PVPYTHON" check_vtp.py $vtps
+"$PVPYTHON" "$TOOLS/check_vtp.py" $vtps

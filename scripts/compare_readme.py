@@ -5,17 +5,21 @@
 
 Two blocks are rewritten, each between its own pair of comment lines:
 
-- in the results file (docs/results.md), between <!-- compare-samples:begin --> and
-  <!-- compare-samples:end -->: for each DIR, its mesh's name, its table.md and its figure
-  FIGURES/<mesh>.png, then the trade-off plot FIGURES/tradeoff.png (links relative to the
-  results file);
+- in the results file (docs/results.md), between <!-- BLOCK:begin --> and
+  <!-- BLOCK:end --> (BLOCK: --block, default compare-samples): for each DIR, its mesh's
+  name, its table.md and its figure FIGURES/<mesh>.png, then the trade-off figure
+  FIGURES/tradeoff.png (links relative to the results file), then the shape-goal table:
+  per mesh, the elastic default and each point of the m_s sweep against the other methods
+  (p99 Oddy distortion as a multiple of the best other method's; mean side size error and
+  mean |growth error| with whether they are strictly the lowest);
 - in the README, between <!-- results-summary:begin --> and <!-- results-summary:end -->:
   one table with three rows per mesh, taken from the same table.md files: the raw mesh, the
   elastic method, and the best baseline (every other method; the best value of each column,
   with the method that has it, or "all"). Of the elastic and best-baseline values the
   strictly better one is bold.
 
-Both files are checked for their markers before either is written.
+Both files are checked for their markers before either is written; --readme '' skips the
+README (the held-out set has no summary there).
 scripts/compare-samples.sh makes the figures first.
 """
 
@@ -24,7 +28,6 @@ import json
 import os
 import sys
 
-RESULTS_MARKERS = ("<!-- compare-samples:begin -->", "<!-- compare-samples:end -->")
 SUMMARY_MARKERS = ("<!-- results-summary:begin -->", "<!-- results-summary:end -->")
 
 RAW = "raw"          # the unsmoothed mesh's row (RawMeshLabel in CompareReport.h)
@@ -145,7 +148,7 @@ def summary_block(meshes):
     return text
 
 
-def results_block(meshes, figures, results):
+def results_block(meshes, figures, results, folders):
     """The full block of docs/results.md: each mesh's table and figure, then the trade-off."""
     here = os.path.dirname(results) or "."
 
@@ -158,7 +161,48 @@ def results_block(meshes, figures, results):
                      "size error and growth error](%s)\n"
                      % (name, table, name, link(name + ".png")))
     return ("\n".join(parts)
-            + "\n![m_d trade-off on the sample meshes](%s)\n" % link("tradeoff.png"))
+            + "\n![the trade-offs: p99 Oddy distortion against mean side size error, the m_d "
+              "and m_s sweeps, the other methods, the Pareto front and the target region](%s)\n"
+            % link("tradeoff.png")
+            + "\n" + goal_block(folders))
+
+
+def output_of(metrics):
+    values = metrics["output"]
+    return (values["P99OddyDistortion"], values["MeanSideSizeError"],
+            values["MeanAbsGrowthError"])
+
+
+def goal_block(folders):
+    """Per mesh: the elastic default and the m_s sweep's points against the other methods."""
+    text = markdown_row(["mesh", "run", "p99 Oddy", "p99 / best other", "mean side size error",
+                         "lowest", "mean abs growth error", "lowest"])
+    text += markdown_row([":---", ":---"] + ["---:"] * 6)
+    for folder in folders:
+        with open(os.path.join(folder, "metrics.json")) as f:
+            data = json.load(f)
+        name = os.path.splitext(os.path.basename(data["input"]))[0]
+        others = [output_of(r["metrics"]) for r in data["runs"] if r["method"] not in (RAW, ELASTIC)]
+        if not others:
+            continue
+        best_p99 = min(o[0] for o in others)
+        best_side = min(o[1] for o in others)
+        best_growth = min(o[2] for o in others)
+        candidates = [("elastic (default)", r["metrics"]) for r in data["runs"]
+                      if r["method"] == ELASTIC]
+        candidates += [("m_s = %g" % t["shape_weight"], t["metrics"])
+                       for t in data.get("tradeoff", []) if t.get("series") == "m_s"]
+        for label, metrics in candidates:
+            p99, side, growth = output_of(metrics)
+            text += markdown_row([name, label, "%.3g" % p99, "%.2f" % (p99 / best_p99),
+                                  "%.2f%%" % (100 * side), "yes" if side < best_side else "no",
+                                  "%.2f deg" % growth, "yes" if growth < best_growth else "no"])
+        text += markdown_row([name, "best other p99", "%.3g" % best_p99, "1.00",
+                              "%.2f%% (lowest other)" % (100 * best_side), "-",
+                              "%.2f deg (lowest other)" % best_growth, "-"])
+    return ("The shape goal (issue 18): p99 at most 1.10 x the best other method's, with the "
+            "side size error and the growth error strictly the lowest of all methods.\n\n"
+            + text)
 
 
 def split(path, markers):
@@ -177,7 +221,9 @@ def main(argv):
     parser = argparse.ArgumentParser(
         description="Write the sample-mesh comparison into docs/results.md and its summary "
                     "into README.md.")
-    parser.add_argument("--readme", default="README.md")
+    parser.add_argument("--readme", default="README.md", help="'' for none")
+    parser.add_argument("--block", default="compare-samples",
+                        help="the results file's block: <!-- BLOCK:begin --> ... <!-- BLOCK:end -->")
     parser.add_argument("--results", default=os.path.join("docs", "results.md"))
     parser.add_argument("--figures", default=os.path.join("docs", "compare"),
                         help="folder of <mesh>.png and tradeoff.png")
@@ -185,15 +231,16 @@ def main(argv):
     args = parser.parse_args(argv)
 
     meshes = [read_folder(folder) for folder in args.folders]
-    full = results_block(meshes, args.figures, args.results)
-    summary = summary_block(meshes)
+    full = results_block(meshes, args.figures, args.results, args.folders)
+    markers = ("<!-- %s:begin -->" % args.block, "<!-- %s:end -->" % args.block)
     # Both files must have their markers before either is written.
-    results_parts = split(args.results, RESULTS_MARKERS)
-    readme_parts = split(args.readme, SUMMARY_MARKERS)
+    writes = [(args.results, split(args.results, markers), full)]
     print(full)
-    print(summary)
-    for path, (head, tail), text in ((args.results, results_parts, full),
-                                     (args.readme, readme_parts, summary)):
+    if args.readme:
+        summary = summary_block(meshes)
+        writes.append((args.readme, split(args.readme, SUMMARY_MARKERS), summary))
+        print(summary)
+    for path, (head, tail), text in writes:
         with open(path, "w") as f:
             f.write(head + text + tail)
 

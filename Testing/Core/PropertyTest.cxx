@@ -73,6 +73,14 @@ const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
     { "colored-gauss-seidel/slide-boundary",
       [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; }, 30.0 },
     { "jacobi/slide-boundary", [](SmoothingSettings& s) { s.Mode = SweepMode::Jacobi; }, 30.0 },
+    // The best shape setting of issue 18: the shape term in place of m_d, then the shape phase.
+    { "colored-gauss-seidel/shape-term-and-phase",
+      [](SmoothingSettings& s) {
+        s.Mode = SweepMode::ColoredGaussSeidel;
+        s.Springs.DiagonalWeight = 0.0;
+        s.Springs.ShapeWeight = 0.5;
+        s.ShapePhase.Sweeps = 20;
+      } },
   };
   return configurations;
 }

@@ -78,3 +78,42 @@ TEST(ShapePhase, OffMovesNothingAndSmoothMeshRunsIt)
     EXPECT_EQ(phased[v], byHand[v]) << "vertex " << v;
   }
 }
+
+// The phase tries a vertex again only when something its attempt reads has moved since its
+// last one. Run one sweep per call instead (each call tries every vertex, as a phase without
+// that bookkeeping would) and the result must be the same bits: a dependency the bookkeeping
+// missed would leave a vertex untried that the one-sweep calls move.
+TEST(ShapePhase, TryingOnlyChangedVerticesGivesTheMovesOfTryingAll)
+{
+  for (const PlanarMesh& input : { RoughGradedMesh(), GradedUnstructuredMesh(14, 0.35, 5) })
+  {
+    const QuadMesh mesh = BuildMeshOrFail(input);
+    const std::vector<std::uint8_t> movable =
+      MovableVertices(mesh, std::vector<std::uint8_t>(input.Positions.size(), 0));
+    ShapePhaseSettings settings;
+    settings.Sweeps = 12;
+    settings.Threshold = 0.3;
+    std::vector<Vector2> together = input.Positions;
+    const Index moves = RunShapePhase(mesh, input.Size, movable, settings, together);
+    EXPECT_GT(moves, 0);
+
+    ShapePhaseSettings one = settings;
+    one.Sweeps = 1;
+    std::vector<Vector2> oneByOne = input.Positions;
+    Index movesOneByOne = 0;
+    for (int sweep = 0; sweep < settings.Sweeps; ++sweep)
+    {
+      const Index movesThisSweep = RunShapePhase(mesh, input.Size, movable, one, oneByOne);
+      movesOneByOne += movesThisSweep;
+      if (movesThisSweep == 0)
+      {
+        break;
+      }
+    }
+    EXPECT_EQ(moves, movesOneByOne);
+    for (std::size_t v = 0; v < together.size(); ++v)
+    {
+      ASSERT_EQ(together[v], oneByOne[v]) << "vertex " << v;
+    }
+  }
+}

@@ -219,6 +219,7 @@ TEST(CommandLine, CompareTakesOneInputAndDefaultsItsFolder)
   EXPECT_TRUE(r.Opts.Figures);
   EXPECT_FALSE(r.Opts.CompareMethods);
   EXPECT_EQ(r.Opts.TradeoffWeights, quadsmooth::DefaultTradeoffWeights());
+  EXPECT_EQ(r.Opts.ShapeTradeoffWeights, quadsmooth::DefaultShapeTradeoffWeights());
   EXPECT_EQ(Parse({ "in.vtp", "out.vtp" }).Opts.What, quadsmooth::Command::Smooth);
 }
 
@@ -226,7 +227,7 @@ TEST(CommandLine, CompareOptions)
 {
   const auto r = Parse({ "compare", "--out", "results", "in.vtu", "--methods=elastic,laplacian",
     "--diagonal-weights", "0,0.5,2", "--no-figures", "--max-sweeps", "10", "--threads", "1",
-    "--tradeoff-max-sweeps", "7" });
+    "--tradeoff-max-sweeps", "7", "--shape-weights=1,0.25" });
   ASSERT_EQ(r.What, ParseResult::Run) << r.ErrorMessage;
   EXPECT_EQ(r.Opts.CompareDir, "results");
   ASSERT_TRUE(r.Opts.CompareMethods);
@@ -234,13 +235,16 @@ TEST(CommandLine, CompareOptions)
     (std::vector<int>{
       vtkElasticQuadSmoother::ELASTIC, vtkElasticQuadSmoother::LAPLACIAN }));
   EXPECT_EQ(r.Opts.TradeoffWeights, (std::vector<double>{ 0, 0.5, 2 }));
+  EXPECT_EQ(r.Opts.ShapeTradeoffWeights, (std::vector<double>{ 1, 0.25 }));
   EXPECT_FALSE(r.Opts.Figures);
   EXPECT_EQ(r.Opts.MaxSweeps, 10);
   EXPECT_EQ(r.Opts.TradeoffMaxSweeps, 7);
   EXPECT_EQ(r.Opts.Threads, 1);
-  const auto none = Parse({ "compare", "in.vtp", "--diagonal-weights", "none" });
+  const auto none =
+    Parse({ "compare", "in.vtp", "--diagonal-weights", "none", "--shape-weights", "none" });
   ASSERT_EQ(none.What, ParseResult::Run) << none.ErrorMessage;
   EXPECT_TRUE(none.Opts.TradeoffWeights.empty());
+  EXPECT_TRUE(none.Opts.ShapeTradeoffWeights.empty());
 }
 
 TEST(CommandLine, CompareErrors)
@@ -255,6 +259,10 @@ TEST(CommandLine, CompareErrors)
   ExpectError(Parse({ "compare", "a.vtp", "--diagonal-weights", "0,,1" }), "--diagonal-weights");
   ExpectError(Parse({ "compare", "a.vtp", "--diagonal-weights", "0,-1" }), "--diagonal-weights");
   ExpectError(Parse({ "compare", "a.vtp", "--diagonal-weights", "nan" }), "--diagonal-weights");
+  ExpectError(Parse({ "compare", "a.vtp", "--shape-weights", "0.5,-1" }),
+    "invalid value '0.5,-1' for --shape-weights");
+  ExpectError(Parse({ "a.vtp", "b.vtp", "--shape-weights", "1" }),
+    "'--shape-weights' belongs to 'quadsmooth compare'");
   ExpectError(Parse({ "compare", "a.vtp", "--methods", "elastic," }), "--methods");
   ExpectError(Parse({ "compare", "a.vtp", "--methods", "elastic,fast" }),
     "--methods: unknown method 'fast' (methods: elastic, laplacian");

@@ -26,9 +26,11 @@ COLUMNS = ["method", "mean Oddy distortion", "p99 Oddy distortion", "mean side s
            "max growth error, structured", "mean abs growth error, structured", "inverted cells",
            "sweeps", "converged", "seconds"]
 WEIGHTS = [0.0, 2.0]
+SHAPE_WEIGHTS = [0.5]
+SHAPE_PHASE_SWEEPS = 20  # the shape sweep's own shape phase (CommandLine.h)
 SHEET_WIDTH = 1800   # compare_figures.py defaults
 METHOD_WIDTH = 700
-TRADEOFF_SIZE = (420, 360)  # plot_tradeoff.py: one panel of 4.2 x 3.6 in at 100 dpi
+TRADEOFF_WIDTH = 420  # plot_tradeoff.py: one panel of 4.2 x 3.6 in at 100 dpi, legend below
 
 failures = []
 
@@ -109,17 +111,37 @@ def check_metrics(folder, methods, table):
             exact = r["metrics"][tuple_name]["P99OddyDistortion"]
             check(abs(shown - exact) <= 1e-3 * abs(exact) + 1e-9,
                   "%s p99 %r in the table, %r in metrics.json" % (r["method"], shown, exact))
-    check([t["diagonal_weight"] for t in d["tradeoff"]] == WEIGHTS, "metrics.json tradeoff")
+    check([t["series"] for t in d["tradeoff"]] == ["m_d"] * len(WEIGHTS) +
+          ["m_s"] * len(SHAPE_WEIGHTS), "metrics.json tradeoff series")
+    m_d = [t for t in d["tradeoff"] if t["series"] == "m_d"]
+    m_s = [t for t in d["tradeoff"] if t["series"] == "m_s"]
+    check([t["diagonal_weight"] for t in m_d] == WEIGHTS, "metrics.json m_d sweep")
+    check([t["shape_weight"] for t in m_s] == SHAPE_WEIGHTS, "metrics.json m_s sweep")
     for t in d["tradeoff"]:
-        check(t["metrics"]["settings"]["diagonal_weight"] == t["diagonal_weight"],
-              "sweep point ran with its m_d")
-        check(t["metrics"]["settings"]["method"] == "elastic", "sweep point ran elastic")
+        settings = t["metrics"]["settings"]
+        check(settings["diagonal_weight"] == t["diagonal_weight"] and
+              settings["shape_weight"] == t["shape_weight"], "sweep point ran with its weights")
+        check(settings["method"] == "elastic", "sweep point ran elastic")
         check(t["metrics"]["sweeps"] == 3, "sweep point capped by --tradeoff-max-sweeps")
+    for t in m_d:
+        check(t["shape_weight"] == 0 and t["metrics"]["settings"]["shape_phase"] == 0,
+              "the m_d sweep keeps the shape term and phase off")
+    for t in m_s:
+        check(t["diagonal_weight"] == 0 and
+              t["metrics"]["settings"]["shape_phase"] == SHAPE_PHASE_SWEEPS,
+              "the m_s sweep runs with m_d 0 and the shape phase")
+    # The shape phase changes the mesh: the m_s point differs from the plain m_d 0 point.
+    check(m_s[0]["metrics"]["output"] != m_d[0]["metrics"]["output"],
+          "the m_s sweep point differs from the m_d 0 point")
     with open(os.path.join(folder, "tradeoff.csv")) as f:
         lines = list(csv.DictReader(f))
-    check([float(r["diagonal_weight"]) for r in lines] == WEIGHTS, "tradeoff.csv weights")
+    check([r["series"] for r in lines] == [t["series"] for t in d["tradeoff"]],
+          "tradeoff.csv series")
+    check([float(r["diagonal_weight"]) for r in lines[:len(WEIGHTS)]] == WEIGHTS,
+          "tradeoff.csv weights")
     for line, t in zip(lines, d["tradeoff"]):
-        check(float(line["MeanSideSizeError"]) == t["metrics"]["output"]["MeanSideSizeError"],
+        check(float(line["MeanSideSizeError"]) == t["metrics"]["output"]["MeanSideSizeError"] and
+              float(line["shape_weight"]) == t["shape_weight"],
               "tradeoff.csv agrees with metrics.json")
 
 
@@ -149,7 +171,10 @@ def check_figures(folder, methods):
         size = manifest[method + ".png"]
         check(size[0] == METHOD_WIDTH and size[1] > 200, "%s.png size %r" % (method, size))
         check_png(os.path.join(folder, method + ".png"), *size)
-    check_png(os.path.join(folder, "tradeoff.png"), *TRADEOFF_SIZE, coloured_share=0.002)
+    tradeoff = os.path.join(folder, "tradeoff.png")
+    check_png(tradeoff, TRADEOFF_WIDTH, None, coloured_share=0.002)
+    with Image.open(tradeoff) as im:
+        check(im.size[1] > 360, "tradeoff.png has its panel and a legend band")
 
 
 def main(argv):
@@ -159,6 +184,7 @@ def main(argv):
     os.makedirs(case_dir)
     out = os.path.join(case_dir, "out")
     common = [mesh, "--max-sweeps", "5", "--diagonal-weights", ",".join("%g" % w for w in WEIGHTS),
+              "--shape-weights", ",".join("%g" % w for w in SHAPE_WEIGHTS),
               "--tradeoff-max-sweeps", "3", "--quiet"]
 
     p = run(quadsmooth, common + ["--out", out])

@@ -59,6 +59,11 @@ CompareReport SampleReport()
     t.Context.WallSeconds = 3.5;
     report.Tradeoff.push_back(t);
   }
+  CompareRun shape = report.Tradeoff[0];
+  shape.Series = TradeoffSeries::ShapeWeight;
+  shape.ShapeWeight = 0.5;
+  shape.Summary.Output[1] = 1.25; // the shape term lowers p99
+  report.Tradeoff.push_back(shape);
   return report;
 }
 
@@ -156,7 +161,8 @@ TEST(CompareReport, JsonNamesEveryRunAndSweepPoint)
   EXPECT_NE(json.find("\"input\": \"Data/m.vtp\""), std::string::npos) << json;
   for (const char* key : { "\"method\": \"raw\"", "\"mesh\": \"raw.vtp\"",
          "\"method\": \"elastic\"", "\"mesh\": \"other.vtp\"", "\"diagonal_weight\": 0,",
-         "\"diagonal_weight\": 2,", "\"tradeoff\": [" })
+         "\"diagonal_weight\": 2,", "\"tradeoff\": [", "\"series\": \"m_d\"",
+         "\"series\": \"m_s\"", "\"shape_weight\": 0.5," })
   {
     EXPECT_NE(json.find(key), std::string::npos) << key << "\n" << json;
   }
@@ -176,18 +182,20 @@ TEST(CompareReport, CsvHasOneLinePerWeight)
 {
   const std::string csv = FormatTradeoffCsv(SampleReport());
   std::istringstream in(csv);
-  std::string header, first, second, extra;
+  std::string header, first, second, third, extra;
   std::getline(in, header);
   std::getline(in, first);
   std::getline(in, second);
+  std::getline(in, third);
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header,
-    "diagonal_weight,MeanOddyDistortion,P99OddyDistortion,MeanSideSizeError,"
+    "series,diagonal_weight,shape_weight,MeanOddyDistortion,P99OddyDistortion,MeanSideSizeError,"
     "SidesWithin10Percent,MaxGrowthError,MeanAbsGrowthError,InvertedCells,Sweeps,Converged,"
     "SmoothingSeconds,MaxGrowthErrorStructured,MeanAbsGrowthErrorStructured,wall_seconds");
-  EXPECT_EQ(first, "0,0.163,1.84,0.05,0.857,30.6,1.07,0,689,1,7.45,2.65,0.37,3.5");
-  EXPECT_EQ(second.substr(0, 12), "2,0.163,1.84");
+  EXPECT_EQ(first, "m_d,0,0,0.163,1.84,0.05,0.857,30.6,1.07,0,689,1,7.45,2.65,0.37,3.5");
+  EXPECT_EQ(second.substr(0, 18), "m_d,2,0,0.163,1.84");
   EXPECT_NE(second.find(",0.07,"), std::string::npos) << second;
+  EXPECT_EQ(third.substr(0, 22), "m_s,0,0.5,0.163,1.25,0");
 }
 
 TEST(CompareReport, CsvLeavesMissingValuesEmpty)
@@ -195,5 +203,5 @@ TEST(CompareReport, CsvLeavesMissingValuesEmpty)
   CompareReport report = SampleReport();
   report.Tradeoff[0].Summary.Output[4] = std::numeric_limits<double>::quiet_NaN();
   const std::string csv = FormatTradeoffCsv(report);
-  EXPECT_NE(csv.find("\n0,0.163,1.84,0.05,0.857,,1.07,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nm_d,0,0,0.163,1.84,0.05,0.857,,1.07,"), std::string::npos) << csv;
 }

@@ -185,6 +185,35 @@ OptionSpec RealOption(const char* name, double minValue, double maxValue, const 
           } };
 }
 
+// A comma-separated list of weights >= 0 (a compare sweep), or 'none' for no sweep.
+OptionSpec WeightListOption(const char* name, std::vector<double> Options::*field)
+{
+  return { name, true, [=](Options& o, const std::string& v) -> std::string {
+            const char* expected = "comma-separated finite numbers >= 0, or 'none'";
+            std::vector<double>& weights = o.*field;
+            weights.clear();
+            if (v == "none")
+            {
+              return {};
+            }
+            std::vector<std::string> items;
+            if (!SplitList(v, items))
+            {
+              return BadValue(name, v, expected);
+            }
+            for (const auto& item : items)
+            {
+              double w = 0;
+              if (!ParseReal(item, 0.0, HUGE_VAL, w))
+              {
+                return BadValue(name, v, expected);
+              }
+              weights.push_back(w);
+            }
+            return {};
+          } };
+}
+
 OptionSpec OnlyFor(int commands, OptionSpec spec)
 {
   spec.Commands = commands;
@@ -335,31 +364,8 @@ const std::vector<OptionSpec>& OptionTable()
         return {};
       },
       ForCompare },
-    { "--diagonal-weights", true,
-      [](Options& o, const std::string& v) -> std::string {
-        const char* expected = "comma-separated finite numbers >= 0, or 'none'";
-        o.TradeoffWeights.clear();
-        if (v == "none")
-        {
-          return {};
-        }
-        std::vector<std::string> items;
-        if (!SplitList(v, items))
-        {
-          return BadValue("--diagonal-weights", v, expected);
-        }
-        for (const auto& item : items)
-        {
-          double w = 0;
-          if (!ParseReal(item, 0.0, HUGE_VAL, w))
-          {
-            return BadValue("--diagonal-weights", v, expected);
-          }
-          o.TradeoffWeights.push_back(w);
-        }
-        return {};
-      },
-      ForCompare },
+    OnlyFor(ForCompare, WeightListOption("--diagonal-weights", &Options::TradeoffWeights)),
+    OnlyFor(ForCompare, WeightListOption("--shape-weights", &Options::ShapeTradeoffWeights)),
     OnlyFor(ForCompare,
       IntegerOption(
         "--tradeoff-max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::TradeoffMaxSweeps)),
@@ -691,12 +697,17 @@ Options (before or after the paths; '--name=value' also works):
 compare runs every smoothing method on INPUT with the same options and writes into DIR
 (default: INPUT's name + '-compare', in the current folder): table.md (one row per method,
 the raw mesh first), metrics.json, raw.vtp and METHOD.vtp, tradeoff.csv (the elastic method
-for each m_d value) and, rendered by pvpython (under xvfb-run when DISPLAY is unset),
-contact_sheet.png, METHOD.png and tradeoff.png. It prints the table. Its own options:
+for each m_d value and each m_s value of the shape sweep) and, rendered by pvpython (under
+xvfb-run when DISPLAY is unset), contact_sheet.png, METHOD.png and tradeoff.png (both sweeps
+and every method in the plane p99 Oddy distortion against mean side size error, with the
+Pareto front of all of them). It prints the table. Its own options:
   --out DIR               output folder (created if missing; files in it are replaced)
   --methods A,B,...       only these methods, in this order (default: all)
   --diagonal-weights LIST m_d values of the trade-off sweep, e.g. 0,0.5,2, or 'none'
                           (default 0,0.1,0.25,0.5,1,2,4)
+  --shape-weights LIST    m_s values of the shape sweep: the elastic method with m_d 0,
+                          the shape term m_s D^p and 20 shape-phase sweeps (or
+                          --shape-phase N), or 'none' (default 0.25,0.5,1,2)
   --tradeoff-max-sweeps N sweep cap of the trade-off runs only (large m_d settles slowly)
   --no-figures            skip the PNG figures (no pvpython needed)
 The smoothing options above apply to every method (--diagonal-weight to the elastic row;

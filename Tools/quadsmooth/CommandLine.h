@@ -36,6 +36,15 @@ inline std::vector<double> DefaultTradeoffWeights()
   return { 0.0, 0.1, 0.25, 0.5, 1.0, 2.0, 4.0 };
 }
 
+/** The m_s values of compare's shape sweep (the shape term with m_d 0 and the shape phase). */
+inline std::vector<double> DefaultShapeTradeoffWeights()
+{
+  return { 0.25, 0.5, 1.0, 2.0 };
+}
+
+/** The shape phase's sweeps in compare's shape sweep, unless --shape-phase says otherwise. */
+constexpr int ShapeTradeoffPhaseSweeps = 20;
+
 /**
  * Everything the user asked for. Filter settings the user did not give stay empty so the
  * filter's own defaults apply (and the tool cannot drift out of sync with them).
@@ -74,10 +83,11 @@ struct Options
   bool Quiet = false;
 
   ///@{
-  /** compare only: output folder, method subset, m_d values of the trade-off sweep. */
+  /** compare only: output folder, method subset, m_d and m_s values of the two sweeps. */
   std::string CompareDir; // default: INPUT's stem + "-compare" in the current folder
   std::optional<std::vector<int>> CompareMethods; // Methods values; default: all
   std::vector<double> TradeoffWeights = DefaultTradeoffWeights();
+  std::vector<double> ShapeTradeoffWeights = DefaultShapeTradeoffWeights();
   std::optional<int> TradeoffMaxSweeps; // default: --max-sweeps / the filter's default
   bool Figures = true;
   ///@}

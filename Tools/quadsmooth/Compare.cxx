@@ -58,7 +58,24 @@ std::vector<PlannedRun> PlanRuns(const Options& options)
       run.Settings.MaxSweeps = *options.TradeoffMaxSweeps;
     }
     run.Result.Method = elastic;
-    run.Result.DiagonalWeight = weight;
+    plan.push_back(run);
+  }
+  // The shape sweep: the shape term instead of the diagonals' own distortion weighting, and
+  // the shape phase for the worst quads (the setting that came closest to the baselines' p99
+  // distortion without giving up the lowest size and growth errors, docs/results.md).
+  for (const double weight : options.ShapeTradeoffWeights)
+  {
+    PlannedRun run{ elastic + " m_s=" + JsonText(JsonNumber(weight)), options, {}, nullptr };
+    run.Settings.Method = vtkElasticQuadSmoother::ELASTIC;
+    run.Settings.DiagonalWeight = 0.0;
+    run.Settings.ShapeWeight = weight;
+    run.Settings.ShapePhaseSweeps = options.ShapePhaseSweeps.value_or(ShapeTradeoffPhaseSweeps);
+    if (options.TradeoffMaxSweeps)
+    {
+      run.Settings.MaxSweeps = *options.TradeoffMaxSweeps;
+    }
+    run.Result.Method = elastic;
+    run.Result.Series = TradeoffSeries::ShapeWeight;
     plan.push_back(run);
   }
   return plan;
@@ -119,6 +136,9 @@ int RunCompare(const Options& options)
     }
     run.Result.Summary = outcome.Summary;
     run.Result.Context.Settings = outcome.Settings;
+    // The weights the filter applied (a preset may override what was asked for).
+    run.Result.DiagonalWeight = outcome.Settings.value("diagonal_weight", 0.0);
+    run.Result.ShapeWeight = outcome.Settings.value("shape_weight", 0.0);
     run.Result.Context.InputPath = options.InputPath;
     run.Result.Context.OutputPath =
       run.Result.MeshFile.empty() ? std::string() : folder + "/" + run.Result.MeshFile;

@@ -87,6 +87,18 @@ std::string FormatCompareTable(const CompareReport& report)
   return table;
 }
 
+const char* TradeoffSeriesName(TradeoffSeries series)
+{
+  switch (series)
+  {
+    case TradeoffSeries::DiagonalWeight:
+      return "m_d";
+    case TradeoffSeries::ShapeWeight:
+      return "m_s";
+  }
+  return "";
+}
+
 std::string FormatCompareJson(const CompareReport& report)
 {
   Json runs = Json::array();
@@ -98,7 +110,9 @@ std::string FormatCompareJson(const CompareReport& report)
   Json tradeoff = Json::array();
   for (const CompareRun& run : report.Tradeoff)
   {
-    tradeoff.push_back(Json::object({ { "diagonal_weight", JsonNumber(run.DiagonalWeight) },
+    tradeoff.push_back(Json::object({ { "series", TradeoffSeriesName(run.Series) },
+      { "diagonal_weight", JsonNumber(run.DiagonalWeight) },
+      { "shape_weight", JsonNumber(run.ShapeWeight) },
       { "metrics", MetricsJson(run.Summary, run.Context) } }));
   }
   Json d = Json::object();
@@ -112,7 +126,7 @@ std::string FormatCompareJson(const CompareReport& report)
 std::string FormatTradeoffCsv(const CompareReport& report)
 {
   const std::vector<std::string>& names = DocumentedComponentNames();
-  std::string csv = "diagonal_weight";
+  std::string csv = "series,diagonal_weight,shape_weight";
   for (const auto& name : names)
   {
     csv += "," + name;
@@ -122,7 +136,8 @@ std::string FormatTradeoffCsv(const CompareReport& report)
   {
     // JSON numbers are valid CSV numbers too; a missing value (null) becomes an empty field.
     auto number = [](double v) { return std::isfinite(v) ? JsonText(JsonNumber(v)) : std::string(); };
-    csv += number(run.DiagonalWeight);
+    csv += std::string(TradeoffSeriesName(run.Series)) + "," + number(run.DiagonalWeight) + "," +
+      number(run.ShapeWeight);
     for (const auto& name : names)
     {
       csv += "," + number(ComponentValue(run.Summary, run.Summary.Output, name));

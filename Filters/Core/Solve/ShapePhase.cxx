@@ -4,7 +4,9 @@
 #include "Quality/QualityMeasures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace ElasticQuad
@@ -65,8 +67,74 @@ double GrowthErrorSum(const PhaseState& s, Index v)
   return sum;
 }
 
-// One vertex: the best admissible move, if any (true when v moved).
-bool ImproveVertex(PhaseState& s, Index v)
+// The quads around one vertex v, each as its three other corners in the quad's order after v
+// (J, Pi, K) with the distortion at Pi, which a move of v does not change.
+struct Star
+{
+  struct Corners
+  {
+    Index J, Pi, K;
+    double AtPi;
+  };
+  std::vector<Corners> Quads;
+};
+
+void GatherStar(const PhaseState& s, Index v, Star& star)
+{
+  star.Quads.clear();
+  for (Index n = s.Mesh.VertexQuadOffsets[v]; n < s.Mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    const Quad& quad = s.Mesh.Quads[s.Mesh.VertexQuads[n]];
+    const int corner = s.Mesh.VertexQuadCorners[n];
+    const Index j = quad[(corner + 1) % 4];
+    const Index pi = quad[(corner + 2) % 4];
+    const Index k = quad[(corner + 3) % 4];
+    const Vector2& atPi = s.Positions[pi];
+    star.Quads.push_back(
+      { j, pi, k, CornerDistortion(s.Positions[k] - atPi, s.Positions[j] - atPi) });
+  }
+}
+
+// WorstDistortionAround with v at p when that is below `below`; otherwise some value at or
+// above it (a trial is taken only when it beats the best so far, so the first quad at or
+// above that decides). Each corner is the one QuadCornerDistortions computes, bit for bit.
+double WorstAroundBelow(const PhaseState& s, const Star& star, const Vector2& p, double below)
+{
+  double worst = 0.0;
+  for (const Star::Corners& quad : star.Quads)
+  {
+    const Vector2& j = s.Positions[quad.J];
+    const Vector2& pi = s.Positions[quad.Pi];
+    const Vector2& k = s.Positions[quad.K];
+    worst = std::max({ worst, quad.AtPi, CornerDistortion(j - p, k - p),
+      CornerDistortion(pi - j, p - j), CornerDistortion(p - k, pi - k) });
+    if (!(worst < below))
+    {
+      return worst;
+    }
+  }
+  return worst;
+}
+
+// The 16 directions of the trial moves, computed once.
+const std::array<Vector2, Directions>& TrialDirections()
+{
+  static const std::array<Vector2, Directions> directions = [] {
+    std::array<Vector2, Directions> table;
+    for (int k = 0; k < Directions; ++k)
+    {
+      const double angle = 2.0 * 3.14159265358979323846 * k / Directions;
+      table[k] = Vector2(std::cos(angle), std::sin(angle));
+    }
+    return table;
+  }();
+  return directions;
+}
+
+// One vertex: the best admissible move, if any (true when v moved). Most trials do not lower
+// the worst distortion, so that test comes first and the error sums of v where it stands are
+// computed only once a trial passes it.
+bool ImproveVertex(PhaseState& s, Index v, Star& star)
 {
   const Index first = s.Mesh.NeighbourOffsets[v], last = s.Mesh.NeighbourOffsets[v + 1];
   if (first == last)
@@ -79,26 +147,36 @@ bool ImproveVertex(PhaseState& s, Index v)
     meanEdge += (s.Positions[v] - s.Positions[s.Mesh.Neighbours[n]]).norm();
   }
   meanEdge /= static_cast<double>(last - first);
+  GatherStar(s, v, star);
   const Vector2 start = s.Positions[v];
-  const double edgeErrors = EdgeErrorSum(s, v);
-  const double growthErrors = GrowthErrorSum(s, v);
+  std::optional<std::pair<double, double>> errorsHere; // edge and growth error sums at start
   double best = WorstDistortionAround(s, v);
   Vector2 bestPosition = start;
   bool found = false;
   for (const double fraction : StepFractions)
   {
-    for (int k = 0; k < Directions; ++k)
+    for (const Vector2& direction : TrialDirections())
     {
-      const double angle = 2.0 * 3.14159265358979323846 * k / Directions;
-      s.Positions[v] = start + fraction * meanEdge * Vector2(std::cos(angle), std::sin(angle));
-      const double worst = WorstDistortionAround(s, v);
-      if (worst >= best || EdgeErrorSum(s, v) > edgeErrors ||
-        GrowthErrorSum(s, v) > growthErrors)
+      const Vector2 trial = start + fraction * meanEdge * direction;
+      const double worst = WorstAroundBelow(s, star, trial, best);
+      if (worst >= best)
+      {
+        continue;
+      }
+      if (!errorsHere)
+      {
+        errorsHere.emplace(EdgeErrorSum(s, v), GrowthErrorSum(s, v));
+      }
+      s.Positions[v] = trial;
+      const bool admissible =
+        !(EdgeErrorSum(s, v) > errorsHere->first) && !(GrowthErrorSum(s, v) > errorsHere->second);
+      s.Positions[v] = start;
+      if (!admissible)
       {
         continue;
       }
       best = worst;
-      bestPosition = s.Positions[v];
+      bestPosition = trial;
       found = true;
     }
     if (found)
@@ -125,16 +203,44 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   {
     state.Pairs[v] = OppositeNeighbourPairs(mesh, v);
   }
+  Star star;
+  // A vertex's attempt reads the corners of its quads, its side neighbours and theirs (the
+  // opposite pairs at them); when none of those moved since its last attempt it would fail
+  // again, so only vertices marked here are tried: the same moves, without the repeats.
+  std::vector<std::uint8_t> changed(movable.begin(), movable.end());
+  const auto markAround = [&](Index v) {
+    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+    {
+      for (const Index corner : mesh.Quads[mesh.VertexQuads[n]])
+      {
+        changed[corner] = 1;
+      }
+    }
+    for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
+    {
+      const Index u = mesh.Neighbours[n];
+      changed[u] = 1; // a side neighbour through a triangle shares no quad with v
+      for (Index m = mesh.NeighbourOffsets[u]; m < mesh.NeighbourOffsets[u + 1]; ++m)
+      {
+        changed[mesh.Neighbours[m]] = 1;
+      }
+    }
+  };
   Index moves = 0;
   for (int sweep = 0; sweep < settings.Sweeps; ++sweep)
   {
     Index movesThisSweep = 0;
     for (Index v = 0; v < mesh.NumberOfPoints; ++v)
     {
-      if (movable[v] && WorstDistortionAround(state, v) > settings.Threshold &&
-        ImproveVertex(state, v))
+      if (!movable[v] || !changed[v])
+      {
+        continue;
+      }
+      changed[v] = 0;
+      if (WorstDistortionAround(state, v) > settings.Threshold && ImproveVertex(state, v, star))
       {
         ++movesThisSweep;
+        markAround(v); // v's own quads include v
       }
     }
     moves += movesThisSweep;
