@@ -97,6 +97,15 @@ elasticquad_python_test(Python.Distributed.pvbatch.mpi3.quad_dominant
   "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
 set_tests_properties(Python.Distributed.pvbatch.mpi3.quad_dominant PROPERTIES PROCESSORS 2
   ENVIRONMENT "${test_env};ELASTICQUAD_TEST_QUAD_DOMINANT=1")
+# One rank's piece is bad: every rank reports the error naming that rank, none hangs, every
+# output is empty; with good pieces a seam point moves the same on both ranks. A plain VTK
+# script that every rank runs (pvbatch --symmetric).
+elasticquad_python_test(Python.Distributed.pvbatch.mpi2.bad_piece
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root -np 2
+  "${PVBATCH_EXECUTABLE}" --symmetric --force-offscreen-rendering
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedBadPiece.py")
+set_tests_properties(Python.Distributed.pvbatch.mpi2.bad_piece PROPERTIES PROCESSORS 2
+  TIMEOUT 120)
 elasticquad_python_test(Python.Distributed.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
   "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" 2 "${distributed_script}"
