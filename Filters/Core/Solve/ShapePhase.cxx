@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -23,17 +24,6 @@ struct PhaseState
   std::vector<std::vector<std::pair<Index, Index>>> Pairs; ///< OppositeNeighbourPairs
   std::vector<Vector2>& Positions;
 };
-
-double WorstDistortionAround(const PhaseState& s, Index v)
-{
-  double worst = 0.0;
-  for (Index n = s.Mesh.VertexQuadOffsets[v]; n < s.Mesh.VertexQuadOffsets[v + 1]; ++n)
-  {
-    worst = std::max(
-      worst, QuadDistortion(QuadCorners(s.Positions, s.Mesh.Quads[s.Mesh.VertexQuads[n]])));
-  }
-  return worst;
-}
 
 double EdgeErrorSum(const PhaseState& s, Index v)
 {
@@ -95,9 +85,10 @@ void GatherStar(const PhaseState& s, Index v, Star& star)
   }
 }
 
-// WorstDistortionAround with v at p when that is below `below`; otherwise some value at or
-// above it (a trial is taken only when it beats the best so far, so the first quad at or
-// above that decides). Each corner is the one QuadCornerDistortions computes, bit for bit.
+// The worst distortion of v's quads with v at p when that is below `below` (infinity: the
+// worst itself); otherwise some value at or above it (a trial is taken only when it beats
+// the best so far, so the first quad at or above that decides). Each corner is the one
+// QuadCornerDistortions computes, bit for bit.
 double WorstAroundBelow(const PhaseState& s, const Star& star, const Vector2& p, double below)
 {
   double worst = 0.0;
@@ -131,10 +122,11 @@ const std::array<Vector2, Directions>& TrialDirections()
   return directions;
 }
 
-// One vertex: the best admissible move, if any (true when v moved). Most trials do not lower
-// the worst distortion, so that test comes first and the error sums of v where it stands are
-// computed only once a trial passes it.
-bool ImproveVertex(PhaseState& s, Index v, Star& star)
+// One vertex, whose quads are `star` and whose worst distortion where it stands is `worstHere`:
+// the best admissible move, if any (true when v moved). Most trials do not lower the worst
+// distortion, so that test comes first and the error sums of v where it stands are computed
+// only once a trial passes it.
+bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere)
 {
   const Index first = s.Mesh.NeighbourOffsets[v], last = s.Mesh.NeighbourOffsets[v + 1];
   if (first == last)
@@ -147,10 +139,9 @@ bool ImproveVertex(PhaseState& s, Index v, Star& star)
     meanEdge += (s.Positions[v] - s.Positions[s.Mesh.Neighbours[n]]).norm();
   }
   meanEdge /= static_cast<double>(last - first);
-  GatherStar(s, v, star);
   const Vector2 start = s.Positions[v];
   std::optional<std::pair<double, double>> errorsHere; // edge and growth error sums at start
-  double best = WorstDistortionAround(s, v);
+  double best = worstHere;
   Vector2 bestPosition = start;
   bool found = false;
   for (const double fraction : StepFractions)
@@ -237,7 +228,10 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
         continue;
       }
       changed[v] = 0;
-      if (WorstDistortionAround(state, v) > settings.Threshold && ImproveVertex(state, v, star))
+      GatherStar(state, v, star);
+      const double worstHere = WorstAroundBelow(
+        state, star, positions[v], std::numeric_limits<double>::infinity());
+      if (worstHere > settings.Threshold && ImproveVertex(state, v, star, worstHere))
       {
         ++movesThisSweep;
         markAround(v); // v's own quads include v
