@@ -5,6 +5,11 @@ add_library(ElasticQuadBenchmarkMeshes STATIC Meshes/GradedQuadMesh.cxx)
 target_include_directories(ElasticQuadBenchmarkMeshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Meshes)
 target_link_libraries(ElasticQuadBenchmarkMeshes PUBLIC ElasticQuadCore)
 
+# The communication of shared sweeps for 2-64 ranks, counted from the partition (BENCHMARKS.md,
+# "Distributed"); core only.
+add_executable(ElasticQuadPartitionModel PartitionModel.cxx)
+target_link_libraries(ElasticQuadPartitionModel PRIVATE ElasticQuadBenchmarkMeshes ElasticQuadCore)
+
 find_package(benchmark QUIET)
 if (NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found (libbenchmark-dev): the benchmarks are not built")

@@ -28,10 +28,10 @@
         giving the desired side length at every vertex (Size Source). The triangles of a
         quad-dominant mesh are smoothed with the quads (the baselines leave their points
         fixed); vertex and line cells pass through and their points never move. On pvserver
-        or pvbatch with several ranks the whole mesh is smoothed as one: the result is the
-        serial one. The output is of the input's type. Vertices on the boundary (edges used
-        by a single cell) and vertices flagged in the optional Fixed Points Array never move:
-        their coordinates are copied exactly.
+        or pvbatch with several ranks the whole mesh is smoothed as one, the ranks sharing
+        the sweeps: the result is the serial one. The output is of the input's type.
+        Vertices on the boundary (edges used by a single cell) and vertices flagged in the
+        optional Fixed Points Array never move: their coordinates are copied exactly.
         Clockwise quads are re-oriented, with a warning. Bad input (other cells,
         sizes that are missing, zero, negative or not finite, coordinates that are not
         finite, a non-planar mesh, a quad that names a point twice, an edge shared by more

@@ -1,25 +1,31 @@
 """One timing of the filter under pvbatch on however many ranks mpiexec gave it (run by
 scripts/distributed-benchmark.sh): MESH.vtp cut over the ranks by RedistributeDataSet, then
-the smoother with a fixed number of sweeps. Prints one line: ranks, points, the filter's wall
-time on rank 0, and the sweeps' own time (QualitySummary's SmoothingSeconds): their difference
-is what reading, merging, exchanging and writing cost."""
+the smoother with THREADS threads per rank and either a fixed number of sweeps SWEEPS (no
+quality stop) or, with SWEEPS 0, the default run. Prints one line: ranks, threads, points,
+sweeps, the filter's wall time on rank 0, the sweeps' own time (QualitySummary's
+SmoothingSeconds: their difference is what reading, merging, exchanging and writing cost) and
+how many ranks shared the sweeps."""
 import sys
 import time
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, RedistributeDataSet, XMLPolyDataReader
 
-plugin, mesh, sweeps = sys.argv[1], sys.argv[2], int(sys.argv[3])
+plugin, mesh, sweeps, threads = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
 LoadPlugin(plugin, ns=globals())
 cut = RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh]))
 cut.UpdatePipeline()
-smoother = ElasticQuadSmoother(Input=cut, MaximumNumberOfSweeps=sweeps, QualityPatience=0)  # noqa: F821
+smoother = ElasticQuadSmoother(Input=cut, NumberOfThreads=threads)  # noqa: F821
+if sweeps > 0:
+    smoother.MaximumNumberOfSweeps = sweeps
+    smoother.QualityPatience = 0
 start = time.time()
 smoother.UpdatePipeline()
 wall = time.time() - start
-# The sweeps' time: component SmoothingSeconds (9) of the output tuple, read on the client.
+# Components SmoothingSeconds (9) and Sweeps (7) of the output tuple, read on the client.
 data = servermanager.Fetch(smoother)
-seconds = data.GetFieldData().GetArray("QualitySummary").GetComponent(1, 9)
-print("ranks=%d points=%d wall=%.3f sweeps_seconds=%.3f" %
-      (servermanager.ActiveConnection.GetNumberOfDataPartitions(),
-       smoother.GetDataInformation().GetNumberOfPoints(), wall, seconds))
+summary = data.GetFieldData().GetArray("QualitySummary")
+print("ranks=%d threads=%d points=%d sweeps=%d wall=%.3f sweeps_seconds=%.3f shared_by=%d" %
+      (servermanager.ActiveConnection.GetNumberOfDataPartitions(), threads,
+       smoother.GetDataInformation().GetNumberOfPoints(), int(summary.GetComponent(1, 7)), wall,
+       summary.GetComponent(1, 9), data.GetFieldData().GetArray("SweepRanks").GetValue(0)))

@@ -9,11 +9,12 @@
 #   Untangle/   the untangling stage SmoothMesh runs first on a tangled input (regularised
 #               distortion, per-vertex minimiser, colored sweeps)
 #   Solve/      the guard, the per-vertex step of any method, the sweeps, the damping,
-#               boundary sliding
+#               boundary sliding, the sweeps shared by the ranks of a distributed run
 # (Elastic/VertexSolver.cxx and Baselines/VertexStar.cxx call the guard of Solve/Guard.h,
 # which reads only Elastic/VertexSprings.h; Baselines/VertexStar.cxx and Untangle/Untangling.cxx
 # take their Newton step from the header-only Solve/NewtonStep.h; Untangling.cxx uses
-# Solve/'s ParallelFor and vertex colouring, and Solve/Sweeps.cxx calls the stage.)
+# Solve/'s ParallelFor and vertex colouring, and Solve/Sweeps.cxx calls the stage;
+# Quality/StoppingRule takes the header-only Solve/ParallelFor.h and Solve/RankLink.h.)
 add_library(ElasticQuadCore STATIC
   Mesh/BoundaryCurves.cxx
   Mesh/LocalSize.cxx
@@ -43,6 +44,7 @@ add_library(ElasticQuadCore STATIC
   Solve/SmoothingMethod.cxx
   Solve/Sweeps.cxx
   Solve/SweepMode.cxx
+  Solve/SweepPartition.cxx
   Solve/VertexStep.cxx
   Untangle/RegularisedDistortion.cxx
   Untangle/Untangling.cxx

@@ -5,9 +5,11 @@ set(classes
 # Plain C++ helpers of the module (not VTK classes, never wrapped, not
 # installed): add their .cxx to `private_sources` and .h to `private_headers`.
 set(private_sources
+  ControllerRankLink.cxx
   PieceExchange.cxx
   PieceInput.cxx)
 set(private_headers
+  ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h
   PieceInput.h)

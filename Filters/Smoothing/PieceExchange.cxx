@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <type_traits>
 
 namespace ElasticQuadPiece
 {
@@ -80,6 +83,40 @@ std::vector<double> FlatPoints(const std::vector<ElasticQuad::Vector3>& points)
   }
   return flat;
 }
+
+// Cells travel as their corners, cell after cell.
+template <std::size_t N>
+std::vector<Index> FlatCells(const std::vector<std::array<Index, N>>& cells)
+{
+  std::vector<Index> flat;
+  flat.reserve(N * cells.size());
+  for (const std::array<Index, N>& cell : cells)
+  {
+    flat.insert(flat.end(), cell.begin(), cell.end());
+  }
+  return flat;
+}
+
+template <std::size_t N>
+std::vector<std::array<Index, N>> CellsFromFlat(const std::vector<Index>& flat)
+{
+  std::vector<std::array<Index, N>> cells(flat.size() / N);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    std::copy_n(flat.begin() + N * c, N, cells[c].begin());
+  }
+  return cells;
+}
+
+// Broadcast from rank 0 of a vector whose length every rank already has (`data` sized).
+template <typename T>
+void BroadcastVector(vtkMultiProcessController* controller, std::vector<T>& data)
+{
+  if (!data.empty())
+  {
+    controller->Broadcast(data.data(), static_cast<vtkIdType>(data.size()), 0);
+  }
+}
 } // namespace
 
 void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
@@ -109,20 +146,8 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
     SendVector(controller, mesh.Identity, 0, PieceIdentity);
     SendVector(controller, mesh.Pinned, 0, PiecePinned);
     SendVector(controller, mesh.Size, 0, PieceSize);
-    std::vector<Index> quads;
-    quads.reserve(4 * mesh.Quads.size());
-    for (const Quad& quad : mesh.Quads)
-    {
-      quads.insert(quads.end(), quad.begin(), quad.end());
-    }
-    SendVector(controller, quads, 0, PieceQuads);
-    std::vector<Index> triangles;
-    triangles.reserve(3 * mesh.Triangles.size());
-    for (const Triangle& triangle : mesh.Triangles)
-    {
-      triangles.insert(triangles.end(), triangle.begin(), triangle.end());
-    }
-    SendVector(controller, triangles, 0, PieceTriangles);
+    SendVector(controller, FlatCells(mesh.Quads), 0, PieceQuads);
+    SendVector(controller, FlatCells(mesh.Triangles), 0, PieceTriangles);
     return;
   }
   pieces.clear();
@@ -157,21 +182,85 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
     ReceiveVector(controller, mesh.Identity, header[3], rank, PieceIdentity);
     ReceiveVector(controller, mesh.Pinned, header[4], rank, PiecePinned);
     ReceiveVector(controller, mesh.Size, header[5], rank, PieceSize);
-    std::vector<Index> quads;
-    ReceiveVector(controller, quads, 4 * header[2], rank, PieceQuads);
-    mesh.Quads.resize(header[2]);
-    for (long q = 0; q < header[2]; ++q)
-    {
-      mesh.Quads[q] = { quads[4 * q], quads[4 * q + 1], quads[4 * q + 2], quads[4 * q + 3] };
-    }
-    std::vector<Index> triangles;
-    ReceiveVector(controller, triangles, 3 * header[7], rank, PieceTriangles);
-    mesh.Triangles.resize(header[7]);
-    for (long t = 0; t < header[7]; ++t)
-    {
-      mesh.Triangles[t] = { triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2] };
-    }
+    std::vector<Index> corners;
+    ReceiveVector(controller, corners, 4 * header[2], rank, PieceQuads);
+    mesh.Quads = CellsFromFlat<4>(corners);
+    ReceiveVector(controller, corners, 3 * header[7], rank, PieceTriangles);
+    mesh.Triangles = CellsFromFlat<3>(corners);
   }
+}
+
+void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad::QuadMesh* mesh,
+  const std::vector<ElasticQuad::Vector2>& positions, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings)
+{
+  long header[4] = { mesh ? 1 : 0, mesh ? static_cast<long>(mesh->NumberOfPoints) : 0,
+    mesh ? static_cast<long>(mesh->Quads.size()) : 0,
+    mesh ? static_cast<long>(mesh->Triangles.size()) : 0 };
+  controller->Broadcast(header, 4, 0);
+  if (!mesh)
+  {
+    return;
+  }
+  // Every rank runs this same program: the settings record travels as its bytes.
+  static_assert(std::is_trivially_copyable<ElasticQuad::SmoothingSettings>::value,
+    "the settings must be plain data to travel as bytes");
+  std::vector<unsigned char> record(sizeof(settings));
+  std::memcpy(record.data(), &settings, sizeof(settings));
+  BroadcastVector(controller, record);
+  std::vector<Index> corners = FlatCells(mesh->Quads);
+  BroadcastVector(controller, corners);
+  corners = FlatCells(mesh->Triangles);
+  BroadcastVector(controller, corners);
+  std::vector<double> flat(2 * positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v)
+  {
+    flat[2 * v] = positions[v].x();
+    flat[2 * v + 1] = positions[v].y();
+  }
+  BroadcastVector(controller, flat);
+  flat = size;
+  BroadcastVector(controller, flat);
+  std::vector<std::uint8_t> mask = movable;
+  BroadcastVector(controller, mask);
+}
+
+bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
+{
+  long header[4];
+  controller->Broadcast(header, 4, 0);
+  if (header[0] == 0)
+  {
+    return false;
+  }
+  std::vector<unsigned char> record(sizeof(job.Settings));
+  BroadcastVector(controller, record);
+  std::memcpy(&job.Settings, record.data(), sizeof(job.Settings));
+  std::vector<Index> quads(4 * header[2]);
+  BroadcastVector(controller, quads);
+  std::vector<Index> triangles(3 * header[3]);
+  BroadcastVector(controller, triangles);
+  // The same cells in the same order give the adjacency rank 0 has (orientation only swaps
+  // corners, which BuildQuadMesh records as it does on rank 0): the same sweeps.
+  ElasticQuad::QuadMeshOrError built = ElasticQuad::BuildQuadMesh(static_cast<Index>(header[1]),
+    CellsFromFlat<4>(quads), CellsFromFlat<3>(triangles));
+  if (!built.Error.empty())
+  {
+    throw std::runtime_error("the mesh rank 0 sent does not build: " + built.Error);
+  }
+  job.Mesh = std::move(built.Mesh);
+  std::vector<double> flat(2 * header[1]);
+  BroadcastVector(controller, flat);
+  job.Positions.resize(header[1]);
+  for (long v = 0; v < header[1]; ++v)
+  {
+    job.Positions[v] = ElasticQuad::Vector2(flat[2 * v], flat[2 * v + 1]);
+  }
+  job.Size.resize(header[1]);
+  BroadcastVector(controller, job.Size);
+  job.Movable.resize(header[1]);
+  BroadcastVector(controller, job.Movable);
+  return true;
 }
 
 void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>& results,
@@ -184,7 +273,7 @@ void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>
     long header[7] = { static_cast<long>(error.size()), static_cast<long>(result.Moved.size()),
       static_cast<long>(result.Flipped.size()), static_cast<long>(result.DesiredSize.size()),
       static_cast<long>(result.SizeDescription.size()), static_cast<long>(result.Summary.size()),
-      0 };
+      result.SweepRanks };
     controller->Send(header, 7, rank, ResultHeader);
     if (!error.empty())
     {
@@ -210,6 +299,7 @@ std::string ReceiveResult(vtkMultiProcessController* controller, PieceResult& re
   {
     return ReceiveString(controller, header[0], 0, ResultError);
   }
+  result.SweepRanks = static_cast<int>(header[6]);
   result.SizeDescription = ReceiveString(controller, header[4], 0, ResultDescription);
   ReceiveVector(controller, result.Moved, header[1], 0, ResultMoved);
   ReceiveVector(controller, result.Points, 3 * header[1], 0, ResultPoints);

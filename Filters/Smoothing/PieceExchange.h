@@ -1,10 +1,15 @@
-// A distributed run's two messages: every rank's piece to rank 0, which smooths the merged
-// mesh (Mesh/MergePieces.h), and each rank's share of the result back. Sent through the
-// vtkMultiProcessController the filter was given (ParaView's: MPI under pvserver, pvbatch).
+// A distributed run's messages: every rank's piece to rank 0, which merges them
+// (Mesh/MergePieces.h) and prepares the mesh; the prepared mesh to every rank when the ranks
+// share the sweeps (Solve/SweepPartition.h); each rank's share of the result back. Sent
+// through the vtkMultiProcessController the filter was given (ParaView's: MPI under pvserver,
+// pvbatch).
 #ifndef ElasticQuad_PieceExchange_h
 #define ElasticQuad_PieceExchange_h
 
 #include "PieceInput.h"
+
+#include "Mesh/QuadMesh.h"
+#include "Solve/SmoothingSettings.h"
 
 #include <string>
 #include <vector>
@@ -24,6 +29,18 @@ struct PieceResult
   std::vector<std::uint8_t> Flipped; ///< per piece quad, then triangle: re-oriented
   std::vector<double> Summary;       ///< the QualitySummary tuples, input then output
   std::string SizeDescription;
+  int SweepRanks = 1; ///< how many ranks shared the sweeps
+};
+
+/// What every rank needs to share the sweeps: the mesh, inputs and settings of SmoothMesh as
+/// rank 0 prepared them (merged, canonically numbered, oriented, sized).
+struct SweepJob
+{
+  ElasticQuad::QuadMesh Mesh;
+  std::vector<ElasticQuad::Vector2> Positions;
+  std::vector<double> Size;
+  std::vector<std::uint8_t> Movable;
+  ElasticQuad::SmoothingSettings Settings;
 };
 
 /// Rank 0 receives every rank's piece (its own moved in first), each rank's error ("" when
@@ -32,6 +49,14 @@ struct PieceResult
 void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
   const std::string& localError, std::vector<ElasticQuad::MeshPiece>& pieces,
   std::vector<std::string>& errors, int& pointType);
+
+/// Rank 0, once per run: tells every rank whether the sweeps are shared and, when `mesh` is
+/// given, broadcasts the job. Every other rank calls ReceiveSweepJob once, after
+/// GatherPieces: true when a job came (then in `job`).
+void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad::QuadMesh* mesh,
+  const std::vector<ElasticQuad::Vector2>& positions, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings);
+bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job);
 
 /// Rank 0: sends rank r its results[r], or to every rank the error that stopped the run.
 void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>& results,

@@ -3,6 +3,7 @@
 // Filters/Core (no VTK there).
 #include "vtkElasticQuadSmoother.h"
 
+#include "ControllerRankLink.h"
 #include "ElasticQuadSMPFor.h"
 
 #include "PieceExchange.h"
@@ -24,6 +25,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -41,6 +43,7 @@
 #include <cstdlib>
 #include <exception>
 #include <new>
+#include <optional>
 #include <sstream>
 
 vtkStandardNewMacro(vtkElasticQuadSmoother);
@@ -162,10 +165,11 @@ std::vector<std::uint8_t> MovablePoints(vtkElasticQuadSmoother* filter, const Qu
   return movable;
 }
 
-// Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort.
+// Runs the core's sweeps on vtkSMPTools, reporting progress and polling for an abort; with
+// `ranks`, this rank's share of them (Solve/SweepPartition.h).
 SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, const QuadMesh& mesh,
   const std::vector<double>& size, const std::vector<std::uint8_t>& movable,
-  const SmoothingSettings& settings, std::vector<Vector2>& positions)
+  const SmoothingSettings& settings, std::vector<Vector2>& positions, RankLink* ranks = nullptr)
 {
   // Progress: the largest of the share of the sweep cap used, how far the largest move has
   // come down (on a log scale) from the first sweep towards the tolerance, and how far the
@@ -191,7 +195,7 @@ SmoothingResult SmoothOnSMP(vtkElasticQuadSmoother* filter, const QuadMesh& mesh
   };
   SmoothingResult run;
   vtkSMPTools::LocalScope(SMPConfiguration(filter->GetNumberOfThreads()), [&]() {
-    run = SmoothMesh(mesh, size, movable, settings, SMPFor, observer, positions);
+    run = SmoothMesh(mesh, size, movable, settings, SMPFor, observer, positions, ranks);
   });
   return run;
 }
@@ -263,10 +267,20 @@ bool RevertRoundingInversion(const std::array<Index, N>& cell, const PlanarFrame
   return reverted;
 }
 
-// Merges the pieces, smooths the whole mesh and gives each piece its share of the result (an
-// empty Summary when no piece has a quad: nothing to smooth). Returns an error, or "".
+// Rank 0's side of a distributed run's sweeps: the ranks to share them with, and whether
+// they have been told if they do (each waits for that once per run, BroadcastSweepJob).
+struct SweepSharing
+{
+  vtkMultiProcessController* Controller = nullptr;
+  bool Told = false;
+};
+
+// Merges the pieces, smooths the whole mesh (with `sharing`, the sweeps shared by the ranks
+// when SmoothMesh can share them) and gives each piece its share of the result (an empty
+// Summary when no piece has a quad: nothing to smooth). Returns an error, or "".
 std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>& pieces,
-  int pointType, std::vector<PieceResult>& results, const char*& stage)
+  int pointType, std::vector<PieceResult>& results, const char*& stage,
+  SweepSharing* sharing = nullptr)
 {
   const bool distributed = pieces.size() > 1;
   const std::string where = distributed ? "in the mesh merged from all ranks: " : "";
@@ -345,7 +359,20 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
   const QualitySummary before = SummarizeQuality(mesh, positions, size);
   const std::vector<std::uint8_t> movable = MovablePoints(filter, mesh, positions, merged.Pinned);
   const auto start = std::chrono::steady_clock::now();
-  const SmoothingResult run = SmoothOnSMP(filter, mesh, size, movable, settings, positions);
+  std::optional<ControllerRankLink> ranks;
+  if (sharing)
+  {
+    const bool share = CanShareSweeps(movable, settings);
+    BroadcastSweepJob(
+      sharing->Controller, share ? &mesh : nullptr, positions, size, movable, settings);
+    sharing->Told = true;
+    if (share)
+    {
+      ranks.emplace(sharing->Controller);
+    }
+  }
+  const SmoothingResult run =
+    SmoothOnSMP(filter, mesh, size, movable, settings, positions, ranks ? &*ranks : nullptr);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (run.Aborted)
@@ -455,6 +482,7 @@ std::string SmoothPieces(vtkElasticQuadSmoother* filter, std::vector<MeshPiece>&
     }
     result.Summary = summary;
     result.SizeDescription = sizeDescription;
+    result.SweepRanks = ranks ? ranks->NumberOfRanks() : 1;
   }
   return {};
 }
@@ -569,6 +597,10 @@ void WriteOutput(vtkPointSet* input, const InputPiece& piece, PieceResult& resul
   sizeSource->SetName("SizeSource");
   sizeSource->InsertNextValue(result.SizeDescription);
   fieldData->AddArray(sizeSource);
+  vtkNew<vtkIntArray> sweepRanks;
+  sweepRanks->SetName("SweepRanks");
+  sweepRanks->InsertNextValue(result.SweepRanks);
+  fieldData->AddArray(sweepRanks);
   output->SetFieldData(fieldData);
 }
 
@@ -585,6 +617,13 @@ std::string SmoothDistributed(vtkElasticQuadSmoother* filter, vtkMultiProcessCon
   GatherPieces(controller, piece, localError, pieces, errors, pointType);
   if (controller->GetLocalProcessId() != 0)
   {
+    SweepJob job;
+    if (ReceiveSweepJob(controller, job))
+    {
+      stage = "smoothing";
+      ControllerRankLink ranks(controller);
+      SmoothOnSMP(filter, job.Mesh, job.Size, job.Movable, job.Settings, job.Positions, &ranks);
+    }
     return ReceiveResult(controller, result);
   }
   std::string error;
@@ -596,20 +635,30 @@ std::string SmoothDistributed(vtkElasticQuadSmoother* filter, vtkMultiProcessCon
     }
   }
   std::vector<PieceResult> results;
+  SweepSharing sharing{ controller };
+  // The other ranks wait to hear whether they share the sweeps, then for their results.
+  auto release = [&](const std::string& message) {
+    if (!sharing.Told)
+    {
+      BroadcastSweepJob(controller, nullptr, {}, {}, {}, SmoothingSettings());
+    }
+    SendResults(controller, results, message);
+  };
   try
   {
     if (error.empty())
     {
-      error = SmoothPieces(filter, pieces, pointType, results, stage);
+      error = SmoothPieces(filter, pieces, pointType, results, stage, &sharing);
     }
   }
   catch (...)
   {
-    // Release the ranks waiting for their results before RequestData reports the failure.
-    SendResults(controller, results, std::string("rank 0 failed while ") + stage);
+    // Release the ranks waiting before RequestData reports the failure (a failure during the
+    // shared sweeps themselves leaves them waiting in the sweeps: MPI cannot cancel those).
+    release(std::string("rank 0 failed while ") + stage);
     throw;
   }
-  SendResults(controller, results, error);
+  release(error);
   if (error.empty())
   {
     result = std::move(results[0]);

@@ -449,11 +449,14 @@ public:
   /**
    * The controller of a distributed run; default the global one (ParaView's under pvserver
    * and pvbatch). When it has more than one process and the pipeline asks for one piece per
-   * process, every rank's piece goes to rank 0, which smooths the whole mesh once and sends
-   * each rank its share back: the output is the serial one bit for bit, on any number of
-   * ranks and any partition (seams are not boundary; points shared by pieces are matched by
-   * the point data's global ids, or else by equal coordinates). Set nullptr to smooth each
-   * piece on its own, with its seams fixed.
+   * process, every rank's piece goes to rank 0, which merges and prepares the whole mesh and
+   * sends it to every rank; the ranks share the sweeps (Colored Gauss-Seidel without
+   * Boundary Sliding; otherwise rank 0 sweeps alone) and rank 0 sends each rank its share of
+   * the result: the output is the serial one bit for bit, on any number of ranks and any
+   * partition (seams are not boundary; points shared by pieces are matched by the point
+   * data's global ids, or else by equal coordinates). The output's field data SweepRanks
+   * says how many ranks shared the sweeps. Set nullptr to smooth each piece on its own, with
+   * its seams fixed.
    */
   virtual void SetController(vtkMultiProcessController*);
   vtkGetObjectMacro(Controller, vtkMultiProcessController);

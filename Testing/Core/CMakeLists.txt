@@ -24,6 +24,7 @@ add_executable(ElasticQuadCoreTests
   QuadMeshTest.cxx
   RandomMeshes.cxx
   ShapePhaseTest.cxx
+  SharedSweepsTest.cxx
   SpringsTest.cxx
   StoppingRuleTest.cxx
   SweepsTest.cxx

@@ -81,6 +81,12 @@ foreach (ranks IN ITEMS 2 3)
     "${PROJECT_SOURCE_DIR}/Data" ${sample_meshes})
   set_tests_properties(Python.Distributed.pvbatch.mpi${ranks} PROPERTIES PROCESSORS 2)
 endforeach ()
+# 4 ranks (oversubscribed) on two of them: every rank sweeps a share.
+elasticquad_python_test(Python.Distributed.pvbatch.mpi4
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 4
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp plate_with_hole.vtp)
+set_tests_properties(Python.Distributed.pvbatch.mpi4 PROPERTIES PROCESSORS 2)
 # Boundary sliding on 2 ranks: the boundary moves too, still the serial result bit for bit
 # (two_holes: closed loops without a corner, whose fixed vertex must not depend on the cut).
 elasticquad_python_test(Python.Distributed.pvbatch.mpi2.sliding

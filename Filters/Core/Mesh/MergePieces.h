@@ -1,6 +1,7 @@
 // One mesh from the pieces a partition cut it into, numbered canonically.
 //
-// A distributed run gathers every rank's piece and smooths the whole mesh once, so the result
+// A distributed run gathers every rank's piece and smooths the whole mesh once (its ranks
+// sharing the sweeps of that one mesh, Solve/SweepPartition.h), so the result
 // must not depend on how the mesh was cut or numbered: points shared by several pieces (seams,
 // ghost layers) become one point, quads given by several pieces become one quad, and both are
 // numbered in an order that depends only on the geometry. A serial run goes through the same

@@ -12,9 +12,6 @@ namespace ElasticQuad
 namespace
 {
 constexpr double RadiansPerDegree = 0.017453292519943295769236907684886;
-// The vertices and quads of one partial sum of the objective. Fixed, so that the blocks, and
-// with them the rounding of the sums, do not depend on how the ParallelFor splits the range.
-constexpr Index ObjectiveBlockSize = 4096;
 
 Index NumberOfBlocks(std::size_t items)
 {
@@ -31,7 +28,42 @@ double SumInOrder(const std::vector<double>& partials)
   }
   return total;
 }
+
+// The smallest corner of cell c (quads first, then triangles).
+Index SmallestCorner(const QuadMesh& mesh, std::size_t c)
+{
+  const std::size_t quads = mesh.Quads.size();
+  if (c < quads)
+  {
+    return *std::min_element(mesh.Quads[c].begin(), mesh.Quads[c].end());
+  }
+  const Triangle& triangle = mesh.Triangles[c - quads];
+  return *std::min_element(triangle.begin(), triangle.end());
+}
+
+// Whether this rank sums vertex block `block` (every block without ranks).
+bool SumsVertexBlock(const QuadMesh& mesh, Index block, const RankLink* ranks)
+{
+  return !ranks ||
+    ObjectiveVertexRank(mesh, block * ObjectiveBlockSize, ranks->NumberOfRanks()) == ranks->Rank();
+}
+
+bool SumsCellBlock(const QuadMesh& mesh, std::size_t block, const RankLink* ranks)
+{
+  return !ranks ||
+    ObjectiveCellRank(mesh, block * ObjectiveBlockSize, ranks->NumberOfRanks()) == ranks->Rank();
+}
 } // namespace
+
+int ObjectiveVertexRank(const QuadMesh& mesh, Index v, int ranks)
+{
+  return ShareOwner(v - v % ObjectiveBlockSize, ranks, mesh.NumberOfPoints);
+}
+
+int ObjectiveCellRank(const QuadMesh& mesh, std::size_t c, int ranks)
+{
+  return ShareOwner(SmallestCorner(mesh, c - c % ObjectiveBlockSize), ranks, mesh.NumberOfPoints);
+}
 
 QualityObjective::QualityObjective(const QuadMesh& mesh, const std::vector<double>& size)
   : Mesh(mesh)
@@ -59,7 +91,7 @@ double QualityObjective::operator()(const std::vector<Vector2>& positions) const
 }
 
 double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
-  const ParallelFor& parallelFor) const
+  const ParallelFor& parallelFor, RankLink* ranks) const
 {
   const QuadMesh& mesh = this->Mesh;
   const std::vector<double>& size = this->Size;
@@ -71,6 +103,10 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
   parallelFor(vertexBlocks, [&](Index firstBlock, Index endBlock) {
     for (Index block = firstBlock; block < endBlock; ++block)
     {
+      if (!SumsVertexBlock(mesh, block, ranks))
+      {
+        continue;
+      }
       const Index begin = block * ObjectiveBlockSize;
       const Index end = std::min<Index>(begin + ObjectiveBlockSize, mesh.NumberOfPoints);
       double sizeError = 0.0;
@@ -114,6 +150,10 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
   parallelFor(cellBlocks, [&](Index firstBlock, Index endBlock) {
     for (Index block = firstBlock; block < endBlock; ++block)
     {
+      if (!SumsCellBlock(mesh, static_cast<std::size_t>(block), ranks))
+      {
+        continue;
+      }
       const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
       const std::size_t end = std::min(begin + ObjectiveBlockSize, numberOfCells);
       double shapeError = 0.0;
@@ -141,6 +181,23 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
       invertedIn[block] = inverted ? 1 : 0;
     }
   });
+  if (ranks)
+  {
+    // Every slot was filled on one rank and is 0 on the others: the sums are exact.
+    std::vector<double> slots(sizeErrors);
+    slots.insert(slots.end(), growthErrors.begin(), growthErrors.end());
+    slots.insert(slots.end(), shapeErrors.begin(), shapeErrors.end());
+    slots.insert(slots.end(), invertedIn.begin(), invertedIn.end());
+    ranks->SumOverRanks(slots);
+    auto next = slots.begin();
+    for (std::vector<double>* partials : { &sizeErrors, &growthErrors, &shapeErrors })
+    {
+      std::copy_n(next, partials->size(), partials->begin());
+      next += static_cast<std::ptrdiff_t>(partials->size());
+    }
+    std::transform(next, slots.end(), invertedIn.begin(),
+      [](double count) { return count > 0.0 ? std::uint8_t(1) : std::uint8_t(0); });
+  }
   anyInverted = std::find(invertedIn.begin(), invertedIn.end(), 1) != invertedIn.end();
   auto mean = [](double total, std::size_t count) {
     return count > 0 ? total / static_cast<double>(count) : 0.0;
@@ -156,14 +213,16 @@ bool OnPlateau(double windowFall, double totalFall, double plateau)
 }
 
 BestIterateKeeper::BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size,
-  int window, double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor)
+  int window, double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor,
+  RankLink* ranks)
   : Objective(mesh, size)
   , Window(std::max(1, window))
   , Plateau(plateau)
   , For(std::move(parallelFor))
+  , Ranks(ranks)
   , Positions(start)
 {
-  this->BestValue = this->Objective.Evaluate(start, this->BestInverted, this->For);
+  this->BestValue = this->Objective.Evaluate(start, this->BestInverted, this->For, this->Ranks);
   this->BestHistory.push_back(this->BestValue);
   if (!this->BestInverted)
   {
@@ -175,7 +234,7 @@ BestIterateKeeper::BestIterateKeeper(const QuadMesh& mesh, const std::vector<dou
 bool BestIterateKeeper::Record(int sweep, const std::vector<Vector2>& positions)
 {
   bool inverted = false;
-  const double value = this->Objective.Evaluate(positions, inverted, this->For);
+  const double value = this->Objective.Evaluate(positions, inverted, this->For, this->Ranks);
   if (value < this->BestValue)
   {
     this->BestValue = value;

@@ -31,12 +31,25 @@
 
 #include "Mesh/QuadMesh.h"
 #include "Solve/ParallelFor.h"
+#include "Solve/RankLink.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace ElasticQuad
 {
+/// The vertices and cells of one partial sum of the objective. Fixed, so that the blocks, and
+/// with them the rounding of the sums, depend neither on how a ParallelFor splits the range
+/// nor on how many ranks share the blocks.
+inline constexpr Index ObjectiveBlockSize = 4096;
+
+/// The rank that sums the objective's block holding vertex v, or cell c (quads first, then
+/// triangles), in a distributed run: the owner (ShareOwner over the vertices) of the block's
+/// first vertex, or of the smallest corner of its first cell, so that a rank's blocks lie
+/// mostly among the vertices it sweeps anyway (Solve/SweepPartition.h).
+int ObjectiveVertexRank(const QuadMesh& mesh, Index v, int ranks);
+int ObjectiveCellRank(const QuadMesh& mesh, std::size_t c, int ranks);
+
 /// The objective above, for the whole mesh (smaller is better).
 class QualityObjective
 {
@@ -46,8 +59,11 @@ public:
   /// The objective, and whether some cell is inverted (a corner with area <= 0). The sums
   /// run over fixed blocks of vertices and quads, each block's partial sum in its own slot,
   /// then over the blocks in order: the value is the same bit for bit for any ParallelFor.
+  /// With `ranks`, each rank sums its own blocks (reading the positions of their cells'
+  /// corners and their vertices' neighbours only) and the slots are summed over the ranks:
+  /// the same value on every rank, and the same bits as on one.
   double Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
-    const ParallelFor& parallelFor = SerialFor) const;
+    const ParallelFor& parallelFor = SerialFor, RankLink* ranks = nullptr) const;
 
 private:
   const QuadMesh& Mesh;
@@ -69,9 +85,11 @@ class BestIterateKeeper
 {
 public:
   /// `start` is the input (sweep 0); it is a candidate like any sweep. `window` >= 1 sweeps,
-  /// `plateau` >= 0 (see OnPlateau). The objective is evaluated through `parallelFor`.
+  /// `plateau` >= 0 (see OnPlateau). The objective is evaluated through `parallelFor`, and
+  /// with `ranks` shared by the ranks of a distributed run (QualityObjective::Evaluate).
   BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size, int window,
-    double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor = SerialFor);
+    double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor = SerialFor,
+    RankLink* ranks = nullptr);
   /// Records the positions after `sweep` (1, 2, ... in order); true when the best objective
   /// is on a plateau (OnPlateau over the last `window` sweeps). Never true while the best
   /// iterate has an inverted cell, nor within `window` sweeps of the first untangled best:
@@ -91,6 +109,7 @@ private:
   int Window;
   double Plateau;
   ParallelFor For;
+  RankLink* Ranks;
   int Best = 0;
   double BestValue = 0.0;
   bool BestInverted = false;

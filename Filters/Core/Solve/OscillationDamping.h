@@ -69,6 +69,14 @@ public:
   }
   /// v's own factor (before taking its neighbours' into account).
   double Factor(Index v) const { return this->Settings.Enabled ? this->OwnFactors[v] : 1.0; }
+  /// Takes v's own factor from the rank that swept v (Solve/SweepPartition.h).
+  void SetFactor(Index v, double factor)
+  {
+    if (this->Settings.Enabled)
+    {
+      this->OwnFactors[v] = factor;
+    }
+  }
 
 private:
   const QuadMesh& Mesh;

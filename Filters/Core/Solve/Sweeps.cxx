@@ -4,12 +4,14 @@
 #include "Solve/BoundarySliding.h"
 #include "Solve/Guard.h"
 #include "Solve/OscillationDamping.h"
+#include "Solve/SweepPartition.h"
 #include "Solve/VertexStep.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 namespace ElasticQuad
 {
@@ -33,6 +35,9 @@ struct SweepState
   const std::vector<std::vector<Index>>& ColorClasses;
   /// Written only in each vertex's own slots.
   OscillationDamping& Damping;
+  /// A distributed run's link and this rank's share; both null in a serial run.
+  RankLink* Ranks;
+  const SweepPartition* Partition;
 };
 
 // The Gauss-Seidel step of one vertex: solve against the positions as they are now and
@@ -73,8 +78,10 @@ double ColoredGaussSeidelSweep(
   const SweepState& state, const ParallelFor& parallelFor, std::vector<Vector2>& positions)
 {
   std::atomic<double> largest{ 0.0 };
-  for (const std::vector<Index>& members : state.ColorClasses)
+  for (std::size_t k = 0; k < state.ColorClasses.size(); ++k)
   {
+    const std::vector<Index>& members =
+      state.Partition ? state.Partition->OwnedClasses[k] : state.ColorClasses[k];
     // No two members share a quad, so each reads only resting neighbours and writes only its
     // own position: no races, and the same result for any split of the range.
     parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
@@ -86,8 +93,12 @@ double ColoredGaussSeidelSweep(
       }
       RaiseTo(largest, largestHere);
     });
+    if (state.Partition)
+    {
+      ExchangeClass(*state.Partition, k, *state.Ranks, positions, state.Damping);
+    }
   }
-  return largest.load();
+  return state.Ranks ? state.Ranks->MaximumOverRanks(largest.load()) : largest.load();
 }
 
 double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions)
@@ -223,10 +234,22 @@ std::vector<std::uint8_t> MovableVertices(
   return movable;
 }
 
+bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings)
+{
+  return settings.Mode == SweepMode::ColoredGaussSeidel &&
+    std::find(movable.begin(), movable.end(), SlidesAlongBoundary) == movable.end();
+}
+
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
-  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions)
+  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
+  RankLink* ranks)
 {
+  if (ranks && !CanShareSweeps(movable, settings))
+  {
+    throw std::invalid_argument("SmoothMesh: only coloured Gauss-Seidel sweeps without sliding "
+                                "vertices can be shared by ranks");
+  }
   SmoothingResult result;
   // On a quad-dominant mesh only the elastic sweeps know triangles (their springs and guard):
   // the baselines, untangling, the shape phase and boundary sliding leave the vertices of
@@ -255,6 +278,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   }
   const bool anyMovable = !movableList.empty() || !slider.Empty();
   std::vector<std::vector<Index>> colorClasses;
+  std::optional<SweepPartition> partition;
   if (settings.Mode == SweepMode::ColoredGaussSeidel)
   {
     const std::vector<int> color = ColorMovableVertices(mesh, freeVertices);
@@ -278,9 +302,15 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       colorClasses[color[v]].push_back(v);
     }
     std::vector<Index>().swap(movableList); // the classes hold the same vertices
+    if (ranks)
+    {
+      partition =
+        PartitionSweeps(mesh, color, colorClasses, ranks->Rank(), ranks->NumberOfRanks());
+    }
   }
   OscillationDamping damping(mesh, settings.Damping);
-  const SweepState state{ mesh, size, settings, movableList, colorClasses, damping };
+  const SweepState state{ mesh, size, settings, movableList, colorClasses, damping, ranks,
+    partition ? &*partition : nullptr };
   std::vector<Vector2> next;
   if (settings.Mode == SweepMode::Jacobi)
   {
@@ -294,8 +324,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   std::optional<BestIterateKeeper> keeper;
   if (settings.QualityPatience > 0)
   {
-    keeper.emplace(
-      mesh, size, settings.QualityPatience, settings.QualityPlateau, positions, parallelFor);
+    keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
+      parallelFor, ranks);
   }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
@@ -327,8 +357,13 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
     const bool qualityStalled = keeper && keeper->Record(sweep, positions);
-    if (observer &&
-      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0))
+    bool abort = observer &&
+      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0);
+    if (ranks)
+    {
+      abort = ranks->MaximumOverRanks(abort ? 1.0 : 0.0) > 0.0; // all stop together
+    }
+    if (abort)
     {
       result.Aborted = true;
       break;
@@ -347,6 +382,14 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   {
     positions = keeper->BestPositions();
     result.BestSweep = keeper->BestSweep();
+  }
+  if (partition)
+  {
+    GatherOnFirstRank(*partition, *ranks, positions);
+    if (ranks->Rank() != 0)
+    {
+      return result;
+    }
   }
   if (!result.Aborted && settings.MaximumSweeps > 0)
   {

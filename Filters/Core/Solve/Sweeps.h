@@ -6,12 +6,14 @@
 // fixed for the sweep, and the only reduction is a maximum, so the result is identical for any
 // number of threads and any split of the range.
 //
-// A vertex that is not Movable (boundary, pinned, or a ghost owned by another process whose
-// positions arrive between sweeps) is read but never written.
+// A vertex that is not Movable (boundary, pinned) is read but never written. A distributed
+// run gives SmoothMesh a RankLink: each rank then sweeps its share of the vertices
+// (Solve/SweepPartition.h) and the result is the serial one bit for bit.
 #ifndef ElasticQuad_Sweeps_h
 #define ElasticQuad_Sweeps_h
 
 #include "Solve/ParallelFor.h"
+#include "Solve/RankLink.h"
 #include "Solve/SmoothingSettings.h"
 
 #include <functional>
@@ -49,9 +51,22 @@ struct SmoothingResult
 /// SlidesAlongBoundary (Solve/BoundarySliding.h) along the boundary. The observer sees every
 /// sweep; with QualityPatience the positions left are those of the best sweep, also after an
 /// abort.
+///
+/// With `ranks` (a distributed run: every rank calls this with the same whole mesh, inputs
+/// and settings; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
+/// untangling stage runs whole on every rank, the sweeps are shared (SweepPartition.h), the
+/// observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
+/// gathers the positions and runs the shape phase. Rank 0's positions and result are the
+/// serial run's bit for bit; the other ranks' result is too, but for ShapePhaseMoves (0).
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
-  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions);
+  const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
+  RankLink* ranks = nullptr);
+
+/// Whether SmoothMesh can share these sweeps over ranks: coloured Gauss-Seidel (the other
+/// modes' orders of moves are not shared) without sliding vertices (their curves run
+/// through every share).
+bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings);
 
 /// A colour per movable vertex (-1 for the others) such that two movable vertices of one quad
 /// or triangle never share a colour: greedy, in vertex order, so it depends only on the mesh.
