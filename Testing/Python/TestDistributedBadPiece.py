@@ -7,7 +7,10 @@ runs vtkElasticQuadSmoother on it with one piece per rank:
 - good pieces: no error, and a perturbed point on the partition seam moves (each rank alone
   would have held it fixed as boundary), to the same place on both ranks;
 - rank 1's piece with a pentagon: every rank reports the same error naming rank 1, no rank
-  hangs, and every rank's output is empty (nothing half-smoothed).
+  hangs, and every rank's output is empty (nothing half-smoothed);
+- rank 0 holding the whole strip and rank 1 nothing: no error, both ranks share the sweeps
+  (SweepRanks 2), rank 1's output is empty, and rank 0's points are those of the serial run
+  (the filter alone on the whole strip) and of the good pieces bit for bit.
 """
 import sys
 
@@ -30,15 +33,19 @@ COLUMNS = 4 * ranks + 1  # points per row of the whole strip
 SEAM = (4, 2)            # an interior point on the seam between rank 0 and rank 1
 
 
-def piece(with_pentagon):
-    """This rank's 5 x 5 points and 4 x 4 quads; the seam point pulled off its place."""
+def piece(with_pentagon, first=None, last=None):
+    """Columns first..last of points (default this rank's 5) and the quads between them; the
+    seam point pulled off its place."""
+    first = 4 * rank if first is None else first
+    last = 4 * rank + 4 if last is None else last
+    width = last - first + 1
     points = vtkPoints()
     ids = vtkIdTypeArray()
     ids.SetName("GlobalIds")
     size = vtkDoubleArray()
     size.SetName("size")
     for j in range(5):
-        for i in range(4 * rank, 4 * rank + 5):
+        for i in range(first, last + 1):
             x, y = float(i), float(j)
             if (i, j) == SEAM:
                 x, y = x + 0.3, y + 0.2
@@ -47,9 +54,9 @@ def piece(with_pentagon):
             size.InsertNextValue(1.0)
     cells = vtkCellArray()
     for j in range(4):
-        for i in range(4):
-            a = j * 5 + i
-            cells.InsertNextCell(4, (a, a + 1, a + 6, a + 5))
+        for i in range(width - 1):
+            a = j * width + i
+            cells.InsertNextCell(4, (a, a + 1, a + width + 1, a + width))
     if with_pentagon:
         cells.InsertNextCell(5, (0, 1, 2, 7, 5))
     mesh = vtkPolyData()
@@ -60,8 +67,9 @@ def piece(with_pentagon):
     return mesh
 
 
-def run(mesh):
-    """The filter on this rank's piece, one piece per rank; (output, error messages)."""
+def run(mesh, alone=False):
+    """The filter on this rank's piece, one piece per rank (alone: a plain Update(), this
+    rank by itself); (output, error messages)."""
     errors = []
 
     @calldata_type(VTK_STRING)
@@ -72,7 +80,10 @@ def run(mesh):
     smoother.AddObserver("ErrorEvent", on_error)
     smoother.GetExecutive().AddObserver("ErrorEvent", on_error)
     smoother.SetInputData(mesh)
-    smoother.UpdatePiece(rank, ranks, 0)
+    if alone:
+        smoother.Update()
+    else:
+        smoother.UpdatePiece(rank, ranks, 0)
     return smoother.GetOutput(), errors
 
 
@@ -107,6 +118,30 @@ checks.check("rank %d: the error names rank 1 and the pentagon" % rank,
 checks.check("rank %d: the output is empty" % rank,
              bad.GetNumberOfPoints() == 0 and bad.GetNumberOfCells() == 0,
              str((bad.GetNumberOfPoints(), bad.GetNumberOfCells())))
+
+# The whole strip on rank 0, nothing on rank 1.
+whole = piece(False, 0, COLUMNS - 1) if rank == 0 else vtkPolyData()
+shared, errors = run(whole)
+checks.check("rank %d: an empty piece gives no error" % rank, not errors, errors)
+if rank == 0:
+    serial, _ = run(piece(False, 0, COLUMNS - 1), alone=True)
+    sweep_ranks = shared.GetFieldData().GetArray("SweepRanks")
+    checks.check("rank 0: both ranks shared the sweeps",
+                 sweep_ranks is not None and sweep_ranks.GetValue(0) == 2,
+                 sweep_ranks.GetValue(0) if sweep_ranks is not None else None)
+    checks.check("rank 0: the serial run shared nothing",
+                 serial.GetFieldData().GetArray("SweepRanks").GetValue(0) == 1)
+    different = [v for v in range(serial.GetNumberOfPoints())
+                 if shared.GetPoint(v) != serial.GetPoint(v)]
+    checks.check("rank 0: every point is the serial one bit for bit",
+                 shared.GetNumberOfPoints() == serial.GetNumberOfPoints() and not different,
+                 "%d points differ" % len(different))
+    seam = SEAM[1] * COLUMNS + SEAM[0]
+    checks.check("rank 0: the seam point is where the good pieces put it",
+                 shared.GetPoint(seam)[:2] == (x, y), str((shared.GetPoint(seam)[:2], (x, y))))
+else:
+    checks.check("rank 1: the empty piece's output is empty", shared.GetNumberOfPoints() == 0,
+                 shared.GetNumberOfPoints())
 
 controller.Barrier()
 # pvbatch --symmetric finalises MPI when the script ends; sys.exit would skip that, which
