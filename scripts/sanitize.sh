@@ -27,12 +27,15 @@ source scripts/sanitizer-options.sh
 # - SweepReference.*: bit-level fingerprints of 25 sweeps recorded with the g++ Release build
 #   (they guard the speed-ups against any change of result); clang's code rounds differently
 #   in the last bits and 25 guarded sweeps amplify that, so they only hold for g++.
+# - SharedSweeps.SharedObjectiveBlocksGiveTheSerialBits: a 14,641-vertex grid smoothed once
+#   serially and on 2, 3 and 4 linked ranks; the small meshes of the other SharedSweeps tests
+#   run the same exchange, reduction and gather code under the sanitizers.
 # The property test runs a smaller random subset (the full one runs in scripts/test.sh).
 export ELASTICQUAD_PROPERTY_MESHES=${ELASTICQUAD_PROPERTY_MESHES:-20}
 slow='^Python[.]|^IdealDiagonal[.]MatchesBruteForceScan'
 slow+='|DefaultSettingsImproveAndKeepTheMeshValid|RelaxedJacobiSettlesOnAGradedUnstructuredMesh'
 slow+='|ParallelSweepsAreIndependentOfThreadCount|GaussSeidelImprovesAndKeepsTheMeshValid'
 slow+='|FullStepJacobiStillNeverInverts|ProgressNeverGoesBackAndReachesOne'
-slow+='|^SweepReference[.]'
+slow+='|^SweepReference[.]|SharedObjectiveBlocksGiveTheSerialBits'
 cd "$build_dir"
 ctest -E "$slow" --output-on-failure -j"${CTEST_PARALLEL_LEVEL:-2}"

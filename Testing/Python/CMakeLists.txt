@@ -114,6 +114,19 @@ set_tests_properties(Python.Distributed.pvbatch.mpi2.bad_piece PROPERTIES PROCES
   TIMEOUT 120)
 elasticquad_python_test(Python.Distributed.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
-  "${PVSERVER_EXECUTABLE}" "${PVPYTHON_EXECUTABLE}" 2 "${distributed_script}"
+  "${PVSERVER_EXECUTABLE}" 2
+  "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}" --server @PORT@
   "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
 set_tests_properties(Python.Distributed.pvserver.mpi2 PROPERTIES PROCESSORS 2 RUN_SERIAL ON)
+# The paraview GUI connected to `mpiexec -np 2 pvserver` (itself under Xvfb, so it renders):
+# the filter applied and shown from the GUI, its sweeps shared by both ranks, its
+# QualitySummary the serial one.
+elasticquad_python_test(Python.Distributed.paraview-gui.pvserver.mpi2
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
+  "${PVSERVER_EXECUTABLE}" 2
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh" "${XVFB_RUN_EXECUTABLE}"
+  "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedInGUI.py"
+  --server-url=cs://localhost:@PORT@)
+set_tests_properties(Python.Distributed.paraview-gui.pvserver.mpi2 PROPERTIES PROCESSORS 2
+  RUN_SERIAL ON ENVIRONMENT
+  "${test_env};SERVER_XVFB=${XVFB_RUN_EXECUTABLE};ELASTICQUAD_TEST_MESH=${PROJECT_SOURCE_DIR}/Data/l_shape.vtp")

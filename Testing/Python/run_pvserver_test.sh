@@ -1,14 +1,27 @@
 #!/usr/bin/env bash
-# The client-server path of issue 15: `mpiexec -n RANKS pvserver` on the loopback, and the
-# test script in pvpython connected to it (TestDistributed.py --server PORT ...).
-# usage: run_pvserver_test.sh MPIEXEC PVSERVER PVPYTHON RANKS SCRIPT ARGS...
+# The client-server path of issue 15: `mpiexec -n RANKS pvserver` on the loopback, and a
+# client connected to it: pvpython running TestDistributed.py --server PORT ..., or the
+# paraview GUI (run_gui_test.sh ... --server-url=cs://localhost:PORT). Every argument "@PORT@"
+# of the client command is replaced by the port. With SERVER_XVFB set (xvfb-run), the server
+# runs under a virtual X server of its own: the GUI asks the server to render, and a server
+# without a display makes the GUI stop at a modal warning.
+# usage: run_pvserver_test.sh MPIEXEC PVSERVER RANKS CLIENT ARGS...
 set -u
-mpiexec=$1 pvserver=$2 pvpython=$3 ranks=$4 script=$5
-shift 5
+mpiexec=$1 pvserver=$2 ranks=$3
+shift 3
 log=$(mktemp /tmp/eq-pvserver.XXXXXX)
 port=$((20000 + RANDOM % 20000))
-"$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" \
-  "$pvserver" --force-offscreen-rendering --server-port="$port" >"$log" 2>&1 &
+client=()
+for argument in "$@"; do
+  client+=("${argument//@PORT@/$port}")
+done
+if [[ -n "${SERVER_XVFB:-}" ]]; then
+  "$SERVER_XVFB" -a -s "-screen 0 1280x1024x24" "$mpiexec" --allow-run-as-root --oversubscribe \
+    -np "$ranks" "$pvserver" --server-port="$port" >"$log" 2>&1 &
+else
+  "$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" \
+    "$pvserver" --force-offscreen-rendering --server-port="$port" >"$log" 2>&1 &
+fi
 server=$!
 for _ in $(seq 120); do
   grep -q "Accepting connection" "$log" && break
@@ -21,14 +34,19 @@ if ! grep -q "Accepting connection" "$log"; then
   kill "$server" 2>/dev/null
   exit 1
 fi
-"$pvpython" --force-offscreen-rendering "$script" --server "$port" "$@"
+"${client[@]}"
 status=$?
-# The server ends when its client disconnects; make sure.
+# The server ends when its client disconnects; make sure (xvfb-run, mpiexec and the ranks).
 for _ in $(seq 20); do
   kill -0 "$server" 2>/dev/null || break
   sleep 0.5
 done
 kill "$server" 2>/dev/null
+pkill -f -- "--server-port=$port" 2>/dev/null
 wait "$server" 2>/dev/null
+if [[ $status -ne 0 ]]; then
+  echo "the server's output:"
+  cat "$log"
+fi
 rm -f "$log"
 exit $status
