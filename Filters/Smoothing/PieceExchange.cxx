@@ -240,8 +240,9 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
   BroadcastVector(controller, quads);
   std::vector<Index> triangles(3 * header[3]);
   BroadcastVector(controller, triangles);
-  // The same cells in the same order give the adjacency rank 0 has (orientation only swaps
-  // corners, which BuildQuadMesh records as it does on rank 0): the same sweeps.
+  // The same cells in the same order give the adjacency rank 0 has: orientation only swaps
+  // corners and keeps the corner numbers in step (Testing/Core/OrientationTest.cxx checks
+  // the rebuilt mesh against the re-oriented one).
   ElasticQuad::QuadMeshOrError built = ElasticQuad::BuildQuadMesh(static_cast<Index>(header[1]),
     CellsFromFlat<4>(quads), CellsFromFlat<3>(triangles));
   if (!built.Error.empty())

@@ -2,9 +2,10 @@
 // rank holds whole (the filter sends it from rank 0; Solve/Sweeps.h takes the partition's
 // RankLink).
 //
-// Rank r sweeps the movable vertices of its even share of the vertex numbers (ShareBegin, in
+// Rank r sweeps the movable vertices of its even share of the vertex numbers (ShareOwner, in
 // the mesh's numbering: the filter's canonical, Morton order, so a share is a compact region)
-// and evaluates its share of the quality objective's blocks (Quality/StoppingRule.h). After
+// and sums the quality objective's blocks that start among them (Quality/StoppingRule.h,
+// ObjectiveVertexRank and ObjectiveCellRank). After
 // each colour class it sends the new positions and damping factors of its members that
 // another rank reads: a vertex's step and damping read the corners of its cells, and an
 // objective block reads the corners of its cells and the neighbours of its vertices. So every
