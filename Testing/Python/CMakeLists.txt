@@ -118,9 +118,11 @@ elasticquad_python_test(Python.Distributed.pvserver.mpi2
   "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}" --server @PORT@
   "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
 set_tests_properties(Python.Distributed.pvserver.mpi2 PROPERTIES PROCESSORS 2 RUN_SERIAL ON)
-# The paraview GUI connected to `mpiexec -np 2 pvserver` (itself under Xvfb, so it renders):
-# the filter applied and shown from the GUI, its sweeps shared by both ranks, its
-# QualitySummary the serial one.
+# The paraview GUI connected to `mpiexec -np 2 pvserver`: the filter applied and shown from
+# the GUI, its sweeps shared by both ranks, its QualitySummary the serial one. The server has
+# no display: --disable-xdisplay-test keeps the GUI from stopping at its modal "server OpenGL
+# inadequate" warning (the small mesh is rendered on the client). A server under Xvfb of its
+# own instead lost rank 1's X connection in 2 of 7 runs.
 elasticquad_python_test(Python.Distributed.paraview-gui.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
   "${PVSERVER_EXECUTABLE}" 2
@@ -129,4 +131,4 @@ elasticquad_python_test(Python.Distributed.paraview-gui.pvserver.mpi2
   --server-url=cs://localhost:@PORT@)
 set_tests_properties(Python.Distributed.paraview-gui.pvserver.mpi2 PROPERTIES PROCESSORS 2
   RUN_SERIAL ON ENVIRONMENT
-  "${test_env};SERVER_XVFB=${XVFB_RUN_EXECUTABLE};ELASTICQUAD_TEST_MESH=${PROJECT_SOURCE_DIR}/Data/l_shape.vtp")
+  "${test_env};SERVER_ARGUMENTS=--disable-xdisplay-test;ELASTICQUAD_TEST_MESH=${PROJECT_SOURCE_DIR}/Data/l_shape.vtp")

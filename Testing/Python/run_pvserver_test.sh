@@ -2,9 +2,7 @@
 # The client-server path of issue 15: `mpiexec -n RANKS pvserver` on the loopback, and a
 # client connected to it: pvpython running TestDistributed.py --server PORT ..., or the
 # paraview GUI (run_gui_test.sh ... --server-url=cs://localhost:PORT). Every argument "@PORT@"
-# of the client command is replaced by the port. With SERVER_XVFB set (xvfb-run), the server
-# runs under a virtual X server of its own: the GUI asks the server to render, and a server
-# without a display makes the GUI stop at a modal warning.
+# of the client command is replaced by the port; SERVER_ARGUMENTS are added to pvserver's.
 # usage: run_pvserver_test.sh MPIEXEC PVSERVER RANKS CLIENT ARGS...
 set -u
 mpiexec=$1 pvserver=$2 ranks=$3
@@ -15,13 +13,8 @@ client=()
 for argument in "$@"; do
   client+=("${argument//@PORT@/$port}")
 done
-if [[ -n "${SERVER_XVFB:-}" ]]; then
-  "$SERVER_XVFB" -a -s "-screen 0 1280x1024x24" "$mpiexec" --allow-run-as-root --oversubscribe \
-    -np "$ranks" "$pvserver" --server-port="$port" >"$log" 2>&1 &
-else
-  "$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" \
-    "$pvserver" --force-offscreen-rendering --server-port="$port" >"$log" 2>&1 &
-fi
+"$mpiexec" --allow-run-as-root --oversubscribe -np "$ranks" \
+  "$pvserver" --force-offscreen-rendering ${SERVER_ARGUMENTS:-} --server-port="$port" >"$log" 2>&1 &
 server=$!
 for _ in $(seq 120); do
   grep -q "Accepting connection" "$log" && break
