@@ -17,11 +17,12 @@ target_link_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
 # The filter through VTK (FuzzFilter.cxx): the filter's source and the core's compiled in
 # with the same instrumentation, linked with VTK itself rather than the
 # ElasticQuad::Smoothing library, so libFuzzer sees the coverage of the filter's code too.
-# The module's sources, its VTK class and its private helpers, as Filters/Smoothing lists them.
+# The module's sources: every .cxx of Filters/Smoothing (its VTK class and its private
+# helpers), globbed so that a new helper cannot be left out of this target.
 set(smoothing_dir "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
-add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx MeshBytes.cxx
-  "${smoothing_dir}/vtkElasticQuadSmoother.cxx" "${smoothing_dir}/PieceExchange.cxx"
-  "${smoothing_dir}/PieceInput.cxx" ${core_sources})
+file(GLOB smoothing_sources CONFIGURE_DEPENDS "${smoothing_dir}/*.cxx")
+add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx MeshBytes.cxx ${smoothing_sources}
+  ${core_sources})
 target_include_directories(ElasticQuadFuzzFilter PRIVATE "${core_dir}"
   "${PROJECT_SOURCE_DIR}/Filters/Smoothing"
   "${PROJECT_BINARY_DIR}/Filters/Smoothing") # ElasticQuadSmoothingModule.h, generated
