@@ -43,15 +43,7 @@ int main(int argc, char* argv[])
   const QuadMesh& mesh = built.Mesh;
   const std::vector<std::uint8_t> movable = MovableVertices(mesh, {});
   const std::vector<int> color = ColorMovableVertices(mesh, movable);
-  std::vector<std::vector<Index>> classes;
-  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
-  {
-    if (color[v] >= 0)
-    {
-      classes.resize(std::max<std::size_t>(classes.size(), color[v] + 1));
-      classes[color[v]].push_back(v);
-    }
-  }
+  const std::vector<std::vector<Index>> classes = GroupByColor(color);
   std::vector<int> rankCounts;
   for (int a = 2; a < argc; ++a)
   {

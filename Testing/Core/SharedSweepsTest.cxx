@@ -145,20 +145,6 @@ private:
   std::vector<long> Received;
 };
 
-::testing::AssertionResult Identical(const std::vector<Vector2>& a, const std::vector<Vector2>& b)
-{
-  for (std::size_t v = 0; v < a.size(); ++v)
-  {
-    if (a[v].x() != b[v].x() || a[v].y() != b[v].y())
-    {
-      return ::testing::AssertionFailure()
-        << "vertex " << v << ": (" << a[v].x() << ", " << a[v].y() << ") against (" << b[v].x()
-        << ", " << b[v].y() << "), " << (a[v] - b[v]).norm() << " apart";
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
-
 struct Problem
 {
   QuadMesh Mesh;
@@ -285,7 +271,7 @@ void ExpectSerialBits(const Problem& problem, std::size_t configurations = 4)
       const std::vector<RankOutcome> outcomes = RunShared(problem, settings, ranks, messages);
       const std::string what = problem.Description + ", " + name + ", " +
         std::to_string(ranks) + " ranks";
-      EXPECT_TRUE(Identical(outcomes[0].Positions, serial)) << what;
+      EXPECT_TRUE(IdenticalPositions(outcomes[0].Positions, serial)) << what;
       EXPECT_GT(messages, 0) << what;
       for (int r = 0; r < ranks; ++r)
       {
@@ -391,15 +377,7 @@ TEST(SharedSweeps, EveryReaderOfAMemberIsSentIt)
   // receive list from that rank; and the send lists mirror the receive lists.
   const Problem problem = LargeGrid(120);
   const std::vector<int> color = ColorMovableVertices(problem.Mesh, problem.Movable);
-  std::vector<std::vector<Index>> classes;
-  for (Index v = 0; v < problem.Mesh.NumberOfPoints; ++v)
-  {
-    if (color[v] >= 0)
-    {
-      classes.resize(std::max<std::size_t>(classes.size(), color[v] + 1));
-      classes[color[v]].push_back(v);
-    }
-  }
+  const std::vector<std::vector<Index>> classes = GroupByColor(color);
   const int ranks = 3;
   std::vector<SweepPartition> partitions;
   for (int r = 0; r < ranks; ++r)

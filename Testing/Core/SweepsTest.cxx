@@ -29,24 +29,6 @@ double LargestDistance(const std::vector<Vector2>& a, const std::vector<Vector2>
   return largest;
 }
 
-// Bit-for-bit equality of two position lists; reports the first difference.
-::testing::AssertionResult Identical(const std::vector<Vector2>& a, const std::vector<Vector2>& b)
-{
-  if (a.size() != b.size())
-  {
-    return ::testing::AssertionFailure() << "sizes differ";
-  }
-  for (std::size_t v = 0; v < a.size(); ++v)
-  {
-    if (!(a[v].x() == b[v].x() && a[v].y() == b[v].y()))
-    {
-      return ::testing::AssertionFailure()
-        << "vertex " << v << " differs: " << a[v].transpose() << " vs " << b[v].transpose()
-        << " (largest difference " << LargestDistance(a, b) << ")";
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
 
 SmoothingSettings Settings(SweepMode mode)
 {
@@ -194,7 +176,7 @@ TEST(Sweeps, UniformGridIsAFixedPoint)
     EXPECT_FALSE(result.Aborted);
     EXPECT_EQ(result.LargestRelativeMove, 0.0);
     EXPECT_EQ(result.PulledBackMoves, 0);
-    EXPECT_TRUE(Identical(positions, grid.Positions));
+    EXPECT_TRUE(IdenticalPositions(positions, grid.Positions));
   }
 }
 
@@ -274,7 +256,7 @@ TEST(Sweeps, JacobiIsIndependentOfTheThreadCount)
       std::vector<Vector2> positions = graded.Positions;
       const SmoothingResult result = SmoothMesh(
         mesh, graded.Size, movable, settings, ThreadedFor(threads), nullptr, positions);
-      EXPECT_TRUE(Identical(positions, reference));
+      EXPECT_TRUE(IdenticalPositions(positions, reference));
       EXPECT_EQ(result.Sweeps, serial.Sweeps);
       EXPECT_EQ(result.LargestRelativeMove, serial.LargestRelativeMove);
       EXPECT_EQ(result.PulledBackMoves, serial.PulledBackMoves);
@@ -297,9 +279,9 @@ TEST(Sweeps, ColoredGaussSeidelIsIndependentOfTheThreadCount)
     SCOPED_TRACE(std::to_string(threads) + " threads");
     std::vector<Vector2> positions = graded.Positions;
     SmoothMesh(mesh, graded.Size, movable, settings, ThreadedFor(threads), nullptr, positions);
-    EXPECT_TRUE(Identical(positions, reference));
+    EXPECT_TRUE(IdenticalPositions(positions, reference));
   }
-  EXPECT_FALSE(Identical(reference, graded.Positions)) << "the mesh must have moved";
+  EXPECT_FALSE(IdenticalPositions(reference, graded.Positions)) << "the mesh must have moved";
 }
 
 TEST(Sweeps, ColoringSeparatesVerticesOfOneQuad)
@@ -568,7 +550,7 @@ TEST(Sweeps, ObserverReturningFalseAbortsAfterThatSweep)
       SmoothMesh(mesh, graded.Size, movable, settings, SerialFor, nullptr, three);
     EXPECT_FALSE(plain.Aborted);
     EXPECT_EQ(plain.Sweeps, 3);
-    EXPECT_TRUE(Identical(positions, three));
+    EXPECT_TRUE(IdenticalPositions(positions, three));
   }
 }
 
@@ -623,7 +605,7 @@ TEST(Sweeps, NothingMovableConvergesAtOnce)
   EXPECT_TRUE(result.Converged);
   EXPECT_EQ(result.Sweeps, 0);
   EXPECT_EQ(calls, 0);
-  EXPECT_TRUE(Identical(positions, grid.Positions));
+  EXPECT_TRUE(IdenticalPositions(positions, grid.Positions));
 }
 
 TEST(Sweeps, MaximumSweepsIsRespected)

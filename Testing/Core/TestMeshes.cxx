@@ -287,6 +287,30 @@ std::uint64_t TestSeed(std::uint64_t fallback)
   return fallback;
 }
 
+::testing::AssertionResult IdenticalPositions(
+  const std::vector<Vector2>& a, const std::vector<Vector2>& b)
+{
+  if (a.size() != b.size())
+  {
+    return ::testing::AssertionFailure() << "sizes differ";
+  }
+  for (std::size_t v = 0; v < a.size(); ++v)
+  {
+    if (!(a[v].x() == b[v].x() && a[v].y() == b[v].y()))
+    {
+      double largest = 0.0;
+      for (std::size_t w = 0; w < a.size(); ++w)
+      {
+        largest = std::max(largest, (a[w] - b[w]).norm());
+      }
+      return ::testing::AssertionFailure()
+        << "vertex " << v << " differs: " << a[v].transpose() << " vs " << b[v].transpose()
+        << " (largest difference " << largest << ")";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 ::testing::AssertionResult ContainsText(const std::string& text, const std::string& part)
 {
   if (text.find(part) != std::string::npos)

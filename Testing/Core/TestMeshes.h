@@ -115,6 +115,11 @@ ElasticQuad::ParallelFor ThreadedFor(int threads);
 /// `fallback`. Printed by the tests through SCOPED_TRACE.
 std::uint64_t TestSeed(std::uint64_t fallback);
 
+/// Bit-for-bit equality of two position lists; on failure names the first vertex that
+/// differs and how far apart the lists are at most.
+::testing::AssertionResult IdenticalPositions(
+  const std::vector<Vector2>& a, const std::vector<Vector2>& b);
+
 /// Success when `part` occurs in `text` (an error message), with both shown on failure.
 ::testing::AssertionResult ContainsText(const std::string& text, const std::string& part);
 

@@ -197,6 +197,35 @@ std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<st
   return color;
 }
 
+std::vector<std::vector<Index>> GroupByColor(const std::vector<int>& color)
+{
+  std::vector<std::size_t> classSizes;
+  for (const int c : color)
+  {
+    if (c >= 0)
+    {
+      if (static_cast<std::size_t>(c) >= classSizes.size())
+      {
+        classSizes.resize(c + 1, 0);
+      }
+      ++classSizes[c];
+    }
+  }
+  std::vector<std::vector<Index>> classes(classSizes.size());
+  for (std::size_t c = 0; c < classSizes.size(); ++c)
+  {
+    classes[c].reserve(classSizes[c]);
+  }
+  for (Index v = 0; v < static_cast<Index>(color.size()); ++v)
+  {
+    if (color[v] >= 0)
+    {
+      classes[color[v]].push_back(v);
+    }
+  }
+  return classes;
+}
+
 MovableByPhase SplitMovable(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   SmoothingMethod method)
 {
@@ -282,25 +311,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (settings.Mode == SweepMode::ColoredGaussSeidel)
   {
     const std::vector<int> color = ColorMovableVertices(mesh, freeVertices);
-    std::vector<std::size_t> classSizes;
-    for (const Index v : movableList)
-    {
-      const std::size_t c = static_cast<std::size_t>(color[v]);
-      if (c >= classSizes.size())
-      {
-        classSizes.resize(c + 1, 0);
-      }
-      ++classSizes[c];
-    }
-    colorClasses.resize(classSizes.size());
-    for (std::size_t c = 0; c < classSizes.size(); ++c)
-    {
-      colorClasses[c].reserve(classSizes[c]);
-    }
-    for (const Index v : movableList)
-    {
-      colorClasses[color[v]].push_back(v);
-    }
+    colorClasses = GroupByColor(color);
     std::vector<Index>().swap(movableList); // the classes hold the same vertices
     if (ranks)
     {

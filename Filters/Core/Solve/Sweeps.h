@@ -72,6 +72,10 @@ bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSet
 /// or triangle never share a colour: greedy, in vertex order, so it depends only on the mesh.
 std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable);
 
+/// The vertices of each colour of `color` (ColorMovableVertices' result), ascending, each
+/// class allocated to its exact size (the classes live all run).
+std::vector<std::vector<Index>> GroupByColor(const std::vector<int>& color);
+
 /// SmoothMesh's `movable` as each phase sees it. Only the elastic sweeps have springs and a
 /// guard for triangles, so every other phase leaves the vertices of triangles fixed.
 struct MovableByPhase

@@ -68,20 +68,7 @@ static void UntangleSweep(const QuadMesh& mesh, const std::vector<std::vector<In
 static std::vector<std::vector<Index>> ColorClasses(
   const QuadMesh& mesh, const std::vector<std::uint8_t>& mask)
 {
-  const std::vector<int> color = ColorMovableVertices(mesh, mask);
-  std::vector<std::vector<Index>> classes;
-  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
-  {
-    if (color[v] >= 0)
-    {
-      if (static_cast<std::size_t>(color[v]) >= classes.size())
-      {
-        classes.resize(color[v] + 1);
-      }
-      classes[color[v]].push_back(v);
-    }
-  }
-  return classes;
+  return GroupByColor(ColorMovableVertices(mesh, mask));
 }
 
 Index CountInvertedQuads(const QuadMesh& mesh, const std::vector<Vector2>& positions)
