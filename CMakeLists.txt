@@ -124,5 +124,7 @@ paraview_plugin_build(
 
 # Consumers of ElasticQuad::Smoothing / ElasticQuadCore come last.
 add_subdirectory(Tools/quadsmooth)
+# The graded meshes the tests and the benchmarks share (no VTK, no GoogleTest needed).
+add_subdirectory(Testing/Meshes)
 add_subdirectory(Benchmarks)
 add_subdirectory(Testing)

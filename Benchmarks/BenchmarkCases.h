@@ -16,6 +16,11 @@
 
 namespace ElasticQuadBenchmark
 {
+// The generator lives with the test meshes (Testing/Meshes), which the benchmarks share.
+using ElasticQuadMeshes::GradedQuadMesh;
+using ElasticQuadMeshes::GradedQuadMeshOptions;
+using ElasticQuadMeshes::MakeGradedQuadMesh;
+
 /// "1e4", "1e5", "1e6", "4e6" and their target vertex counts.
 struct SizeName
 {

@@ -1,14 +1,11 @@
-# The benchmark meshes (no VTK; the core tests use them too) and, when Google Benchmark
-# (Debian's libbenchmark-dev) is found, the benchmark programs. Not registered with ctest:
+# The benchmark programs, on the graded meshes of Testing/Meshes (ElasticQuadGradedMesh), when
+# Google Benchmark (Debian's libbenchmark-dev) is found. Not registered with ctest:
 # scripts/benchmark.sh runs them and writes BENCHMARKS.md.
-add_library(ElasticQuadBenchmarkMeshes STATIC Meshes/GradedQuadMesh.cxx)
-target_include_directories(ElasticQuadBenchmarkMeshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Meshes)
-target_link_libraries(ElasticQuadBenchmarkMeshes PUBLIC ElasticQuadCore)
 
 # The communication of shared sweeps for 2-64 ranks, counted from the partition (BENCHMARKS.md,
 # "Distributed"); core only.
 add_executable(ElasticQuadPartitionModel PartitionModel.cxx)
-target_link_libraries(ElasticQuadPartitionModel PRIVATE ElasticQuadBenchmarkMeshes ElasticQuadCore)
+target_link_libraries(ElasticQuadPartitionModel PRIVATE ElasticQuadGradedMesh ElasticQuadCore)
 
 find_package(benchmark QUIET)
 if (NOT benchmark_FOUND)
@@ -20,7 +17,7 @@ endif ()
 add_library(ElasticQuadBenchmarkCases STATIC BenchmarkCases.cxx ConvergenceRun.cxx)
 target_include_directories(ElasticQuadBenchmarkCases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ElasticQuadBenchmarkCases PUBLIC
-  ElasticQuadBenchmarkMeshes ElasticQuadCore VTK::CommonCore VTK::CommonDataModel)
+  ElasticQuadGradedMesh ElasticQuadCore VTK::CommonCore VTK::CommonDataModel)
 
 add_executable(ElasticQuadBenchmarks SmoothingBenchmarks.cxx)
 target_link_libraries(ElasticQuadBenchmarks PRIVATE

@@ -23,9 +23,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: %s VERTICES [RANKS...]\n", argv[0]);
     return 2;
   }
-  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  ElasticQuadMeshes::GradedQuadMeshOptions options;
   options.TargetVertices = static_cast<Index>(std::atof(argv[1]));
-  const ElasticQuadBenchmark::GradedQuadMesh graded = MakeGradedQuadMesh(options);
+  const ElasticQuadMeshes::GradedQuadMesh graded = MakeGradedQuadMesh(options);
   // Numbered as the filter numbers it (MergePieces' Morton order): the shares are its ranges.
   MeshPiece piece;
   for (const Vector2& p : graded.Positions)

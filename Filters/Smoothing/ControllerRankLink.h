@@ -1,9 +1,9 @@
-// The core's RankLink (Solve/RankLink.h) over a vtkMultiProcessController: ParaView's MPI
+// The core's RankLink (Base/RankLink.h) over a vtkMultiProcessController: ParaView's MPI
 // controller under pvserver and pvbatch.
 #ifndef ElasticQuad_ControllerRankLink_h
 #define ElasticQuad_ControllerRankLink_h
 
-#include "Solve/RankLink.h"
+#include "Base/RankLink.h"
 
 class vtkMultiProcessController;
 

@@ -10,7 +10,6 @@ add_executable(ElasticQuadCoreTests
   BaselineSweepsTest.cxx
   BoundarySlidingTest.cxx
   EscapeTangles.cxx
-  GradedQuadMeshTest.cxx
   IdealDiagonalTest.cxx
   LocalSizeTest.cxx
   MergePiecesTest.cxx
@@ -33,7 +32,8 @@ add_executable(ElasticQuadCoreTests
   UntangleTest.cxx
   VertexSolverTest.cxx
 )
-target_link_libraries(ElasticQuadCoreTests PRIVATE ElasticQuadCore ElasticQuadBenchmarkMeshes GTest::gtest_main Threads::Threads)
+# ElasticQuadGradedMesh (Testing/Meshes): the graded meshes some tests run on.
+target_link_libraries(ElasticQuadCoreTests PRIVATE ElasticQuadCore ElasticQuadGradedMesh GTest::gtest_main Threads::Threads)
 target_compile_features(ElasticQuadCoreTests PRIVATE cxx_std_17)
 
 include(GoogleTest)
@@ -42,3 +42,10 @@ gtest_discover_tests(ElasticQuadCoreTests
   DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS "core"
 )
+
+# The rooms of the core stack: no include points up, no VTK header (CheckRoomLayering.cmake).
+add_test(NAME Core.RoomLayering
+  COMMAND ${CMAKE_COMMAND} "-DCORE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core"
+          "-DROOMS=${ELASTICQUAD_CORE_ROOMS}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckRoomLayering.cmake")
+set_tests_properties(Core.RoomLayering PROPERTIES LABELS "core")

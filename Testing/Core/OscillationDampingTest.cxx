@@ -65,7 +65,7 @@ namespace
 {
 struct CycleCase
 {
-  ElasticQuadBenchmark::GradedQuadMesh Geometry;
+  ElasticQuadMeshes::GradedQuadMesh Geometry;
   QuadMesh Topology;
   std::vector<std::uint8_t> Movable;
 };
@@ -76,9 +76,9 @@ const CycleCase& Cycling()
 {
   static const CycleCase mesh = [] {
     CycleCase c;
-    ElasticQuadBenchmark::GradedQuadMeshOptions options;
+    ElasticQuadMeshes::GradedQuadMeshOptions options;
     options.TargetVertices = 2000;
-    c.Geometry = ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+    c.Geometry = ElasticQuadMeshes::MakeGradedQuadMesh(options);
     c.Topology = BuildMeshOrFail(PlanarMesh{ c.Geometry.Positions, c.Geometry.Quads, c.Geometry.Size });
     c.Movable = MovableVertices(c.Topology, {});
     return c;

@@ -390,11 +390,11 @@ TEST(QualityMeasures, StructuredGrowthErrorMatchesBruteForceOnAnUnstructuredMesh
 {
   // The benchmark generator's mesh: valence 3-6 mixed, structured patches at the centres of
   // merged quads.
-  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  ElasticQuadMeshes::GradedQuadMeshOptions options;
   options.TargetVertices = 3000;
   options.MergeProbability = 0.6;
   options.Seed = TestSeed(1802);
-  const ElasticQuadBenchmark::GradedQuadMesh graded =
-    ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+  const ElasticQuadMeshes::GradedQuadMesh graded =
+    ElasticQuadMeshes::MakeGradedQuadMesh(options);
   ExpectGrowthMatchesBruteForce(graded.Positions, graded.Quads, graded.Size);
 }

@@ -218,10 +218,10 @@ TEST(StoppingRule, KeeperStopsOnARelativePlateauWhileStillImproving)
 TEST(StoppingRule, ObjectiveIsTheSameBitForBitOnAnyNumberOfThreads)
 {
   // Several blocks of the partial sums: the benchmark generator at 20,000 vertices.
-  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  ElasticQuadMeshes::GradedQuadMeshOptions options;
   options.TargetVertices = 20000;
-  const ElasticQuadBenchmark::GradedQuadMesh graded =
-    ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+  const ElasticQuadMeshes::GradedQuadMesh graded =
+    ElasticQuadMeshes::MakeGradedQuadMesh(options);
   const QuadMesh mesh = BuildMeshOrFail(PlanarMesh{ graded.Positions, graded.Quads, graded.Size });
   const QualityObjective objective(mesh, graded.Size);
   bool serialInverted = true;

@@ -39,10 +39,10 @@ struct Fingerprint
 
 Fingerprint Run(SweepMode mode, int sweeps, int threads)
 {
-  ElasticQuadBenchmark::GradedQuadMeshOptions options;
+  ElasticQuadMeshes::GradedQuadMeshOptions options;
   options.TargetVertices = 1500;
   options.Seed = 11;
-  const ElasticQuadBenchmark::GradedQuadMesh mesh = ElasticQuadBenchmark::MakeGradedQuadMesh(options);
+  const ElasticQuadMeshes::GradedQuadMesh mesh = ElasticQuadMeshes::MakeGradedQuadMesh(options);
   const QuadMesh topology = BuildMeshOrFail(PlanarMesh{ mesh.Positions, mesh.Quads, mesh.Size });
   SmoothingSettings settings;
   settings.Mode = mode;

@@ -1,7 +1,7 @@
 // Sweeps.h: the whole-mesh procedures (Jacobi = Listing 2 under-relaxed, Gauss-Seidel =
 // Listing 1): fixed points, return to the grid, validity, fixed vertices, thread-count
 // independence, settling on a graded unstructured mesh, abort, scale invariance.
-#include "Solve/Guard.h"
+#include "Elastic/Guard.h"
 #include "Solve/Sweeps.h"
 
 #include "TestMeshes.h"

@@ -5,7 +5,7 @@
 #ifndef ElasticQuad_TestMeshes_h
 #define ElasticQuad_TestMeshes_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 #include "Mesh/QuadMesh.h"
 #include "Solve/Sweeps.h"
 

@@ -3,11 +3,11 @@
 // differences, the solve of a vertex among triangles against a brute-force minimiser of the
 // springs' energy, and whole-mesh smoothing that moves their vertices without inverting any
 // cell.
+#include "Elastic/Guard.h"
 #include "Elastic/VertexSolver.h"
 #include "Mesh/Orientation.h"
 #include "Quality/OddyDistortion.h"
 #include "Quality/QualityMeasures.h"
-#include "Solve/Guard.h"
 #include "Solve/Sweeps.h"
 
 #include "TestMeshes.h"

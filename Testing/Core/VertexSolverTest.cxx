@@ -1,7 +1,7 @@
 // VertexSolver.h: the ISP of one vertex: fixed points, Jacobian of f_P against finite
 // differences, the return of a displaced vertex, both generalized Jacobians, the safeguard.
+#include "Elastic/Guard.h"
 #include "Elastic/VertexSolver.h"
-#include "Solve/Guard.h"
 
 #include "Quality/OddyDistortion.h"
 #include "TestMeshes.h"

@@ -5,9 +5,14 @@
 # The fuzz target compiles the core's sources itself, with libFuzzer's coverage
 # instrumentation: the ElasticQuadCore library that the unit tests link stays without it,
 # so the sanitizer test run is not slowed down by coverage counters it does not need.
-get_target_property(core_sources ElasticQuadCore SOURCES)
-get_target_property(core_dir ElasticQuadCore SOURCE_DIR)
-list(TRANSFORM core_sources PREPEND "${core_dir}/")
+# The core's sources are those of its rooms' libraries (Filters/Core/CMakeLists.txt).
+set(core_sources "")
+foreach (room IN LISTS ELASTICQUAD_CORE_ROOMS)
+  get_target_property(room_sources ElasticQuad${room} SOURCES)
+  list(FILTER room_sources INCLUDE REGEX "\\.cxx$")
+  list(APPEND core_sources ${room_sources})
+endforeach ()
+set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
 add_executable(ElasticQuadFuzzCore FuzzCore.cxx MeshBytes.cxx ${core_sources})
 target_include_directories(ElasticQuadFuzzCore PRIVATE "${core_dir}")
 target_link_libraries(ElasticQuadFuzzCore PRIVATE Eigen3::Eigen)

@@ -1,8 +1,8 @@
 #include "Baselines/VertexStar.h"
 
+#include "Base/NewtonStep.h"
+#include "Elastic/Guard.h"
 #include "Quality/OddyDistortion.h"
-#include "Solve/Guard.h"
-#include "Solve/NewtonStep.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -17,7 +17,7 @@
 #ifndef ElasticQuad_IdealDiagonal_h
 #define ElasticQuad_IdealDiagonal_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <vector>
 

@@ -14,7 +14,7 @@
 #ifndef ElasticQuad_Springs_h
 #define ElasticQuad_Springs_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 namespace ElasticQuad
 {

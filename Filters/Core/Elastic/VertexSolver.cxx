@@ -1,6 +1,6 @@
 #include "Elastic/VertexSolver.h"
 
-#include "Solve/Guard.h"
+#include "Elastic/Guard.h"
 
 #include <Eigen/LU>
 

@@ -15,7 +15,7 @@ struct NewtonSettings
   double ResidualTolerance = 1e-10; ///< on |f|, which is dimensionless
   double StepTolerance = 1e-8;      ///< on |step| / size_P
   /// A move may not raise a quad's Oddy distortion above both the worst distortion around the
-  /// vertex before the move and this bound (see KeepsQuadsAcceptable in Solve/Guard.h). Infinity turns the
+  /// vertex before the move and this bound (see KeepsQuadsAcceptable in Elastic/Guard.h). Infinity turns the
   /// guard off (validity only).
   double DistortionBound = 2.0;
 };
@@ -32,7 +32,7 @@ SpringForce VertexForce(const VertexSprings& springs, const SpringParameters& pa
   const Vector2& t);
 
 /// Semi-smooth Newton from t = 0. Each step is cut back (halved) until the residual decreases
-/// and KeepsQuadsAcceptable (Solve/Guard.h) holds: that safeguard is what keeps a valid mesh valid, since a
+/// and KeepsQuadsAcceptable (Elastic/Guard.h) holds: that safeguard is what keeps a valid mesh valid, since a
 /// full Newton step can jump across a neighbour.
 VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters& parameters,
   const NewtonSettings& settings);

@@ -2,7 +2,7 @@
 // 3.2): its sides, with rest lengths from the size field, and the diagonals of its quads, with
 // the ideal lengths of Proposition 3.1; on a quad-dominant mesh also the shape springs of its
 // triangles (Springs.h, TriangleSpringInput). The per-vertex solve (VertexSolver.h), the guard
-// (Solve/Guard.h) and the baselines' star (Baselines/VertexStar.h) all read this one record.
+// (Elastic/Guard.h) and the baselines' star (Baselines/VertexStar.h) all read this one record.
 #ifndef ElasticQuad_VertexSprings_h
 #define ElasticQuad_VertexSprings_h
 

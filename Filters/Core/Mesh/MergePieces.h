@@ -11,7 +11,7 @@
 #ifndef ElasticQuad_MergePieces_h
 #define ElasticQuad_MergePieces_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <cstdint>
 #include <string>

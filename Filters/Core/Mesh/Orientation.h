@@ -10,7 +10,7 @@
 #ifndef ElasticQuad_Orientation_h
 #define ElasticQuad_Orientation_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 #include "Mesh/QuadMesh.h"
 
 #include <string>

@@ -8,7 +8,7 @@
 #ifndef ElasticQuad_PlanarFrame_h
 #define ElasticQuad_PlanarFrame_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <Eigen/Core>
 

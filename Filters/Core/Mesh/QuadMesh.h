@@ -4,7 +4,7 @@
 #ifndef ElasticQuad_QuadMesh_h
 #define ElasticQuad_QuadMesh_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <string>
 #include <vector>

@@ -13,7 +13,7 @@
 #ifndef ElasticQuad_OddyDistortion_h
 #define ElasticQuad_OddyDistortion_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 namespace ElasticQuad
 {

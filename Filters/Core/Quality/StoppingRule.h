@@ -29,9 +29,9 @@
 #ifndef ElasticQuad_StoppingRule_h
 #define ElasticQuad_StoppingRule_h
 
+#include "Base/ParallelFor.h"
+#include "Base/RankLink.h"
 #include "Mesh/QuadMesh.h"
-#include "Solve/ParallelFor.h"
-#include "Solve/RankLink.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "Solve/BoundarySliding.h"
 
-#include "Solve/Guard.h"
+#include "Elastic/Guard.h"
 #include "Solve/VertexStep.h"
 
 #include <algorithm>

@@ -25,8 +25,8 @@
 #ifndef ElasticQuad_OscillationDamping_h
 #define ElasticQuad_OscillationDamping_h
 
+#include "Base/ParallelFor.h"
 #include "Mesh/QuadMesh.h"
-#include "Solve/ParallelFor.h"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 #include "Solve/SweepPartition.h"
 
+#include "Base/RankLink.h"
 #include "Quality/StoppingRule.h"
-#include "Solve/RankLink.h"
 
 #include <algorithm>
 

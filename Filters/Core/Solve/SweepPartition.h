@@ -15,9 +15,9 @@
 #ifndef ElasticQuad_SweepPartition_h
 #define ElasticQuad_SweepPartition_h
 
+#include "Base/RankLink.h"
 #include "Mesh/QuadMesh.h"
 #include "Solve/OscillationDamping.h"
-#include "Solve/RankLink.h"
 
 #include <vector>
 

@@ -12,8 +12,9 @@
 #ifndef ElasticQuad_Sweeps_h
 #define ElasticQuad_Sweeps_h
 
-#include "Solve/ParallelFor.h"
-#include "Solve/RankLink.h"
+#include "Base/ParallelFor.h"
+#include "Base/RankLink.h"
+#include "Mesh/VertexColoring.h"
 #include "Solve/SmoothingSettings.h"
 
 #include <functional>
@@ -68,14 +69,6 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
 /// through every share).
 bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings);
 
-/// A colour per movable vertex (-1 for the others) such that two movable vertices of one quad
-/// or triangle never share a colour: greedy, in vertex order, so it depends only on the mesh.
-std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable);
-
-/// The vertices of each colour of `color` (ColorMovableVertices' result), ascending, each
-/// class allocated to its exact size (the classes live all run).
-std::vector<std::vector<Index>> GroupByColor(const std::vector<int>& color);
-
 /// SmoothMesh's `movable` as each phase sees it. Only the elastic sweeps have springs and a
 /// guard for triangles, so every other phase leaves the vertices of triangles fixed.
 struct MovableByPhase
@@ -90,10 +83,6 @@ struct MovableByPhase
 };
 MovableByPhase SplitMovable(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   SmoothingMethod method);
-
-/// The vertices a smoother may move: used, interior (not on the boundary) and not pinned.
-std::vector<std::uint8_t> MovableVertices(
-  const QuadMesh& mesh, const std::vector<std::uint8_t>& pinned);
 } // namespace ElasticQuad
 
 #endif

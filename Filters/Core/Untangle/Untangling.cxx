@@ -1,9 +1,9 @@
 #include "Untangle/Untangling.h"
 
+#include "Base/NewtonStep.h"
 #include "Baselines/VertexStar.h"
+#include "Mesh/VertexColoring.h"
 #include "Quality/OddyDistortion.h"
-#include "Solve/NewtonStep.h"
-#include "Solve/Sweeps.h"
 #include "Untangle/RegularisedDistortion.h"
 
 #include <algorithm>

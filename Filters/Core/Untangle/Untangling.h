@@ -18,9 +18,9 @@
 #ifndef ElasticQuad_Untangling_h
 #define ElasticQuad_Untangling_h
 
+#include "Base/ParallelFor.h"
 #include "Elastic/VertexSolver.h"
 #include "Mesh/QuadMesh.h"
-#include "Solve/ParallelFor.h"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-// Graded, unstructured-looking all-quad meshes of any size, for the benchmarks (and tests).
+// Graded, unstructured-looking all-quad meshes of any size, for the tests and the benchmarks.
 //
 // Made like a gmsh "triangles then recombine/split" mesh, but in O(n) and reproducibly:
 // 1. a triangular lattice in (u, v), interior points perturbed, mapped by the conformal map
@@ -13,12 +13,12 @@
 #ifndef ElasticQuad_GradedQuadMesh_h
 #define ElasticQuad_GradedQuadMesh_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <cstdint>
 #include <vector>
 
-namespace ElasticQuadBenchmark
+namespace ElasticQuadMeshes
 {
 struct GradedQuadMesh
 {
@@ -39,6 +39,6 @@ struct GradedQuadMeshOptions
 };
 
 GradedQuadMesh MakeGradedQuadMesh(const GradedQuadMeshOptions& options);
-} // namespace ElasticQuadBenchmark
+} // namespace ElasticQuadMeshes
 
 #endif

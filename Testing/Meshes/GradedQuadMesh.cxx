@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-namespace ElasticQuadBenchmark
+namespace ElasticQuadMeshes
 {
 using ElasticQuad::Index;
 using ElasticQuad::Quad;
@@ -172,4 +172,4 @@ GradedQuadMesh MakeGradedQuadMesh(const GradedQuadMeshOptions& options)
   }
   return mesh;
 }
-} // namespace ElasticQuadBenchmark
+} // namespace ElasticQuadMeshes

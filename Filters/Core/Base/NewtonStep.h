@@ -4,7 +4,7 @@
 #ifndef ElasticQuad_NewtonStep_h
 #define ElasticQuad_NewtonStep_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <Eigen/Eigenvalues>
 

@@ -1,4 +1,4 @@
-#include "Solve/Guard.h"
+#include "Elastic/Guard.h"
 
 #include "Quality/OddyDistortion.h"
 

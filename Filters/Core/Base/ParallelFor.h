@@ -3,7 +3,7 @@
 #ifndef ElasticQuad_ParallelFor_h
 #define ElasticQuad_ParallelFor_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <functional>
 

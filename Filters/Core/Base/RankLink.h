@@ -5,7 +5,7 @@
 #ifndef ElasticQuad_RankLink_h
 #define ElasticQuad_RankLink_h
 
-#include "Mesh/Geometry.h"
+#include "Base/Geometry.h"
 
 #include <cstdint>
 #include <vector>

@@ -5,8 +5,8 @@
 #ifndef ElasticQuad_Guard_h
 #define ElasticQuad_Guard_h
 
+#include "Base/ParallelFor.h"
 #include "Elastic/VertexSprings.h"
-#include "Solve/ParallelFor.h"
 
 #include <cstddef>
 #include <vector>

@@ -1,4 +1,4 @@
-// Benchmarks/Meshes/GradedQuadMesh: the benchmark meshes are valid quad meshes of the asked
+// Testing/Meshes/GradedQuadMesh: the graded meshes are valid quad meshes of the asked
 // size with the advertised irregularity (interior valences 3, 4, 5 and 6) and grading.
 #include "GradedQuadMesh.h"
 
@@ -10,7 +10,7 @@
 #include <map>
 #include <numeric>
 
-using namespace ElasticQuadBenchmark;
+using namespace ElasticQuadMeshes;
 using namespace ElasticQuadTest;
 
 namespace
