@@ -24,6 +24,7 @@ add_executable(ElasticQuadCoreTests
   RandomMeshes.cxx
   ShapePhaseTest.cxx
   SharedSweepsTest.cxx
+  StageProgressTest.cxx
   SpringsTest.cxx
   StoppingRuleTest.cxx
   SweepsTest.cxx

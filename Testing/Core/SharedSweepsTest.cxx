@@ -351,6 +351,44 @@ TEST(SharedSweeps, AnAbortOnOneRankStopsEveryRank)
   }
 }
 
+TEST(SharedSweeps, AStopAskedInsideASweepOnOneRankStopsEveryRankAtItsEnd)
+{
+  // A stage report (Base/Progress.h) comes between colour classes, where each rank must still
+  // make its exchanges: rank 1's request inside sweep 3 stops every rank after that sweep,
+  // and no rank waits for another.
+  const Problem problem = LargeGrid(20);
+  SmoothingSettings settings = Configurations()[0].second;
+  const int ranks = 3;
+  Hub hub(ranks);
+  std::vector<SmoothingResult> results(ranks);
+  std::vector<int> reports(ranks, 0);
+  std::vector<std::thread> threads;
+  for (int r = 0; r < ranks; ++r)
+  {
+    threads.emplace_back([&, r] {
+      ThreadLink link(hub, r, ranks);
+      std::vector<Vector2> positions = problem.Positions;
+      const double inSweepThree = 2.0 / settings.MaximumSweeps;
+      const StageProgress progress = [&, r](RunStage stage, double fraction) {
+        ++reports[r];
+        return !(r == 1 && stage == RunStage::Sweeps && fraction > inSweepThree);
+      };
+      results[r] = SmoothMesh(problem.Mesh, problem.Size, problem.Movable, settings, SerialFor,
+        nullptr, positions, &link, progress);
+    });
+  }
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+  for (int r = 0; r < ranks; ++r)
+  {
+    EXPECT_TRUE(results[r].Aborted) << "rank " << r;
+    EXPECT_EQ(results[r].Sweeps, 3) << "rank " << r;
+    EXPECT_GT(reports[r], 3) << "rank " << r << ": reports come inside the sweeps";
+  }
+}
+
 TEST(SharedSweeps, OnlyColouredGaussSeidelWithoutSlidingIsShared)
 {
   const Problem problem = LargeGrid(6);

@@ -182,7 +182,7 @@ bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere)
 
 Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const ShapePhaseSettings& settings,
-  std::vector<Vector2>& positions)
+  std::vector<Vector2>& positions, const StageProgress& progress)
 {
   if (settings.Sweeps <= 0)
   {
@@ -223,6 +223,12 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
     Index movesThisSweep = 0;
     for (Index v = 0; v < mesh.NumberOfPoints; ++v)
     {
+      if (progress && v % VerticesPerReport == 0 && v > 0 &&
+        !progress(RunStage::ShapePhase,
+          (sweep + static_cast<double>(v) / mesh.NumberOfPoints) / settings.Sweeps))
+      {
+        return moves + movesThisSweep;
+      }
       if (!movable[v] || !changed[v])
       {
         continue;

@@ -13,6 +13,7 @@
 #ifndef ElasticQuad_ShapePhase_h
 #define ElasticQuad_ShapePhase_h
 
+#include "Base/Progress.h"
 #include "Mesh/QuadMesh.h"
 
 #include <cstdint>
@@ -27,9 +28,11 @@ struct ShapePhaseSettings
 };
 
 /// Moves the Movable vertices of `positions` in place; returns the number of moves taken.
+/// `progress` hears of RunStage::ShapePhase every VerticesPerReport vertices; when it returns
+/// false the phase ends there (every move taken so far was admissible on its own).
 Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const ShapePhaseSettings& settings,
-  std::vector<Vector2>& positions);
+  std::vector<Vector2>& positions, const StageProgress& progress = {});
 } // namespace ElasticQuad
 
 #endif

@@ -24,6 +24,55 @@ double RelativeMove(const VertexSolution& solution, double size)
   return solution.Displacement.norm() / size;
 }
 
+// The reports inside one sweep (RunStage::Sweeps): the share of the sweep cap done, counted
+// in vertices.
+class SweepHeartbeat
+{
+public:
+  SweepHeartbeat(const StageProgress& report, Index verticesPerSweep, int maximumSweeps)
+    : Report(report)
+    , VerticesPerSweep(std::max<Index>(1, verticesPerSweep))
+    , MaximumSweeps(std::max(1, maximumSweeps))
+  {
+  }
+  void StartSweep(int sweep)
+  {
+    this->Sweep = sweep;
+    this->Done = 0;
+  }
+  /// ParallelForInBlocks' `between` for the next `count` vertices of the sweep (empty without
+  /// a report); the vertices count as done once the call returns.
+  std::function<bool(Index)> Next(Index count)
+  {
+    const Index before = this->Done;
+    this->Done += count;
+    if (!this->Report)
+    {
+      return {};
+    }
+    return [this, before](Index done) { return this->Tell(before + done); };
+  }
+  /// Tells the report of the vertices counted as done so far; false to stop.
+  bool TellDone() const
+  {
+    return this->Tell(this->Done);
+  }
+  /// Tells the report of `done` vertices of this sweep; false to stop.
+  bool Tell(Index done) const
+  {
+    const double share = static_cast<double>(done) / this->VerticesPerSweep;
+    return !this->Report ||
+      this->Report(RunStage::Sweeps, std::min(1.0, (this->Sweep - 1 + share) / this->MaximumSweeps));
+  }
+
+private:
+  const StageProgress& Report;
+  const Index VerticesPerSweep;
+  const int MaximumSweeps;
+  int Sweep = 1;
+  Index Done = 0;
+};
+
 struct SweepState
 {
   const QuadMesh& Mesh;
@@ -38,6 +87,7 @@ struct SweepState
   /// A distributed run's link and this rank's share; both null in a serial run.
   RankLink* Ranks;
   const SweepPartition* Partition;
+  SweepHeartbeat& Heartbeat;
 };
 
 // The Gauss-Seidel step of one vertex: solve against the positions as they are now and
@@ -83,19 +133,31 @@ double ColoredGaussSeidelSweep(
     const std::vector<Index>& members =
       state.Partition ? state.Partition->OwnedClasses[k] : state.ColorClasses[k];
     // No two members share a quad, so each reads only resting neighbours and writes only its
-    // own position: no races, and the same result for any split of the range.
-    parallelFor(static_cast<Index>(members.size()), [&](Index begin, Index end) {
-      VertexSprings springs;
-      double largestHere = 0.0;
-      for (Index n = begin; n < end; ++n)
-      {
-        largestHere = std::max(largestHere, SolveAndMove(state, members[n], springs, positions));
-      }
-      RaiseTo(largest, largestHere);
-    });
+    // own position: no races, and the same result for any split of the range (the blocks of
+    // the reports included).
+    const Index count = static_cast<Index>(members.size());
+    const bool finished = ParallelForInBlocks(count, VerticesPerReport, parallelFor,
+      [&](Index begin, Index end) {
+        VertexSprings springs;
+        double largestHere = 0.0;
+        for (Index n = begin; n < end; ++n)
+        {
+          largestHere = std::max(largestHere, SolveAndMove(state, members[n], springs, positions));
+        }
+        RaiseTo(largest, largestHere);
+      },
+      state.Heartbeat.Next(count));
+    if (!finished)
+    {
+      break; // asked to stop (a serial run only: the ranks' reports never stop a sweep)
+    }
     if (state.Partition)
     {
       ExchangeClass(*state.Partition, k, *state.Ranks, positions, state.Damping);
+    }
+    if (k + 1 < state.ColorClasses.size() && !state.Heartbeat.TellDone())
+    {
+      break;
     }
   }
   return state.Ranks ? state.Ranks->MaximumOverRanks(largest.load()) : largest.load();
@@ -105,9 +167,14 @@ double GaussSeidelSweep(const SweepState& state, std::vector<Vector2>& positions
 {
   VertexSprings springs;
   double largest = 0.0;
-  for (const Index v : state.MovableList)
+  const Index count = static_cast<Index>(state.MovableList.size());
+  for (Index n = 0; n < count; ++n)
   {
-    largest = std::max(largest, SolveAndMove(state, v, springs, positions));
+    if (n > 0 && n % VerticesPerReport == 0 && !state.Heartbeat.Tell(n))
+    {
+      break;
+    }
+    largest = std::max(largest, SolveAndMove(state, state.MovableList[n], springs, positions));
   }
   return largest;
 }
@@ -119,18 +186,24 @@ double JacobiSweep(const SweepState& state, const ParallelFor& parallelFor,
   std::vector<double> relativeMoves(count, 0.0);
   // Double buffering: every vertex reads `positions` and writes only its own slot of `next`,
   // which is what keeps the parallel sweep free of races and independent of thread count.
-  parallelFor(count, [&](Index begin, Index end) {
-    VertexSprings springs;
-    for (Index n = begin; n < end; ++n)
-    {
-      const Index v = state.MovableList[n];
-      const VertexSolution solution =
-        ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
-      next[v] = positions[v] +
-        state.Settings.RelaxationFactor * state.Damping.DampedStep(v, solution.Displacement);
-      relativeMoves[n] = RelativeMove(solution, state.Size[v]);
-    }
-  });
+  const bool finished = ParallelForInBlocks(count, VerticesPerReport, parallelFor,
+    [&](Index begin, Index end) {
+      VertexSprings springs;
+      for (Index n = begin; n < end; ++n)
+      {
+        const Index v = state.MovableList[n];
+        const VertexSolution solution =
+          ComputeVertexStep(state.Mesh, positions, state.Size, state.Settings, v, springs);
+        next[v] = positions[v] +
+          state.Settings.RelaxationFactor * state.Damping.DampedStep(v, solution.Displacement);
+        relativeMoves[n] = RelativeMove(solution, state.Size[v]);
+      }
+    },
+    state.Heartbeat.Next(count));
+  if (!finished)
+  {
+    return 0.0; // asked to stop: no vertex moves in this sweep
+  }
 
   // Each move alone keeps its quads acceptable (valid, and within the distortion guard), but
   // two neighbours moving at once can still spoil a quad they share.
@@ -184,7 +257,7 @@ bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSet
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
-  RankLink* ranks)
+  RankLink* ranks, const StageProgress& progress)
 {
   if (ranks && !CanShareSweeps(movable, settings))
   {
@@ -192,6 +265,19 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
                                 "vertices can be shared by ranks");
   }
   SmoothingResult result;
+  // The stages' reports go to `progress`; a request to stop is remembered. A serial run stops
+  // at once; the ranks only where they agree (after a sweep), until rank 0 runs the shape
+  // phase alone.
+  bool stopRequested = false;
+  bool stopAtOnce = ranks == nullptr;
+  StageProgress report;
+  if (progress)
+  {
+    report = [&](RunStage stage, double fraction) {
+      stopRequested = !progress(stage, fraction) || stopRequested;
+      return !(stopRequested && stopAtOnce);
+    };
+  }
   // On a quad-dominant mesh only the elastic sweeps know triangles (their springs and guard):
   // the baselines, untangling, the shape phase and boundary sliding leave the vertices of
   // triangles where they are.
@@ -203,7 +289,13 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (settings.Untangle) // does nothing on a mesh without inverted cells
   {
     result.UntanglingSweeps =
-      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, positions).Sweeps;
+      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, positions, report)
+        .Sweeps;
+    if (stopRequested && stopAtOnce)
+    {
+      result.Aborted = true;
+      return result;
+    }
   }
   // The lists get their exact sizes (counted first): growing by doubling would leave up to
   // half of each unused for the whole run.
@@ -232,8 +324,14 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     }
   }
   OscillationDamping damping(mesh, settings.Damping);
+  Index verticesPerSweep = static_cast<Index>(movableList.size());
+  for (const std::vector<Index>& members : colorClasses)
+  {
+    verticesPerSweep += static_cast<Index>(members.size());
+  }
+  SweepHeartbeat heartbeat(report, verticesPerSweep, settings.MaximumSweeps);
   const SweepState state{ mesh, size, settings, movableList, colorClasses, damping, ranks,
-    partition ? &*partition : nullptr };
+    partition ? &*partition : nullptr, heartbeat };
   std::vector<Vector2> next;
   if (settings.Mode == SweepMode::Jacobi)
   {
@@ -253,6 +351,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {
+    heartbeat.StartSweep(sweep);
     switch (settings.Mode)
     {
       case SweepMode::Jacobi:
@@ -265,6 +364,11 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       case SweepMode::ColoredGaussSeidel:
         result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
         break;
+    }
+    if (stopRequested && stopAtOnce)
+    {
+      result.Aborted = true; // inside the sweep: its moves so far stay, each one guarded
+      break;
     }
     if (!slider.Empty())
     {
@@ -280,8 +384,9 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
     const bool qualityStalled = keeper && keeper->Record(sweep, positions);
-    bool abort = observer &&
-      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0);
+    bool abort = stopRequested ||
+      (observer &&
+        !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0));
     if (ranks)
     {
       abort = ranks->MaximumOverRanks(abort ? 1.0 : 0.0) > 0.0; // all stop together
@@ -316,8 +421,10 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   }
   if (!result.Aborted && settings.MaximumSweeps > 0)
   {
+    stopAtOnce = true; // rank 0 runs the shape phase alone
     result.ShapePhaseMoves =
-      RunShapePhase(mesh, size, phases.QuadsOnly, settings.ShapePhase, positions);
+      RunShapePhase(mesh, size, phases.QuadsOnly, settings.ShapePhase, positions, report);
+    result.Aborted = stopRequested;
   }
   return result;
 }

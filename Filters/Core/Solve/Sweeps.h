@@ -13,6 +13,7 @@
 #define ElasticQuad_Sweeps_h
 
 #include "Base/ParallelFor.h"
+#include "Base/Progress.h"
 #include "Base/RankLink.h"
 #include "Mesh/VertexColoring.h"
 #include "Solve/SmoothingSettings.h"
@@ -59,10 +60,16 @@ struct SmoothingResult
 /// observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
 /// gathers the positions and runs the shape phase. Rank 0's positions and result are the
 /// serial run's bit for bit; the other ranks' result is too, but for ShapePhaseMoves (0).
+///
+/// `progress` hears of the untangling stage, of the sweeps every VerticesPerReport vertices
+/// (the share of the sweep cap done) and of the shape phase (Base/Progress.h). When it returns
+/// false the run stops as an abort does (Aborted): a serial run at once, inside a sweep; the
+/// ranks of a distributed run at the end of the sweep, where they agree on it, since each
+/// colour class ends in an exchange every rank must make.
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
-  RankLink* ranks = nullptr);
+  RankLink* ranks = nullptr, const StageProgress& progress = {});
 
 /// Whether SmoothMesh can share these sweeps over ranks: coloured Gauss-Seidel (the other
 /// modes' orders of moves are not shared) without sliding vertices (their curves run

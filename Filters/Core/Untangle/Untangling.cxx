@@ -157,7 +157,7 @@ VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings&
 
 UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   const UntangleSettings& settings, const ParallelFor& parallelFor,
-  std::vector<Vector2>& positions)
+  std::vector<Vector2>& positions, const StageProgress& progress)
 {
   UntangleResult result;
   result.InvertedBefore = CountInvertedQuads(mesh, positions);
@@ -168,6 +168,16 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
   }
   // The star gathers sizes too; the stage reads none of them (eta is scale-free).
   const std::vector<double> unitSize(mesh.NumberOfPoints, 1.0);
+  // After each sweep of any phase: false once the caller asked to stop.
+  const double plannedSweeps = std::max(1,
+    settings.MaximumSweeps + settings.EscapeSweeps + settings.ShapeSweeps);
+  bool stopped = false;
+  auto goOn = [&]() {
+    const int done = result.Sweeps + result.EscapeSweeps + result.ShapeSweeps;
+    stopped = stopped ||
+      (progress && !progress(RunStage::Untangling, std::min(1.0, done / plannedSweeps)));
+    return !stopped;
+  };
   Index lowest = result.InvertedBefore;
   int sweepsWithoutProgress = 0;
   std::vector<std::uint8_t> active(mesh.NumberOfPoints, 0);
@@ -219,6 +229,10 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
     {
       break;
     }
+    if (!goOn())
+    {
+      return result;
+    }
   }
   if (result.InvertedAfter > 0 && settings.EscapeSweeps > 0)
   {
@@ -241,8 +255,16 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
         result.InvertedAfter = count;
         best = positions;
       }
+      if (!goOn())
+      {
+        break;
+      }
     }
     positions = std::move(best);
+    if (stopped)
+    {
+      return result;
+    }
   }
   if (result.Sweeps > 0 && settings.ShapeSweeps > 0)
   {
@@ -251,6 +273,10 @@ UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t
     {
       UntangleSweep(mesh, classes, unitSize, settings, parallelFor, positions);
       result.ShapeSweeps = sweep;
+      if (!goOn())
+      {
+        break;
+      }
     }
     result.InvertedAfter = CountInvertedQuads(mesh, positions);
   }

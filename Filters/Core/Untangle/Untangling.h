@@ -19,6 +19,7 @@
 #define ElasticQuad_Untangling_h
 
 #include "Base/ParallelFor.h"
+#include "Base/Progress.h"
 #include "Elastic/VertexSolver.h"
 #include "Mesh/QuadMesh.h"
 
@@ -81,10 +82,12 @@ VertexSolution UntangleVertex(const VertexSprings& star, const UntangleSettings&
 /// The stage: sweeps until no inverted cell is left, MaximumSweeps, or Patience sweeps
 /// without progress, then (only if inverted cells are left) EscapeSweeps, then ShapeSweeps
 /// over every vertex visited. Only `movable` vertices move. Returns at once, without touching
-/// `positions`, when no cell is inverted.
+/// `positions`, when no cell is inverted. `progress` hears of RunStage::Untangling after every
+/// sweep; when it returns false the stage ends there, with the lowest count of inverted cells
+/// seen (the count never rises).
 UntangleResult UntangleMesh(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable,
   const UntangleSettings& settings, const ParallelFor& parallelFor,
-  std::vector<Vector2>& positions);
+  std::vector<Vector2>& positions, const StageProgress& progress = {});
 } // namespace ElasticQuad
 
 #endif
