@@ -6,6 +6,7 @@
 #include "Solve/BoundarySliding.h"
 #include "Solve/SweepPartition.h"
 #include "Solve/Sweeps.h"
+#include "Untangle/Untangling.h"
 
 #include "RandomMeshes.h"
 #include "TestMeshes.h"
@@ -15,6 +16,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <tuple>
 
@@ -386,6 +388,65 @@ TEST(SharedSweeps, AStopAskedInsideASweepOnOneRankStopsEveryRankAtItsEnd)
     EXPECT_TRUE(results[r].Aborted) << "rank " << r;
     EXPECT_EQ(results[r].Sweeps, 3) << "rank " << r;
     EXPECT_GT(reports[r], 3) << "rank " << r << ": reports come inside the sweeps";
+  }
+}
+
+// Runs SmoothMesh on `ranks` linked threads whose ParallelFor throws on `failingRank` at its
+// `failAtCall`-th call; returns each rank's exception message ("" when none). Ends (no rank
+// waits for another) or the test hangs.
+std::vector<std::string> RunWithAFailure(const Problem& problem, int ranks, int failingRank,
+  int failAtCall)
+{
+  SmoothingSettings settings = Configurations()[0].second;
+  Hub hub(ranks);
+  std::vector<std::string> messages(ranks);
+  std::vector<std::thread> threads;
+  for (int r = 0; r < ranks; ++r)
+  {
+    threads.emplace_back([&, r] {
+      ThreadLink link(hub, r, ranks);
+      int calls = 0;
+      const ParallelFor failing = [&](Index n, const std::function<void(Index, Index)>& body) {
+        if (r == failingRank && ++calls == failAtCall)
+        {
+          throw std::runtime_error("injected failure");
+        }
+        SerialFor(n, body);
+      };
+      std::vector<Vector2> positions = problem.Positions;
+      try
+      {
+        SmoothMesh(problem.Mesh, problem.Size, problem.Movable, settings, failing, nullptr,
+          positions, &link);
+      }
+      catch (const std::exception& error)
+      {
+        messages[r] = error.what();
+      }
+    });
+  }
+  for (std::thread& thread : threads)
+  {
+    thread.join();
+  }
+  return messages;
+}
+
+TEST(SharedSweeps, AFailureOnOneRankEndsEveryRankWithAnError)
+{
+  // In the sweeps (a valid mesh: the 40th ParallelFor call is inside sweep 2 or later) and in
+  // the untangling stage (a tangled mesh: the first call is the untangling's).
+  const Problem sweeping = LargeGrid(20);
+  const Problem tangled = FromRandom(RandomTangledMesh(5));
+  for (const auto& [problem, call] :
+    { std::pair<const Problem*, int>{ &sweeping, 40 }, { &tangled, 1 } })
+  {
+    SCOPED_TRACE(problem->Description);
+    ASSERT_GT(CountInvertedQuads(tangled.Mesh, tangled.Positions), 0);
+    const std::vector<std::string> messages = RunWithAFailure(*problem, 3, 1, call);
+    EXPECT_EQ(messages[1], "injected failure");
+    EXPECT_EQ(messages[0], "another rank failed during the shared sweeps");
+    EXPECT_EQ(messages[2], "another rank failed during the shared sweeps");
   }
 }
 

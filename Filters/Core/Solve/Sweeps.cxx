@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <exception>
 #include <optional>
 #include <stdexcept>
 
@@ -286,11 +287,33 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   // everything else sees them as fixed.
   BoundarySlider slider(mesh, positions, phases.Sliding);
   const std::vector<std::uint8_t>& freeVertices = phases.Sweeps;
+  // A distributed run: a failure inside this rank's loops must not leave the other ranks
+  // waiting in an exchange or a reduction. It is kept, every loop after it does nothing, and
+  // the ranks learn of it at the end of the sweep.
+  std::exception_ptr failure;
+  ParallelFor guardedFor;
+  if (ranks)
+  {
+    guardedFor = [&](Index n, const std::function<void(Index, Index)>& body) {
+      if (failure)
+      {
+        return;
+      }
+      try
+      {
+        parallelFor(n, body);
+      }
+      catch (...)
+      {
+        failure = std::current_exception();
+      }
+    };
+  }
+  const ParallelFor& loops = ranks ? guardedFor : parallelFor;
   if (settings.Untangle) // does nothing on a mesh without inverted cells
   {
     result.UntanglingSweeps =
-      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, positions, report)
-        .Sweeps;
+      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, loops, positions, report).Sweeps;
     if (stopRequested && stopAtOnce)
     {
       result.Aborted = true;
@@ -337,8 +360,27 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   {
     next = positions;
   }
+  // Every rank of a distributed run holds the same whole mesh and stops at the same sweep.
+  // The ranks agree after every sweep on whether to stop: 1 when a rank asked to, 2 when one
+  // failed (then every rank throws, the failed one its own exception).
+  const auto agreeToStop = [&](bool abort) {
+    const double reason = ranks->MaximumOverRanks(failure ? 2.0 : abort ? 1.0 : 0.0);
+    if (reason == 2.0)
+    {
+      if (failure)
+      {
+        std::rethrow_exception(failure);
+      }
+      throw std::runtime_error("another rank failed during the shared sweeps");
+    }
+    return reason > 0.0;
+  };
   if (!anyMovable)
   {
+    if (failure)
+    {
+      std::rethrow_exception(failure); // no rank waits here: none has anything to sweep
+    }
     result.Converged = true;
     return result;
   }
@@ -346,7 +388,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (settings.QualityPatience > 0)
   {
     keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
-      parallelFor, ranks);
+      loops, ranks);
   }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
@@ -356,13 +398,13 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     {
       case SweepMode::Jacobi:
         result.LargestRelativeMove =
-          JacobiSweep(state, parallelFor, positions, next, result.PulledBackMoves);
+          JacobiSweep(state, loops, positions, next, result.PulledBackMoves);
         break;
       case SweepMode::GaussSeidel:
         result.LargestRelativeMove = GaussSeidelSweep(state, positions);
         break;
       case SweepMode::ColoredGaussSeidel:
-        result.LargestRelativeMove = ColoredGaussSeidelSweep(state, parallelFor, positions);
+        result.LargestRelativeMove = ColoredGaussSeidelSweep(state, loops, positions);
         break;
     }
     if (stopRequested && stopAtOnce)
@@ -379,7 +421,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
         slider.CopyPositions(positions, next);
       }
     }
-    damping.EndSweep(parallelFor);
+    damping.EndSweep(loops);
     result.Sweeps = sweep;
     result.BestSweep = sweep;
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
@@ -389,7 +431,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
         !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0));
     if (ranks)
     {
-      abort = ranks->MaximumOverRanks(abort ? 1.0 : 0.0) > 0.0; // all stop together
+      abort = agreeToStop(abort);
     }
     if (abort)
     {
@@ -405,6 +447,10 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       result.StoppedOnQuality = true;
       break;
     }
+  }
+  if (ranks && result.Sweeps == 0)
+  {
+    agreeToStop(false); // no sweep ran (MaximumSweeps 0): a failure is still shared
   }
   if (keeper)
   {
