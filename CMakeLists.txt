@@ -51,9 +51,11 @@ set(ELASTICQUAD_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-package
 set(ELASTICQUAD_SANITIZE "" CACHE STRING "-fsanitize= list for a sanitizer build, e.g. address,undefined")
 option(ELASTICQUAD_FUZZ "Build the libFuzzer targets of Testing/Fuzz (needs clang)" OFF)
 if (ELASTICQUAD_SANITIZE)
-  # Every undefined-behaviour report stops the program, so a test cannot pass over one.
+  # Every undefined-behaviour report stops the program, so a test cannot pass over one. Line
+  # tables are all a report's stack needs (file and line of every frame), and they compile and
+  # link much faster than full debug information.
   add_compile_options(-fsanitize=${ELASTICQUAD_SANITIZE} -fno-sanitize-recover=all
-    -fno-omit-frame-pointer -g)
+    -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
   add_link_options(-fsanitize=${ELASTICQUAD_SANITIZE})
 endif ()
 if (ELASTICQUAD_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 build_dir=${SANITIZE_BUILD_DIR:-build-sanitize}
+# RelWithDebInfo's optimisation without its full -g: CMakeLists.txt adds line tables.
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DELASTICQUAD_SANITIZE=address,undefined -DELASTICQUAD_FUZZ=ON
 cmake --build "$build_dir" -j"${JOBS:-2}" --target \

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Install dependencies, build, run every test. CTEST_PARALLEL_LEVEL=N runs N at once.
+# Install dependencies, build, run every test, two at a time (CTEST_PARALLEL_LEVEL=N runs N
+# at once; the tests that start several processes or a GUI say so to ctest: PROCESSORS,
+# RUN_SERIAL).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 cd "${BUILD_DIR:-build}"
-ctest --output-on-failure
+ctest --output-on-failure -j"${CTEST_PARALLEL_LEVEL:-2}"

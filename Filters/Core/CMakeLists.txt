@@ -30,6 +30,14 @@ foreach (room IN LISTS ELASTICQUAD_CORE_ROOMS)
   target_link_libraries(ElasticQuad${room} PUBLIC Eigen3::Eigen ${room_below})
   set_target_properties(ElasticQuad${room} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_features(ElasticQuad${room} PUBLIC cxx_std_17)
+  # Eigen, parsed once for the whole core: the lowest room precompiles it, the others reuse
+  # that (their compile flags are the same).
+  if (room_below)
+    target_precompile_headers(ElasticQuad${room} REUSE_FROM ElasticQuadBase)
+  else ()
+    target_precompile_headers(ElasticQuad${room} PRIVATE
+      <Eigen/Core> <Eigen/Eigenvalues> <Eigen/LU> <algorithm> <cmath> <functional> <vector>)
+  endif ()
   set(room_below ElasticQuad${room})
 endforeach ()
 

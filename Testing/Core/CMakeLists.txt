@@ -36,6 +36,10 @@ add_executable(ElasticQuadCoreTests
 # ElasticQuadGradedMesh (Testing/Meshes): the graded meshes some tests run on.
 target_link_libraries(ElasticQuadCoreTests PRIVATE ElasticQuadCore ElasticQuadGradedMesh GTest::gtest_main Threads::Threads)
 target_compile_features(ElasticQuadCoreTests PRIVATE cxx_std_17)
+# Every test file parses GoogleTest and Eigen: once, precompiled, instead of in each of them.
+target_precompile_headers(ElasticQuadCoreTests PRIVATE
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Eigenvalues> <Eigen/LU>
+  <algorithm> <cmath> <functional> <map> <random> <string> <thread> <vector>)
 
 include(GoogleTest)
 # One ctest test per TEST(); the random tests honour ELASTICQUAD_TEST_SEED.

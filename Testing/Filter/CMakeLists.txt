@@ -20,6 +20,10 @@ target_link_libraries(ElasticQuadFilterTests PRIVATE
 # ElasticQuadSMPFor.h, the module's internal SMP adapter, is tested directly.
 target_include_directories(ElasticQuadFilterTests PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
+# GoogleTest and the VTK headers most test files use, parsed once.
+target_precompile_headers(ElasticQuadFilterTests PRIVATE
+  <gtest/gtest.h> <vtkCellArray.h> <vtkCellData.h> <vtkDataArray.h> <vtkNew.h> <vtkPointData.h>
+  <vtkPoints.h> <vtkPolyData.h> <algorithm> <cmath> <string> <vector>)
 target_compile_definitions(ElasticQuadFilterTests PRIVATE
   ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadFilterTests

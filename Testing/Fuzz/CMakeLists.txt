@@ -13,10 +13,16 @@ foreach (room IN LISTS ELASTICQUAD_CORE_ROOMS)
   list(APPEND core_sources ${room_sources})
 endforeach ()
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
-add_executable(ElasticQuadFuzzCore FuzzCore.cxx MeshBytes.cxx ${core_sources})
-target_include_directories(ElasticQuadFuzzCore PRIVATE "${core_dir}")
-target_link_libraries(ElasticQuadFuzzCore PRIVATE Eigen3::Eigen)
-target_compile_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
+# The core and the shared input decoder compiled once with the coverage instrumentation
+# (fuzzer-no-link: libFuzzer's main is linked into the targets only), for both targets: linking
+# the object library adds its objects and its instrumentation flag to each of them.
+add_library(ElasticQuadFuzzCoreObjects OBJECT MeshBytes.cxx ${core_sources})
+target_include_directories(ElasticQuadFuzzCoreObjects PUBLIC "${core_dir}")
+target_link_libraries(ElasticQuadFuzzCoreObjects PUBLIC Eigen3::Eigen)
+target_compile_options(ElasticQuadFuzzCoreObjects PUBLIC -fsanitize=fuzzer-no-link)
+
+add_executable(ElasticQuadFuzzCore FuzzCore.cxx)
+target_link_libraries(ElasticQuadFuzzCore PRIVATE ElasticQuadFuzzCoreObjects)
 target_link_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
 
 # The filter through VTK (FuzzFilter.cxx): the filter's source and the core's compiled in
@@ -26,13 +32,10 @@ target_link_options(ElasticQuadFuzzCore PRIVATE -fsanitize=fuzzer)
 # helpers), globbed so that a new helper cannot be left out of this target.
 set(smoothing_dir "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
 file(GLOB smoothing_sources CONFIGURE_DEPENDS "${smoothing_dir}/*.cxx")
-add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx MeshBytes.cxx ${smoothing_sources}
-  ${core_sources})
-target_include_directories(ElasticQuadFuzzFilter PRIVATE "${core_dir}"
+add_executable(ElasticQuadFuzzFilter FuzzFilter.cxx ${smoothing_sources})
+target_include_directories(ElasticQuadFuzzFilter PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters/Smoothing"
   "${PROJECT_BINARY_DIR}/Filters/Smoothing") # ElasticQuadSmoothingModule.h, generated
-target_link_libraries(ElasticQuadFuzzFilter PRIVATE
-  Eigen3::Eigen VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::ParallelCore)
-target_compile_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)
+target_link_libraries(ElasticQuadFuzzFilter PRIVATE ElasticQuadFuzzCoreObjects
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ParallelCore)
 target_link_options(ElasticQuadFuzzFilter PRIVATE -fsanitize=fuzzer)
