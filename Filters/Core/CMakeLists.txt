@@ -15,10 +15,12 @@
 #               distortion, per-vertex minimiser, coloured sweeps)
 #   Solve/      the settings of a run, the per-vertex step of any method, the sweeps, the
 #               damping, boundary sliding, the shape phase, the sweeps shared by the ranks
+#   Pipeline/   a whole run from the pieces a caller read to each piece's results: merge,
+#               orient, size, smooth, measure as stored, the quality summary's rows, progress
 # Each room is its own static library that links only the room below it, so a call that
 # points up does not link; Testing/Core/CheckRoomLayering.cmake (ctest
 # Core.RoomLayering) also fails on an include that points up, or on a VTK header in the core.
-set(ELASTICQUAD_CORE_ROOMS Base Mesh Quality Elastic Baselines Untangle Solve
+set(ELASTICQUAD_CORE_ROOMS Base Mesh Quality Elastic Baselines Untangle Solve Pipeline
   CACHE INTERNAL "The rooms of Filters/Core, lowest first")
 
 set(room_below "")

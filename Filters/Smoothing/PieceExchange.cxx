@@ -14,6 +14,8 @@ namespace
 {
 using ElasticQuad::Index;
 using ElasticQuad::MeshPiece;
+using ElasticQuad::PieceResult;
+using ElasticQuad::RunReport;
 using ElasticQuad::Quad;
 using ElasticQuad::Triangle;
 
@@ -265,7 +267,7 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
 }
 
 void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>& results,
-  const std::string& error)
+  const RunReport& report, const std::string& error)
 {
   for (int rank = 1; rank < controller->GetNumberOfProcesses(); ++rank)
   {
@@ -273,26 +275,27 @@ void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>
     const PieceResult& result = error.empty() ? results[rank] : none;
     long header[7] = { static_cast<long>(error.size()), static_cast<long>(result.Moved.size()),
       static_cast<long>(result.Flipped.size()), static_cast<long>(result.DesiredSize.size()),
-      static_cast<long>(result.SizeDescription.size()), static_cast<long>(result.Summary.size()),
-      result.SweepRanks };
+      static_cast<long>(report.SizeDescription.size()), static_cast<long>(report.Summary.size()),
+      report.SweepRanks };
     controller->Send(header, 7, rank, ResultHeader);
     if (!error.empty())
     {
       SendString(controller, error, rank, ResultError);
       continue;
     }
-    SendString(controller, result.SizeDescription, rank, ResultDescription);
+    SendString(controller, report.SizeDescription, rank, ResultDescription);
     SendVector(controller, result.Moved, rank, ResultMoved);
     SendVector(controller, result.Points, rank, ResultPoints);
     SendVector(controller, result.DesiredSize, rank, ResultDesiredSize);
     SendVector(controller, result.CellValues, rank, ResultCellValues);
     SendVector(controller, result.Flipped, rank, ResultFlipped);
-    SendVector(controller, result.Summary, rank, ResultSummary);
+    SendVector(controller, report.Summary, rank, ResultSummary);
     results[rank] = PieceResult(); // sent: free it
   }
 }
 
-std::string ReceiveResult(vtkMultiProcessController* controller, PieceResult& result)
+std::string ReceiveResult(
+  vtkMultiProcessController* controller, PieceResult& result, RunReport& report)
 {
   long header[7];
   controller->Receive(header, 7, 0, ResultHeader);
@@ -300,14 +303,14 @@ std::string ReceiveResult(vtkMultiProcessController* controller, PieceResult& re
   {
     return ReceiveString(controller, header[0], 0, ResultError);
   }
-  result.SweepRanks = static_cast<int>(header[6]);
-  result.SizeDescription = ReceiveString(controller, header[4], 0, ResultDescription);
+  report.SweepRanks = static_cast<int>(header[6]);
+  report.SizeDescription = ReceiveString(controller, header[4], 0, ResultDescription);
   ReceiveVector(controller, result.Moved, header[1], 0, ResultMoved);
   ReceiveVector(controller, result.Points, 3 * header[1], 0, ResultPoints);
   ReceiveVector(controller, result.DesiredSize, header[3], 0, ResultDesiredSize);
   ReceiveVector(controller, result.CellValues, 3 * header[2], 0, ResultCellValues);
   ReceiveVector(controller, result.Flipped, header[2], 0, ResultFlipped);
-  ReceiveVector(controller, result.Summary, header[5], 0, ResultSummary);
+  ReceiveVector(controller, report.Summary, header[5], 0, ResultSummary);
   return {};
 }
 } // namespace ElasticQuadPiece

@@ -9,6 +9,7 @@
 #include "PieceInput.h"
 
 #include "Mesh/QuadMesh.h"
+#include "Pipeline/PieceSmoothing.h"
 #include "Solve/SmoothingSettings.h"
 
 #include <string>
@@ -18,20 +19,6 @@ class vtkMultiProcessController;
 
 namespace ElasticQuadPiece
 {
-/// What one piece's output takes from the smoothing of the whole mesh.
-struct PieceResult
-{
-  std::vector<std::uint8_t> Moved;   ///< per piece point: it has a new position
-  std::vector<double> Points;        ///< 3 per piece point: the new position where Moved
-  std::vector<double> DesiredSize;   ///< per piece point when the size was computed, else empty
-  /// 3 per piece quad, then per piece triangle: Oddy, side size error, growth error.
-  std::vector<double> CellValues;
-  std::vector<std::uint8_t> Flipped; ///< per piece quad, then triangle: re-oriented
-  std::vector<double> Summary;       ///< the QualitySummary tuples, input then output
-  std::string SizeDescription;
-  int SweepRanks = 1; ///< how many ranks shared the sweeps
-};
-
 /// What every rank needs to share the sweeps: the mesh, inputs and settings of SmoothMesh as
 /// rank 0 prepared them (merged, canonically numbered, oriented, sized).
 struct SweepJob
@@ -58,12 +45,15 @@ void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad:
   const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings);
 bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job);
 
-/// Rank 0: sends rank r its results[r], or to every rank the error that stopped the run.
-void SendResults(vtkMultiProcessController* controller, std::vector<PieceResult>& results,
+/// Rank 0: sends rank r its results[r] and the run's report, or to every rank the error that
+/// stopped the run.
+void SendResults(vtkMultiProcessController* controller,
+  std::vector<ElasticQuad::PieceResult>& results, const ElasticQuad::RunReport& report,
   const std::string& error);
 
 /// Ranks other than 0: receives what SendResults sent; returns the error ("" on success).
-std::string ReceiveResult(vtkMultiProcessController* controller, PieceResult& result);
+std::string ReceiveResult(vtkMultiProcessController* controller,
+  ElasticQuad::PieceResult& result, ElasticQuad::RunReport& report);
 } // namespace ElasticQuadPiece
 
 #endif

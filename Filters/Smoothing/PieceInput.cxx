@@ -347,6 +347,11 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
       " cells are supported (32-bit indices)";
   }
   piece.PointType = input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_DOUBLE;
+  if (piece.PointType != VTK_FLOAT && piece.PointType != VTK_DOUBLE)
+  {
+    return std::string("the points are of type ") + input->GetPoints()->GetData()->GetDataTypeAsString() +
+      "; only float and double points can be smoothed (the output keeps the input's type)";
+  }
   CellReader reader{ numberOfPoints, piece };
   reader.LineFlag = options.BoundarySliding ? OnLineCell : PinnedPoint;
   // Room for every quad at once: growing by doubling would set the peak memory.

@@ -5,6 +5,7 @@
 #define ElasticQuad_PieceInput_h
 
 #include "Mesh/MergePieces.h"
+#include "Pipeline/PieceSmoothing.h" // PointFlag
 
 #include "vtkDataObject.h"
 #include "vtkType.h"
@@ -26,15 +27,6 @@ struct SelectedArray
   int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
 };
 
-/// The flags of MeshPiece::Pinned (MergePieces ORs them).
-enum PointFlag : std::uint8_t
-{
-  PinnedPoint = 1, ///< never moves: the fixed-point mask, vertex cells, lines
-  /// With boundary sliding: a point of a line cell, which may slide where it is on the
-  /// quads' boundary and stays fixed elsewhere (an embedded curve).
-  OnLineCell = 2,
-};
-
 struct PieceOptions
 {
   SelectedArray Size;  ///< read when SizeFromArray
@@ -49,13 +41,15 @@ struct InputPiece
   ElasticQuad::MeshPiece Mesh;
   std::vector<vtkIdType> QuadCells;     ///< the input cell id of each of Mesh.Quads
   std::vector<vtkIdType> TriangleCells; ///< the input cell id of each of Mesh.Triangles
-  int PointType = VTK_DOUBLE;           ///< the input points' data type
+  int PointType = VTK_DOUBLE;           ///< the input points' data type: float or double
 };
 
 /// Reads a vtkPolyData or vtkUnstructuredGrid: its quads and triangles, the points, the sizes
 /// (when SizeFromArray), the pins (the fixed-point mask and the points of vertex and line
-/// cells; PointFlag), and checks that the cells form a valid, planar, consistently orientable
-/// mesh. Returns an error message, or "" on success.
+/// cells; ElasticQuad::PointFlag), and checks that the points are float or double (the
+/// output keeps their type, and the result is checked as stored: Pipeline/StoredPoints.h)
+/// and that the cells form a valid, planar, consistently orientable mesh. Returns an error
+/// message, or "" on success.
 std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, InputPiece& piece);
 } // namespace ElasticQuadPiece
 

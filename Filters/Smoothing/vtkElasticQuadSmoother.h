@@ -35,9 +35,12 @@
  * replaced by a point array of the same name). Vertices on the boundary (edges used by
  * exactly one quad) never move: their coordinates are copied bit for bit.
  *
- * Output: the input with moved points, its point and cell data passed through, and
- * - cell array "OddyDistortion": max over the 4 corners of 2(Q^2-1), Q=(|a|^2+|b|^2)/(2 a x b)
- *   (eq. 12-13); a corner with a x b <= 0 counts InvertedCornerDistortion (1e6);
+ * Output port 0 (GetPointSetOutput(); GetOutput() for a vtkPolyData input only): the input
+ * with moved points, its point and cell data passed through, and
+ * - cell array "OddyDistortion", the active cell scalars (the point data has none then, so
+ *   ParaView colours the output by it): max over the 4 corners of 2(Q^2-1),
+ *   Q=(|a|^2+|b|^2)/(2 a x b) (eq. 12-13); a corner with a x b <= 0 counts
+ *   InvertedCornerDistortion (1e6);
  * - cell array "SideSizeError": the worst of the cell's four relative side errors
  *   |length - L| / L, with L the mean of the desired sizes at the side's ends;
  * - cell array "GrowthError" (degrees): at interior vertices with exactly four edges, each
@@ -45,18 +48,30 @@
  *   atan((|e2|-|e1|)/((|e1|+|e2|)/2)) - atan((L2-L1)/((L1+L2)/2)); a cell holds the largest
  *   absolute value over the pairs at its corners, NaN where no corner has such pairs;
  * - field array "QualitySummary": 2 tuples (0 = input, 1 = output), one named component
- *   per figure of the paper's Table 1 plus bookkeeping (see QualitySummaryComponents).
+ *   per figure of the paper's Table 1 plus bookkeeping (see
+ *   GetQualitySummaryComponentName()), and the field arrays "SizeSource" and "SweepRanks".
  *
- * The three cell arrays hold NaN on vertex and line cells; a triangle holds its Oddy-like
- * triangle distortion (0 for an equilateral triangle), its worst side's size error, and NaN
- * for the growth error.
+ * Output port 1 (GetQualitySummaryOutput()): the QualitySummary as a vtkTable, one row per
+ * stage: a string column "Stage" ("input", "output") and one double column per component,
+ * named as the components. No rows when nothing was smoothed (no quad); in a distributed
+ * run every rank's table is the whole mesh's.
+ *
+ * A triangle holds its Oddy-like triangle distortion (0 for an equilateral triangle), its
+ * worst side's size error, and NaN for the growth error. A vertex or line cell (gmsh's
+ * points and boundary curves) holds, for each of the three arrays, the largest value of the
+ * quads and triangles it touches, NaN values skipped: a line cell those that have one of
+ * its segments as a side (a boundary line the one cell it borders, an embedded curve the
+ * worse of the two it runs between), a vertex cell those at its point; NaN where it touches
+ * none. So the outline is drawn in the mesh's colours and never hides a bad cell; the
+ * QualitySummary measures the quads and triangles only.
  *
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
- * (polygons of 5 or more points, triangle strips, other cell types, a missing size array where one is required,
- * non-positive or non-finite sizes, non-finite coordinates, a non-planar mesh, an edge
- * shared by more than two quads) is an error and the output is empty; so is running out of
- * memory (or any other exception) while smoothing: nothing is thrown out of Update(), not
- * from a vtkSMPTools worker either. An empty input gives an empty output.
+ * (polygons of 5 or more points, triangle strips, other cell types, a missing size array
+ * where one is required, non-positive or non-finite sizes, non-finite coordinates, points
+ * neither float nor double, a non-planar mesh, an edge shared by more than two quads) is an
+ * error and both outputs are empty; so is running out of memory (or any other exception)
+ * while smoothing: nothing is thrown out of Update(), not from a vtkSMPTools worker either.
+ * An empty input gives an empty output (and a summary table without rows).
  *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
@@ -79,6 +94,9 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkMultiProcessController;
+class vtkPointSet;
+class vtkTable;
+class vtkUnstructuredGrid;
 
 class ELASTICQUADSMOOTHING_EXPORT vtkElasticQuadSmoother : public vtkPolyDataAlgorithm
 {
@@ -447,6 +465,21 @@ public:
 
   ///@{
   /**
+   * The outputs. Port 0 is the smoothed mesh, of the input's type: GetOutput() (of
+   * vtkPolyDataAlgorithm) returns it for a vtkPolyData input only and nullptr for a
+   * vtkUnstructuredGrid input; GetPointSetOutput() returns it for both,
+   * GetUnstructuredGridOutput() for a vtkUnstructuredGrid input (nullptr otherwise). Port 1,
+   * GetQualitySummaryOutput(), is the QualitySummary as a vtkTable (see the class
+   * documentation). All are nullptr before the pipeline has made the output objects
+   * (Update(), or UpdateDataObject()).
+   */
+  vtkPointSet* GetPointSetOutput();
+  vtkUnstructuredGrid* GetUnstructuredGridOutput();
+  vtkTable* GetQualitySummaryOutput();
+  ///@}
+
+  ///@{
+  /**
    * The controller of a distributed run; default the global one (ParaView's under pvserver
    * and pvbatch). When it has more than one process and the pipeline asks for one piece per
    * process, every rank's piece goes to rank 0, which merges and prepares the whole mesh and
@@ -468,12 +501,12 @@ protected:
 
   /**
    * The exception barrier: runs SmoothInput() and turns any exception (std::bad_alloc from
-   * the core's or Eigen's allocations above all) into an error and an empty output, so that
+   * the core's or Eigen's allocations above all) into an error and empty outputs, so that
    * none escapes through the executive into the caller (ParaView, pvserver).
    */
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /** The output is of the input's type (vtkPolyData or vtkUnstructuredGrid). */
+  /** Port 0's output is of the input's type (vtkPolyData or vtkUnstructuredGrid). */
   vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -483,7 +516,7 @@ protected:
   vtkMultiProcessController* DistributedController(vtkInformationVector* outputVector);
 
   /**
-   * Reads and checks the input, smooths and writes the output; keeps `stage` ("reading the
+   * Reads and checks the input, smooths and writes the outputs; keeps `stage` ("reading the
    * input", "smoothing", "writing the output") up to date for RequestData's messages.
    */
   int SmoothInput(vtkInformationVector** inputVector, vtkInformationVector* outputVector,

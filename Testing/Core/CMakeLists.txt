@@ -16,6 +16,7 @@ add_executable(ElasticQuadCoreTests
   OddyDistortionTest.cxx
   OscillationDampingTest.cxx
   OrientationTest.cxx
+  PieceSmoothingTest.cxx
   PlanarFrameTest.cxx
   PolynomialRootsTest.cxx
   PropertyTest.cxx

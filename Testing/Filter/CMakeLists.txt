@@ -1,5 +1,5 @@
 # VTK-level tests of vtkElasticQuadSmoother: the sample meshes, vtkMeshQuality cross-checks,
-# bad input, threads, orientation, planes, abort.
+# bad input, threads, orientation, planes, abort, the output ports.
 add_executable(ElasticQuadFilterTests
   FilterTestUtilities.cxx
   TestBadInput.cxx
@@ -9,6 +9,7 @@ add_executable(ElasticQuadFilterTests
   TestFilterOnSampleMeshes.cxx
   TestFilterSettings.cxx
   TestInputOrder.cxx
+  TestOutputPorts.cxx
   TestGmshInput.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)

@@ -2,12 +2,15 @@
 #include "vtkElasticQuadSmoother.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
@@ -49,6 +52,21 @@ vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, double jitter, unsigned se
   mesh->SetPolys(polys);
   mesh->GetPointData()->AddArray(size);
   return mesh;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(mesh->GetPoints());
+  grid->GetPointData()->ShallowCopy(mesh->GetPointData());
+  grid->Allocate(mesh->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    grid->InsertNextCell(VTK_QUAD, ids);
+  }
+  return grid;
 }
 
 vtkSmartPointer<vtkPolyData> ReadSampleMesh(const std::string& name)

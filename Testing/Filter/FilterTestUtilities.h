@@ -11,10 +11,14 @@
 #include <vector>
 
 class vtkElasticQuadSmoother;
+class vtkUnstructuredGrid;
 
 /// An nx-by-ny grid of unit-spaced quads (counter-clockwise) with a `size` point array of 1,
 /// interior points perturbed by up to `jitter` (seeded).
 vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, double jitter, unsigned seed = 7);
+
+/// The same points, point data and quads as a vtkUnstructuredGrid of VTK_QUAD cells.
+vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh);
 
 /// A sample mesh from Data/.
 vtkSmartPointer<vtkPolyData> ReadSampleMesh(const std::string& name);

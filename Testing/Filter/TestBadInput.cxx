@@ -128,6 +128,18 @@ TEST(BadInput, NonFiniteCoordinatesAreRejected)
   ExpectRejected(mesh, "point 6 has a non-finite coordinate (NaN or infinity)");
 }
 
+// The output keeps the input's point type and is checked as stored, which the core does
+// for float and double only.
+TEST(BadInput, PointsOtherThanFloatOrDoubleAreRejected)
+{
+  auto mesh = MakeGrid(3, 3, 0.0);
+  vtkNew<vtkPoints> integers;
+  integers->SetDataTypeToInt();
+  integers->DeepCopy(mesh->GetPoints());
+  mesh->SetPoints(integers);
+  ExpectRejected(mesh, "the points are of type int; only float and double points can be smoothed");
+}
+
 TEST(BadInput, NonPlanarMeshIsRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);

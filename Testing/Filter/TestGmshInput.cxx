@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -109,17 +110,80 @@ TEST(GmshInput, SaveAllVtkIsSmoothedWithItsOwnSizeAndKeepsEveryCell)
   vtkDataArray* desired = output->GetPointData()->GetArray("DesiredSize");
   ASSERT_NE(desired, nullptr);
   EXPECT_EQ(desired->GetNumberOfTuples(), input->GetNumberOfPoints());
-  // One quality value per cell, NaN on the vertex and line cells.
+  // One quality value per cell, finite on every quad.
   vtkDataArray* oddy = output->GetCellData()->GetArray("OddyDistortion");
   ASSERT_NE(oddy, nullptr);
   ASSERT_EQ(oddy->GetNumberOfTuples(), output->GetNumberOfCells());
-  for (vtkIdType c = 0; c < 166; ++c)
-  {
-    EXPECT_TRUE(std::isnan(oddy->GetComponent(c, 0))) << "cell " << c;
-  }
   for (vtkIdType c = 166; c < output->GetNumberOfCells(); ++c)
   {
     EXPECT_TRUE(std::isfinite(oddy->GetComponent(c, 0))) << "cell " << c;
+  }
+}
+
+namespace
+{
+// The largest of `array` over the quads and triangles among `cells` (ids from `firstPoly`
+// on), NaN values skipped; NaN when there is none.
+double WorstOfPolys(vtkDataArray* array, vtkIdList* cells, vtkIdType firstPoly)
+{
+  double worst = std::nan("");
+  for (vtkIdType i = 0; i < cells->GetNumberOfIds(); ++i)
+  {
+    const double value = array->GetComponent(cells->GetId(i), 0);
+    if (cells->GetId(i) >= firstPoly && !std::isnan(value) && !(value <= worst))
+    {
+      worst = value;
+    }
+  }
+  return worst;
+}
+} // namespace
+
+// A line cell shows what the cell it borders shows (the worse of two for a curve between
+// cells), a vertex cell the worst cell at its point: the outline is drawn in the colours of
+// the mesh, not in ParaView's NaN colour. The measures of the mesh are still the quads'.
+TEST(GmshInput, VertexAndLineCellsTakeTheValuesOfTheCellsTheyTouch)
+{
+  vtkSmartPointer<vtkPolyData> input = ReadGmshVtk("l_shape_save_all.vtk");
+  const Outcome run = Smooth(input);
+  ASSERT_TRUE(run.Errors.empty()) << run.Errors.front();
+  vtkPolyData* output = run.Output;
+  output->BuildLinks();
+  const vtkIdType firstPoly = output->GetNumberOfVerts() + output->GetNumberOfLines();
+  ASSERT_EQ(firstPoly, 166);
+  vtkNew<vtkIdList> points;
+  vtkNew<vtkIdList> around;
+  for (const char* name : { "OddyDistortion", "SideSizeError", "GrowthError" })
+  {
+    vtkDataArray* array = output->GetCellData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    for (vtkIdType c = 0; c < firstPoly; ++c)
+    {
+      output->GetCellPoints(c, points);
+      if (c < output->GetNumberOfVerts())
+      {
+        ASSERT_EQ(points->GetNumberOfIds(), 1);
+        output->GetPointCells(points->GetId(0), around);
+      }
+      else
+      {
+        ASSERT_EQ(points->GetNumberOfIds(), 2) << "gmsh writes two-point lines";
+        output->GetCellEdgeNeighbors(c, points->GetId(0), points->GetId(1), around);
+        const vtkIdType* ids = around->GetPointer(0);
+        EXPECT_EQ(std::count_if(ids, ids + around->GetNumberOfIds(),
+                    [&](vtkIdType id) { return id >= firstPoly; }),
+          1)
+          << "boundary line " << c << " borders one quad";
+      }
+      const double expected = WorstOfPolys(array, around, firstPoly);
+      const double value = array->GetComponent(c, 0);
+      EXPECT_TRUE(value == expected || (std::isnan(value) && std::isnan(expected)))
+        << name << " of cell " << c << ": " << value << ", expected " << expected;
+      if (std::string(name) == "OddyDistortion")
+      {
+        EXPECT_TRUE(std::isfinite(value)) << "cell " << c << " touches no quad";
+      }
+    }
   }
 }
 

@@ -72,21 +72,6 @@ vtkSmartPointer<vtkPolyData> Renumbered(vtkPolyData* mesh, const std::vector<vtk
   return out;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh)
-{
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(mesh->GetPoints());
-  grid->GetPointData()->ShallowCopy(mesh->GetPointData());
-  grid->Allocate(mesh->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    mesh->GetCellPoints(c, ids);
-    grid->InsertNextCell(VTK_QUAD, ids);
-  }
-  return grid;
-}
-
 struct GridOutcome
 {
   std::vector<std::string> Errors;
@@ -193,7 +178,20 @@ TEST(UnstructuredGridInput, LinesPassThroughAndOtherCellsAreRefused)
   auto* output = vtkUnstructuredGrid::SafeDownCast(run.Output);
   ASSERT_NE(output, nullptr);
   EXPECT_EQ(output->GetCellType(16), VTK_LINE);
-  EXPECT_TRUE(std::isnan(output->GetCellData()->GetArray("OddyDistortion")->GetComponent(16, 0)));
+  // An embedded line shows the worse of the two quads it runs between.
+  vtkNew<vtkIdList> ends;
+  ends->InsertNextId(line[0]);
+  ends->InsertNextId(line[1]);
+  vtkNew<vtkIdList> between;
+  output->GetCellNeighbors(16, ends, between);
+  ASSERT_EQ(between->GetNumberOfIds(), 2);
+  for (const char* name : { "OddyDistortion", "SideSizeError" })
+  {
+    vtkDataArray* array = output->GetCellData()->GetArray(name);
+    EXPECT_EQ(array->GetComponent(16, 0),
+      std::max(array->GetComponent(between->GetId(0), 0), array->GetComponent(between->GetId(1), 0)))
+      << name;
+  }
   for (vtkIdType v : line)
   {
     double a[3], b[3];
