@@ -1,5 +1,7 @@
 #include "QualityReport.h"
 
+#include "vtkElasticQuadSmoother.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -119,10 +121,15 @@ int QualitySummary::Find(const std::string& name) const
 
 const std::vector<std::string>& DocumentedComponentNames()
 {
-  static const std::vector<std::string> names = { "MeanOddyDistortion", "P99OddyDistortion",
-    "MeanSideSizeError", "SidesWithin10Percent", "MaxGrowthError", "MeanAbsGrowthError",
-    "InvertedCells", "Sweeps", "Converged", "SmoothingSeconds", "MaxGrowthErrorStructured",
-    "MeanAbsGrowthErrorStructured" };
+  // The filter's one name table, read once.
+  static const std::vector<std::string> names = []() {
+    std::vector<std::string> all;
+    for (int c = 0; c < vtkElasticQuadSmoother::GetQualitySummaryNumberOfComponents(); ++c)
+    {
+      all.emplace_back(vtkElasticQuadSmoother::GetQualitySummaryComponentName(c));
+    }
+    return all;
+  }();
   return names;
 }
 

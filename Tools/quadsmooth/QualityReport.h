@@ -31,7 +31,7 @@ struct QualitySummary
   int Find(const std::string& name) const;
 };
 
-/** Component names documented by vtkElasticQuadSmoother::GetQualitySummaryComponentName(). */
+/** The component names, in order: vtkElasticQuadSmoother::GetQualitySummaryComponentName(). */
 const std::vector<std::string>& DocumentedComponentNames();
 
 /**
