@@ -675,6 +675,8 @@
       <Hints>
         <ShowInMenu category="Quad Mesh" />
       </Hints>
+      <OutputPort name="Smoothed Mesh" index="0" />
+      <OutputPort name="Quality Summary" index="1" />
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

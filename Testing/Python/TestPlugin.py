@@ -194,6 +194,62 @@ def check_panel(proxy):
         checks.check("%s's documentation is self-contained" % name, not stale, stale)
 
 
+def check_summary_table(proxy, mesh):
+    """Port 1 ("Quality Summary") is a vtkTable that holds, on every rank, the QualitySummary
+    field array of port 0 ("Smoothed Mesh"; `mesh` is rank 0's piece): a row per stage, a
+    column Stage and one per component."""
+    from paraview import servermanager
+
+    names = [proxy.SMProxy.GetOutputPortName(port) for port in (0, 1)]
+    checks.check("output ports are Smoothed Mesh and Quality Summary",
+                 names == ["Smoothed Mesh", "Quality Summary"], names)
+    checks.check("port 1 holds a vtkTable",
+                 proxy.GetDataInformation(1).GetDataClassName() == "vtkTable",
+                 proxy.GetDataInformation(1).GetDataClassName())
+    summary = mesh.GetFieldData().GetArray(eqtest.FIELD_ARRAY)
+    if not checks.check("rank 0's output has %s" % eqtest.FIELD_ARRAY, summary is not None):
+        return
+    components = [summary.GetComponentName(c) for c in range(summary.GetNumberOfComponents())]
+    expected = [[summary.GetComponent(row, c) for c in range(len(components))] for row in (0, 1)]
+    for rank in range(servermanager.ActiveConnection.GetNumberOfDataPartitions()):
+        table = servermanager.Fetch(proxy, rank, None, 1)  # this rank's port 1
+        if not checks.check("rank %d: port 1 is a vtkTable" % rank,
+                            table is not None and table.IsA("vtkTable"), table):
+            continue
+        columns = [table.GetColumnName(c) for c in range(table.GetNumberOfColumns())]
+        checks.check("rank %d: the columns are Stage and the %s components" % (
+            rank, eqtest.FIELD_ARRAY), columns == ["Stage"] + components, columns)
+        if table.GetNumberOfRows() != 2 or columns != ["Stage"] + components:
+            checks.check("rank %d: two rows" % rank, False, table.GetNumberOfRows())
+            continue
+        stages = [table.GetColumnByName("Stage").GetValue(row) for row in (0, 1)]
+        checks.check("rank %d: the stages are input and output" % rank,
+                     stages == ["input", "output"], stages)
+        values = [[table.GetColumnByName(name).GetValue(row) for name in components]
+                  for row in (0, 1)]
+        checks.check("rank %d: the table's values are the field data's" % rank,
+                     values == expected, "%s, field data %s" % (values, expected))
+
+
+def check_coloring(directory):
+    """Shown, the output is coloured by its cell array OddyDistortion, also when the input
+    has active point scalars (the sample meshes' size), which ParaView would take first."""
+    from paraview.simple import GetActiveViewOrCreate, Hide, Show
+
+    reader = OpenDataFile(eqtest.write_mesh(directory, active_scalars="size"))
+    reader.UpdatePipeline()
+    smoothed = ElasticQuadSmoother(Input=reader)  # noqa: F821
+    view = GetActiveViewOrCreate("RenderView")
+    shown = Show(reader, view)
+    checks.check("the input is coloured by its point array size",
+                 list(shown.ColorArrayName) == ["POINTS", "size"], shown.ColorArrayName)
+    Hide(reader, view)
+    display = Show(smoothed, view)
+    checks.check("the output is coloured by its cell array OddyDistortion",
+                 list(display.ColorArrayName) == ["CELLS", "OddyDistortion"],
+                 display.ColorArrayName)
+
+
 # pvbatch runs this script on rank 0 only, so under mpiexec one rank writes.
 mesh_file = eqtest.write_mesh(tempfile.mkdtemp(prefix="eqtest-pv-"))
 reader = OpenDataFile(mesh_file)
@@ -302,6 +358,8 @@ if smoother is not None:
                      summary.GetNumberOfComponents())
     # The points moved as a smoother moves them (the file holds make_mesh()'s mesh).
     eqtest.check_smoothed(checks, *eqtest.make_mesh(), algo.GetOutput())
+    check_summary_table(smoother, algo.GetOutput())
+    check_coloring(os.path.dirname(mesh_file))
     checks.attempt("set BoundarySliding", lambda: setattr(smoother, "BoundarySliding", 1))
     checks.attempt("UpdatePipeline with BoundarySliding", smoother.UpdatePipeline)
     checks.check("BoundarySliding reached the filter", algo.GetBoundarySliding(),

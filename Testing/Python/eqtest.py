@@ -106,15 +106,19 @@ def check_smoothed(checks, before, displaced, after):
                  None not in mean and mean[1] < mean[0], mean)
 
 
-def write_mesh(directory=None):
-    """Write make_mesh() as .vtp and return its path."""
+def write_mesh(directory=None, active_scalars=None):
+    """Write make_mesh() as .vtp and return its path; `active_scalars` names the point array
+    to make the active scalars (as the sample meshes of Data/ have "size"), if any."""
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
     directory = directory or tempfile.mkdtemp(prefix="eqtest-")
-    path = os.path.join(directory, "grid6x6.vtp")
+    mesh = make_mesh()[0]
+    if active_scalars:
+        mesh.GetPointData().SetActiveScalars(active_scalars)
+    path = os.path.join(directory, "grid6x6%s.vtp" % ("-" + active_scalars if active_scalars else ""))
     writer = vtkXMLPolyDataWriter()
     writer.SetFileName(path)
-    writer.SetInputData(make_mesh()[0])
+    writer.SetInputData(mesh)
     if writer.Write() != 1:
         raise RuntimeError("could not write " + path)
     return path
