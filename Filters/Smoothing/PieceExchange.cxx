@@ -233,6 +233,8 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
   {
     return false;
   }
+  // Everything is received before anything is checked: rank 0 goes on broadcasting until the
+  // job is complete, so a rank that stopped half-way would leave it waiting.
   std::vector<unsigned char> record(sizeof(job.Settings));
   BroadcastVector(controller, record);
   std::memcpy(&job.Settings, record.data(), sizeof(job.Settings));
@@ -240,6 +242,17 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
   BroadcastVector(controller, quads);
   std::vector<Index> triangles(3 * header[3]);
   BroadcastVector(controller, triangles);
+  std::vector<double> flat(2 * header[1]);
+  BroadcastVector(controller, flat);
+  job.Size.resize(header[1]);
+  BroadcastVector(controller, job.Size);
+  job.Movable.resize(header[1]);
+  BroadcastVector(controller, job.Movable);
+  job.Positions.resize(header[1]);
+  for (long v = 0; v < header[1]; ++v)
+  {
+    job.Positions[v] = ElasticQuad::Vector2(flat[2 * v], flat[2 * v + 1]);
+  }
   // The same cells in the same order give the adjacency rank 0 has: orientation only swaps
   // corners and keeps the corner numbers in step (Testing/Core/OrientationTest.cxx checks
   // the rebuilt mesh against the re-oriented one).
@@ -250,17 +263,6 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
     throw std::runtime_error("the mesh rank 0 sent does not build: " + built.Error);
   }
   job.Mesh = std::move(built.Mesh);
-  std::vector<double> flat(2 * header[1]);
-  BroadcastVector(controller, flat);
-  job.Positions.resize(header[1]);
-  for (long v = 0; v < header[1]; ++v)
-  {
-    job.Positions[v] = ElasticQuad::Vector2(flat[2 * v], flat[2 * v + 1]);
-  }
-  job.Size.resize(header[1]);
-  BroadcastVector(controller, job.Size);
-  job.Movable.resize(header[1]);
-  BroadcastVector(controller, job.Movable);
   return true;
 }
 

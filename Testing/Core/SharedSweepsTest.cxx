@@ -392,8 +392,8 @@ TEST(SharedSweeps, AStopAskedInsideASweepOnOneRankStopsEveryRankAtItsEnd)
 }
 
 // Runs SmoothMesh on `ranks` linked threads whose ParallelFor throws on `failingRank` at its
-// `failAtCall`-th call; returns each rank's exception message ("" when none). Ends (no rank
-// waits for another) or the test hangs.
+// `failAtCall`-th call; returns each rank's exception message ("" when none,
+// "AnotherRankFailed" for that exception). Ends (no rank waits for another) or the test hangs.
 std::vector<std::string> RunWithAFailure(const Problem& problem, int ranks, int failingRank,
   int failAtCall)
 {
@@ -418,6 +418,10 @@ std::vector<std::string> RunWithAFailure(const Problem& problem, int ranks, int 
       {
         SmoothMesh(problem.Mesh, problem.Size, problem.Movable, settings, failing, nullptr,
           positions, &link);
+      }
+      catch (const AnotherRankFailed&)
+      {
+        messages[r] = "AnotherRankFailed";
       }
       catch (const std::exception& error)
       {
@@ -445,8 +449,8 @@ TEST(SharedSweeps, AFailureOnOneRankEndsEveryRankWithAnError)
     ASSERT_GT(CountInvertedQuads(tangled.Mesh, tangled.Positions), 0);
     const std::vector<std::string> messages = RunWithAFailure(*problem, 3, 1, call);
     EXPECT_EQ(messages[1], "injected failure");
-    EXPECT_EQ(messages[0], "another rank failed during the shared sweeps");
-    EXPECT_EQ(messages[2], "another rank failed during the shared sweeps");
+    EXPECT_EQ(messages[0], "AnotherRankFailed");
+    EXPECT_EQ(messages[2], "AnotherRankFailed");
   }
 }
 

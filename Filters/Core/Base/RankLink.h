@@ -8,6 +8,7 @@
 #include "Base/Geometry.h"
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace ElasticQuad
@@ -27,6 +28,17 @@ public:
   /// only (0 elsewhere), so the sum is exact in any order.
   virtual void SumOverRanks(std::vector<double>& values) = 0;
   virtual double MaximumOverRanks(double value) = 0;
+};
+
+/// What a rank throws when it stops because another rank failed (that rank throws its own
+/// error): a caller that collects the ranks' errors counts this one as no error of its own.
+class AnotherRankFailed : public std::runtime_error
+{
+public:
+  AnotherRankFailed()
+    : std::runtime_error("another rank failed during the shared sweeps")
+  {
+  }
 };
 
 /// The even split of `count` items (the vertices, in order) over `ranks`: the rank of item i.

@@ -371,7 +371,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       {
         std::rethrow_exception(failure);
       }
-      throw std::runtime_error("another rank failed during the shared sweeps");
+      throw AnotherRankFailed();
     }
     return reason > 0.0;
   };

@@ -69,8 +69,8 @@ struct SmoothingResult
 ///
 /// A rank whose own work throws during the shared sweeps goes on making its exchanges until
 /// the end of that sweep, where every rank learns of it: that rank then rethrows its exception
-/// and every other one throws std::runtime_error("another rank failed during the shared
-/// sweeps"), so no rank is left waiting for another.
+/// and every other one throws AnotherRankFailed (Base/RankLink.h), so no rank is left waiting
+/// for another.
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
