@@ -8,13 +8,15 @@ set(private_sources
   ControllerRankLink.cxx
   PieceExchange.cxx
   PieceInput.cxx
-  PieceOutput.cxx)
+  PieceOutput.cxx
+  RankAgreement.cxx)
 set(private_headers
   ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h
   PieceInput.h
-  PieceOutput.h)
+  PieceOutput.h
+  RankAgreement.h)
 
 vtk_module_add_module(ElasticQuad::Smoothing
   CLASSES         ${classes}
