@@ -9,12 +9,15 @@
 #include "PieceExchange.h"
 #include "PieceInput.h"
 #include "PieceOutput.h"
+#include "RankAgreement.h"
 
 #include "Pipeline/PieceSmoothing.h"
 #include "Pipeline/SummaryRow.h"
 #include "Quality/OddyDistortion.h"
 #include "Solve/Sweeps.h"
 
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -137,56 +140,123 @@ PieceSmoothingOptions OptionsOf(vtkElasticQuadSmoother* filter, int pointType)
   return options;
 }
 
-// SmoothPieces on the filter's SMP backend, reporting to its progress bar and `stage`.
+// SmoothPieces on the filter's SMP backend, reporting to its progress bar and `stage`; a
+// distributed run's rank 0 gives its hooks and the ParallelFor of the shared sweeps.
 SmoothedPieces SmoothOnSMP(vtkElasticQuadSmoother* filter, std::vector<MeshPiece> pieces,
-  int pointType, const char*& stage, BeforeSweepsHook beforeSweeps = nullptr)
+  int pointType, const char*& stage, BeforeSweepsHook beforeSweeps = nullptr,
+  std::function<void(const std::string&)> afterSharedSweeps = nullptr,
+  ParallelFor parallelFor = SMPFor)
 {
   PieceSmoothingCallbacks callbacks;
-  callbacks.For = SMPFor;
+  callbacks.For = std::move(parallelFor);
   callbacks.Progress = FilterProgress(filter);
   callbacks.BeforeSweeps = std::move(beforeSweeps);
-  callbacks.Stage = [&stage](const char* now) { stage = now; };
+  callbacks.AfterSharedSweeps = std::move(afterSharedSweeps);
+  const bool distributed = static_cast<bool>(callbacks.BeforeSweeps);
+  callbacks.Stage = [&stage, distributed](const char* now) {
+    stage = now;
+    if (distributed)
+    {
+      InjectTestFailure(0, now); // the vote's test hook: rank 0 fails at a stage
+    }
+  };
   const PieceSmoothingOptions options = OptionsOf(filter, pointType);
   SmoothedPieces run;
   OnFilterSMP(filter, [&]() { run = SmoothPieces(std::move(pieces), options, callbacks); });
   return run;
 }
 
-// A distributed run, on every rank: every rank's piece (or the error that stopped reading
-// it) to rank 0, the whole mesh smoothed there once, each rank's share of the result back;
-// the serial result on any number of ranks (Mesh/MergePieces.h). Returns this rank's piece
-// (Pieces[0]), the run's report and, on rank 0, the warnings; or the error every rank reports.
+// What a rank of a distributed run reports when the run was aborted: a warning, not an error.
+const char* const DistributedAbort = "the run was aborted";
+
+// A verdict of the ranks' vote (RankAgreement.h) that ends the run: every rank reports it.
+struct AgreedFailure : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+// The ParallelFor of this rank's part in shared sweeps, with the test hook of the vote.
+ParallelFor SharedSweepsFor(int rank)
+{
+  return [rank](Index n, const std::function<void(Index, Index)>& body) {
+    InjectTestFailure(rank, "sweeping");
+    SMPFor(n, body);
+  };
+}
+
+// How this rank's part of a stage ended: "" or the exception's message.
+template <typename Stage>
+std::string Attempt(Stage&& stage)
+{
+  try
+  {
+    stage();
+  }
+  catch (const AnotherRankFailed&)
+  {
+    return {}; // the rank that failed reports its own error
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "out of memory";
+  }
+  catch (const std::exception& exception)
+  {
+    return exception.what();
+  }
+  return {};
+}
+
+// A distributed run, on every rank: every rank's piece to rank 0, the whole mesh smoothed
+// there once (the sweeps shared by the ranks when they can be), each rank's share of the
+// result back; the serial result on any number of ranks (Mesh/MergePieces.h). Returns this
+// rank's piece (Pieces[0]), the run's report and, on rank 0, the warnings; or the error every
+// rank reports. Each stage that ends in a collective ends in a vote (AgreeOnError) first, so
+// a rank that fails cannot leave the others waiting: the pieces read, the sweep job received,
+// the shared sweeps; the results and the output are voted on in SmoothInput.
 SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
   vtkMultiProcessController* controller, InputPiece& piece, const std::string& localError,
   const char*& stage)
 {
+  const int me = controller->GetLocalProcessId();
+  SmoothedPieces run;
+  run.Error = AgreeOnError(controller, localError);
+  if (!run.Error.empty())
+  {
+    return run; // a piece is bad: no rank sends anything
+  }
   std::vector<MeshPiece> pieces;
   std::vector<std::string> errors;
   int pointType = piece.PointType;
-  GatherPieces(controller, piece, localError, pieces, errors, pointType);
-  SmoothedPieces run;
-  if (controller->GetLocalProcessId() != 0)
+  GatherPieces(controller, piece, "", pieces, errors, pointType);
+  if (me != 0)
   {
     SweepJob job;
-    if (ReceiveSweepJob(controller, job))
+    bool shared = false;
+    std::string error = Attempt([&]() {
+      shared = ReceiveSweepJob(controller, job);
+      InjectTestFailure(me, "receiving the sweep job");
+    });
+    if (shared)
     {
-      stage = "smoothing";
-      ControllerRankLink ranks(controller);
-      OnFilterSMP(filter, [&]() {
-        SmoothMesh(job.Mesh, job.Size, job.Movable, job.Settings, SMPFor,
-          ReportSweepProgress(job.Settings, FilterProgress(filter)), job.Positions, &ranks);
-      });
+      error = AgreeOnError(controller, error);
+      if (error.empty())
+      {
+        stage = "smoothing";
+        ControllerRankLink ranks(controller);
+        const RunProgress progress = ReportRunProgress(job.Settings, FilterProgress(filter));
+        error = Attempt([&]() {
+          OnFilterSMP(filter, [&]() {
+            SmoothMesh(job.Mesh, job.Size, job.Movable, job.Settings, SharedSweepsFor(me),
+              progress.AfterSweep, job.Positions, &ranks, progress.InStages);
+          });
+        });
+        AgreeOnError(controller, error); // rank 0 sends the verdict with the results
+      }
     }
     run.Pieces.resize(1);
     run.Error = ReceiveResult(controller, run.Pieces[0], run.Report);
     return run;
-  }
-  for (std::size_t rank = 0; rank < errors.size() && run.Error.empty(); ++rank)
-  {
-    if (!errors[rank].empty())
-    {
-      run.Error = "rank " + std::to_string(rank) + ": " + errors[rank];
-    }
   }
   // The other ranks wait to hear, once per run, whether they share the sweeps
   // (BroadcastSweepJob), then for their results.
@@ -204,8 +274,20 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
     {
       return nullptr;
     }
+    const std::string verdict = AgreeOnError(controller, ""); // did every rank get the job?
+    if (!verdict.empty())
+    {
+      throw AgreedFailure(verdict);
+    }
     ranks.emplace(controller);
     return &*ranks;
+  };
+  const auto afterSharedSweeps = [&](const std::string& error) {
+    const std::string verdict = AgreeOnError(controller, error);
+    if (!verdict.empty())
+    {
+      throw AgreedFailure(verdict);
+    }
   };
   auto release = [&](const std::string& message) {
     if (!told)
@@ -216,17 +298,24 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
   };
   try
   {
-    if (run.Error.empty())
-    {
-      run = SmoothOnSMP(filter, std::move(pieces), pointType, stage, shareSweeps);
-    }
+    run = SmoothOnSMP(filter, std::move(pieces), pointType, stage, shareSweeps,
+      afterSharedSweeps, SharedSweepsFor(0));
   }
-  catch (...)
+  catch (const AgreedFailure& verdict)
   {
-    // Release the ranks waiting before RequestData reports the failure (a failure during the
-    // shared sweeps themselves leaves them waiting in the sweeps: MPI cannot cancel those).
-    release(std::string("rank 0 failed while ") + stage);
-    throw;
+    run = SmoothedPieces();
+    run.Error = verdict.what();
+  }
+  catch (const std::exception& exception)
+  {
+    // Rank 0 failed while the others wait for their results (or, before the sweeps, for the
+    // job): they hear what failed, and every rank reports it.
+    run = SmoothedPieces();
+    run.Error = std::string("rank 0: failed while ") + stage + ": " + exception.what();
+  }
+  if (run.Error.empty() && run.Aborted)
+  {
+    run.Error = DistributedAbort;
   }
   release(run.Error);
   if (run.Error.empty())
@@ -301,6 +390,17 @@ vtkTable* vtkElasticQuadSmoother::GetQualitySummaryOutput()
 vtkTypeBool vtkElasticQuadSmoother::ProcessRequest(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    // The first information request sees the whole input; for a composite one the executive
+    // then hands RequestData (and this request) one leaf at a time: remember the composite.
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(
+          inInfo ? inInfo->Get(vtkDataObject::DATA_OBJECT()) : nullptr))
+    {
+      this->CompositeInput = composite;
+    }
+  }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA_OBJECT()))
   {
     // The output is of the input's type: a vtkUnstructuredGrid stays one.
@@ -319,6 +419,24 @@ vtkTypeBool vtkElasticQuadSmoother::ProcessRequest(
     return 1;
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+bool vtkElasticQuadSmoother::IsBlockOfCompositeInput(vtkDataObject* input)
+{
+  if (!this->CompositeInput)
+  {
+    return false;
+  }
+  vtkSmartPointer<vtkCompositeDataIterator> leaves =
+    vtk::TakeSmartPointer(this->CompositeInput->NewIterator());
+  for (leaves->InitTraversal(); !leaves->IsDoneWithTraversal(); leaves->GoToNextItem())
+  {
+    if (leaves->GetCurrentDataObject() == input)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 vtkMultiProcessController* vtkElasticQuadSmoother::DistributedController(
@@ -388,6 +506,20 @@ int vtkElasticQuadSmoother::SmoothInput(
   }
   output->Initialize();
   table->Initialize();
+  if (this->Controller && this->Controller->GetNumberOfProcesses() > 1 &&
+    this->IsBlockOfCompositeInput(input))
+  {
+    // The executive runs this once per block that a rank holds: the ranks may hold different
+    // blocks (no collective can be shared) and a block's pieces on several ranks would be
+    // smoothed one by one with their seams frozen. No rank takes part in any exchange here.
+    vtkErrorMacro(<< "a multiblock (composite) input cannot be smoothed block by block in a "
+                     "distributed run with "
+                  << this->Controller->GetNumberOfProcesses()
+                  << " ranks: merge the blocks first (ParaView's Merge Blocks filter, "
+                     "vtkMergeBlocks) into one mesh, which the ranks then smooth together, or "
+                     "smooth the multiblock on one rank");
+    return 0;
+  }
   vtkMultiProcessController* controller = this->DistributedController(outputVector);
   if (!controller && input->GetNumberOfCells() == 0)
   {
@@ -416,6 +548,10 @@ int vtkElasticQuadSmoother::SmoothInput(
   try
   {
     error = ReadInputPiece(input, options, piece);
+    if (controller)
+    {
+      InjectTestFailure(controller->GetLocalProcessId(), "reading the input");
+    }
   }
   catch (const std::exception& exception)
   {
@@ -452,14 +588,38 @@ int vtkElasticQuadSmoother::SmoothInput(
   {
     vtkWarningMacro(<< warning);
   }
+  if (run.Aborted || run.Error == DistributedAbort)
+  {
+    vtkWarningMacro(<< "aborted: the output is empty");
+    this->UpdateProgress(1.0);
+    return 1;
+  }
   if (!run.Error.empty())
   {
     vtkErrorMacro(<< run.Error);
     return 0;
   }
   stage = "writing the output";
-  WriteSmoothedMesh(input, piece, run.Pieces[0], run.Report, output);
-  WriteSummaryTable(run.Report, table);
+  std::string writeError = Attempt([&]() {
+    if (controller)
+    {
+      InjectTestFailure(controller->GetLocalProcessId(), "writing the output");
+    }
+    WriteSmoothedMesh(input, piece, run.Pieces[0], run.Report, output);
+    WriteSummaryTable(run.Report, table);
+  });
+  if (controller)
+  {
+    // The last vote: every rank's result received and written, or every output empty.
+    writeError = AgreeOnError(controller, writeError);
+  }
+  if (!writeError.empty())
+  {
+    output->Initialize();
+    table->Initialize();
+    vtkErrorMacro(<< (controller ? "" : "failed while writing the output: ") << writeError);
+    return 0;
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -73,6 +73,15 @@
  * while smoothing: nothing is thrown out of Update(), not from a vtkSMPTools worker either.
  * An empty input gives an empty output (and a summary table without rows).
  *
+ * A composite input (vtkMultiBlockDataSet, ...) is smoothed block by block, each block as a
+ * mesh of its own, in a run of one process; in a distributed run (a Controller with more
+ * than one rank) it is an error that says to merge the blocks first, since the ranks may hold
+ * different blocks and a block split over ranks would be smoothed piece by piece. In a
+ * distributed run every stage that ends in an exchange ends in a vote first: a rank that
+ * fails (a bad piece, an exception, an out-of-memory) makes every rank report the same error
+ * naming it, and no rank waits for another. An abort (CheckAbort) is answered within a block
+ * of vertices of a sweep (Base/Progress.h) and leaves the output empty, with a warning.
+ *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
  * vertex step is safeguarded so no corner of its quads becomes inverted and no quad's
@@ -92,7 +101,9 @@
 
 #include "ElasticQuadSmoothingModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkWeakPointer.h" // for CompositeInput
 
+class vtkCompositeDataSet;
 class vtkMultiProcessController;
 class vtkPointSet;
 class vtkTable;
@@ -514,6 +525,13 @@ protected:
 
   /** The controller when this request is a distributed one, else nullptr. */
   vtkMultiProcessController* DistributedController(vtkInformationVector* outputVector);
+
+  /**
+   * Whether `input` is a leaf of the composite input (vtkMultiBlockDataSet, ...) an
+   * information request last saw: the executive hands RequestData one leaf at a time.
+   */
+  bool IsBlockOfCompositeInput(vtkDataObject* input);
+  vtkWeakPointer<vtkCompositeDataSet> CompositeInput;
 
   /**
    * Reads and checks the input, smooths and writes the outputs; keeps `stage` ("reading the

@@ -112,6 +112,15 @@ elasticquad_python_test(Python.Distributed.pvbatch.mpi2.bad_piece
   "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedBadPiece.py")
 set_tests_properties(Python.Distributed.pvbatch.mpi2.bad_piece PROPERTIES PROCESSORS 2
   TIMEOUT 120)
+# A rank that fails at any stage (issue 25): every rank reports the same error naming it and
+# the stage, every output is empty, no rank waits for another (the filter's test hook,
+# ELASTICQUAD_TEST_FAIL, injects the failure on rank 1 and on rank 0 at each stage).
+elasticquad_python_test(Python.Distributed.pvbatch.mpi2.failures
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root -np 2
+  "${PVBATCH_EXECUTABLE}" --symmetric --force-offscreen-rendering
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedFailures.py")
+set_tests_properties(Python.Distributed.pvbatch.mpi2.failures PROPERTIES PROCESSORS 2
+  TIMEOUT 180)
 elasticquad_python_test(Python.Distributed.pvserver.mpi2
   bash "${CMAKE_CURRENT_SOURCE_DIR}/run_pvserver_test.sh" "${MPIEXEC_EXECUTABLE}"
   "${PVSERVER_EXECUTABLE}" 2

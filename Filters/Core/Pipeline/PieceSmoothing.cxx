@@ -102,6 +102,12 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
     }
   };
   SmoothedPieces smoothed;
+  const RunProgress progress = ReportRunProgress(options.Settings, callbacks.Progress);
+  // Between the steps around the sweeps: false once the caller asked to stop.
+  const auto goOn = [&](RunStage stage, double fraction) {
+    smoothed.Aborted = progress.InStages && !progress.InStages(stage, fraction);
+    return !smoothed.Aborted;
+  };
   const std::string where = pieces.size() > 1 ? "in the mesh merged from all ranks: " : "";
   MergedMesh merged = MergePieces(pieces);
   if (!merged.Error.empty())
@@ -110,6 +116,10 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
     return smoothed;
   }
   std::vector<MeshPiece>().swap(pieces); // the merged mesh has all it needs
+  if (!goOn(RunStage::Merging, 1.0))
+  {
+    return smoothed;
+  }
   std::vector<PieceResult>& results = smoothed.Pieces;
   results.assign(merged.PointOf.size(), PieceResult());
   for (std::size_t p = 0; p < results.size(); ++p)
@@ -173,6 +183,10 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   bool sizeGiven = false;
   const std::vector<double> size =
     DesiredSizes(options, merged, mesh, positions, report.SizeDescription, sizeGiven);
+  if (!goOn(RunStage::Preparing, 1.0))
+  {
+    return smoothed;
+  }
 
   enter("smoothing");
   const SmoothingSettings& settings = options.Settings;
@@ -182,8 +196,38 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   RankLink* ranks = callbacks.BeforeSweeps
     ? callbacks.BeforeSweeps(mesh, positions, size, movable, settings)
     : nullptr;
-  const SmoothingResult run = SmoothMesh(mesh, size, movable, settings, callbacks.For,
-    ReportSweepProgress(settings, callbacks.Progress), positions, ranks);
+  SmoothingResult run;
+  std::string sweepError; // what stopped the shared sweeps on this rank
+  try
+  {
+    run = SmoothMesh(mesh, size, movable, settings, callbacks.For, progress.AfterSweep,
+      positions, ranks, progress.InStages);
+  }
+  catch (const AnotherRankFailed&)
+  {
+    if (!ranks || !callbacks.AfterSharedSweeps)
+    {
+      throw;
+    }
+  }
+  catch (const std::exception& error)
+  {
+    if (!ranks || !callbacks.AfterSharedSweeps)
+    {
+      throw;
+    }
+    sweepError = error.what();
+  }
+  if (ranks && callbacks.AfterSharedSweeps)
+  {
+    callbacks.AfterSharedSweeps(sweepError);
+  }
+  if (run.Aborted)
+  {
+    smoothed.Aborted = true;
+    smoothed.Warnings.push_back(RunWarning(run, settings, movable));
+    return smoothed;
+  }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string warning = RunWarning(run, settings, movable);
@@ -193,6 +237,10 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   }
 
   enter("writing the output");
+  if (!goOn(RunStage::Measuring, 0.0))
+  {
+    return smoothed;
+  }
   StoredPositions stored =
     StorePositions(mesh, frame.Frame, merged.Points, positions, movable, options.Precision);
   std::vector<double> oddy(numberOfCells), sideSize(numberOfCells), growth(numberOfCells);

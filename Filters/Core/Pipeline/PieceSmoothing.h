@@ -74,6 +74,11 @@ struct PieceSmoothingCallbacks
   /// Told the step the run enters ("smoothing", then "writing the output" for measuring the
   /// result as stored), so a caller can say where an exception came from.
   std::function<void(const char* stage)> Stage;
+  /// Told, when BeforeSweeps gave ranks to share the sweeps with, how the shared sweeps ended
+  /// on this rank: "" or the error that stopped them ("" also for AnotherRankFailed: that
+  /// rank reports its own). A distributed run's rank 0 agrees here with the other ranks on
+  /// the run's outcome; it may throw to end the run.
+  std::function<void(const std::string& error)> AfterSharedSweeps;
 };
 
 /// What one piece's output takes from the run, in the piece's own numbering.
@@ -106,6 +111,9 @@ struct SmoothedPieces
   /// What the user should hear although the run went on: cells re-oriented, an abort, a run
   /// that ended on the sweep cap.
   std::vector<std::string> Warnings;
+  /// The progress observer asked to stop (the sweeps' own abort, or before or after them):
+  /// the caller should give no output.
+  bool Aborted = false;
 };
 
 /// Smooths the mesh the `pieces` make together (one piece in a serial run, one per rank in a

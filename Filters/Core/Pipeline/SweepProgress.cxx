@@ -6,23 +6,25 @@
 
 namespace ElasticQuad
 {
-SweepObserver ReportSweepProgress(const SmoothingSettings& settings, ProgressObserver progress)
+RunProgress ReportRunProgress(const SmoothingSettings& settings, ProgressObserver progress)
 {
   if (!progress)
   {
-    return [](int, double, double) { return true; };
+    return { [](int, double, double) { return true; }, StageProgress() };
   }
   struct State
   {
     double FirstMove = 0.0;
     double Reported = 0.0;
   };
-  // Shared, so that copies of the observer (std::function copies its target) see one run.
+  // Shared, so that copies of the observers (std::function copies its target) and both of
+  // them see one run.
   auto state = std::make_shared<State>();
   const int maximumSweeps = std::max(1, settings.MaximumSweeps);
   const double tolerance = settings.Tolerance;
-  return [state, maximumSweeps, tolerance, progress = std::move(progress)](
-           int sweep, double move, double plateauProgress) {
+  RunProgress run;
+  run.AfterSweep = [state, maximumSweeps, tolerance, progress](
+                     int sweep, double move, double plateauProgress) {
     if (sweep == 1)
     {
       state->FirstMove = move;
@@ -37,5 +39,18 @@ SweepObserver ReportSweepProgress(const SmoothingSettings& settings, ProgressObs
     state->Reported = std::max(state->Reported, std::clamp(estimate, 0.0, 0.99));
     return progress(state->Reported);
   };
+  run.InStages = [state, progress](RunStage stage, double fraction) {
+    if (stage == RunStage::Sweeps)
+    {
+      state->Reported = std::max(state->Reported, std::clamp(fraction, 0.0, 0.99));
+    }
+    return progress(state->Reported);
+  };
+  return run;
+}
+
+SweepObserver ReportSweepProgress(const SmoothingSettings& settings, ProgressObserver progress)
+{
+  return ReportRunProgress(settings, std::move(progress)).AfterSweep;
 }
 } // namespace ElasticQuad
