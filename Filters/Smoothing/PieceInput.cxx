@@ -349,7 +349,8 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
   piece.PointType = input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_DOUBLE;
   if (piece.PointType != VTK_FLOAT && piece.PointType != VTK_DOUBLE)
   {
-    return std::string("the points are of type ") + input->GetPoints()->GetData()->GetDataTypeAsString() +
+    return std::string("the points are of type ") +
+      input->GetPoints()->GetData()->GetDataTypeAsString() +
       "; only float and double points can be smoothed (the output keeps the input's type)";
   }
   CellReader reader{ numberOfPoints, piece };

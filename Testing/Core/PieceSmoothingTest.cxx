@@ -180,7 +180,8 @@ TEST(PieceSmoothing, EachPieceGetsItsShareOfTheSerialRun)
     {
       for (int measure = 0; measure < 3; ++measure)
       {
-        EXPECT_TRUE(SameBits(piece.CellValues[3 * c + measure], whole.CellValues[3 * quads[c] + measure]))
+        EXPECT_TRUE(
+          SameBits(piece.CellValues[3 * c + measure], whole.CellValues[3 * quads[c] + measure]))
           << "piece " << p << " cell " << c << " measure " << measure;
       }
       EXPECT_EQ(piece.Flipped[c], 0);
@@ -448,7 +449,8 @@ TEST(StoredPoints, FloatPointsAreMeasuredRounded)
 
 TEST(SummaryRow, OneNamePerFigureInRowOrder)
 {
-  const std::set<std::string> names(SummaryFigureNames, SummaryFigureNames + NumberOfSummaryFigures);
+  const std::set<std::string> names(
+    SummaryFigureNames, SummaryFigureNames + NumberOfSummaryFigures);
   EXPECT_EQ(names.size(), static_cast<std::size_t>(NumberOfSummaryFigures)) << "names repeat";
   const auto at = [](const char* name) {
     return std::find_if(SummaryFigureNames, SummaryFigureNames + NumberOfSummaryFigures,

@@ -147,7 +147,8 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   }
   if (orientation.FlippedQuads > 0)
   {
-    smoothed.Warnings.push_back(FlippedWarning(orientation.FlippedQuads, mesh.Quads.size(), "quads"));
+    smoothed.Warnings.push_back(
+      FlippedWarning(orientation.FlippedQuads, mesh.Quads.size(), "quads"));
   }
   if (orientation.FlippedTriangles > 0)
   {

@@ -30,8 +30,8 @@ SweepObserver ReportSweepProgress(const SmoothingSettings& settings, ProgressObs
     double estimate = static_cast<double>(sweep) / maximumSweeps;
     if (state->FirstMove > tolerance && move > 0.0 && tolerance > 0.0)
     {
-      estimate =
-        std::max(estimate, std::log(state->FirstMove / move) / std::log(state->FirstMove / tolerance));
+      estimate = std::max(estimate,
+        std::log(state->FirstMove / move) / std::log(state->FirstMove / tolerance));
     }
     estimate = std::max(estimate, plateauProgress);
     state->Reported = std::max(state->Reported, std::clamp(estimate, 0.0, 0.99));
