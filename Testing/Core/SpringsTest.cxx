@@ -159,6 +159,46 @@ TEST(Springs, SideSpringMatchesEquations7And8And9)
   EXPECT_GT(checked, 2500);
 }
 
+TEST(Springs, ScaledSideSpringIsEMinusKTimesTheSpring)
+{
+  // SideSpring(..., k) = e^-k SideSpring(...), force and Jacobian, where both are finite; k = 0
+  // is the unscaled spring bit for bit. Where the unscaled stiffness overflows (exponent
+  // c (|1 - L/l| - d) = 2000 here), the scaled spring with k = that exponent is finite and
+  // has the direction of the spring's pull: the stiffness is then e^-k + 1 ~ 1.
+  const std::uint64_t seed = TestSeed(405);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int sample = 0; sample < 500; ++sample)
+  {
+    SCOPED_TRACE(CaseLabel(seed, sample));
+    const double angle = 6.283185307179586 * unit(random);
+    const double L = 0.2 + 2.0 * unit(random);
+    const Vector2 w = L * (0.3 + 2.5 * unit(random)) * Vector2(std::cos(angle), std::sin(angle));
+    const double c = 0.2 + 50.0 * unit(random);
+    const double d = unit(random);
+    const double k = 300.0 * unit(random);
+    const SpringForce plain = SideSpring(w, L, c, d);
+    const SpringForce zero = SideSpring(w, L, c, d, 0.0);
+    EXPECT_EQ(zero.Force, plain.Force);
+    EXPECT_EQ(zero.Jacobian, plain.Jacobian);
+    const SpringForce scaled = SideSpring(w, L, c, d, k);
+    const double factor = std::exp(-k);
+    EXPECT_LE((scaled.Force - factor * plain.Force).norm(), 1e-12 * factor * plain.Force.norm());
+    EXPECT_LE(
+      (scaled.Jacobian - factor * plain.Jacobian).norm(), 1e-10 * factor * plain.Jacobian.norm());
+  }
+  const Vector2 w(0.3, 0.4); // l = 0.5, L = 1.5: |1 - L/l| = 2
+  const double c = 1000.0, d = 0.0;
+  const double exponent = SideStiffnessExponent(w.norm(), 1.5, c, d);
+  EXPECT_DOUBLE_EQ(exponent, 2000.0);
+  EXPECT_FALSE(SideSpring(w, 1.5, c, d).Force.allFinite());
+  const SpringForce scaled = SideSpring(w, 1.5, c, d, exponent);
+  ASSERT_TRUE(scaled.Force.allFinite());
+  ASSERT_TRUE(scaled.Jacobian.allFinite());
+  // g(w) = w (l - L) / (L l) = -(4/3) w, times e^-k + 1.
+  EXPECT_LE((scaled.Force - (-4.0 / 3.0) * w).norm(), 1e-15);
+}
+
 TEST(Springs, SideSpringAtRestLength)
 {
   // l = L: no force, and the Jacobian is E w w^T / l^3 with E = 1 + exp(-c d).

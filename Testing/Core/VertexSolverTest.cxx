@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
 
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
@@ -529,4 +532,105 @@ TEST(VertexSolver, InfeasibleIdealDiagonalAimsAtTheSquareOfTheDesiredSize)
     EXPECT_EQ(d.OptimalDistortion, 0.0);
   }
   EXPECT_EQ(found, 1);
+}
+
+namespace
+{
+// Repeated solves of the centre of a 2 x 2-cell patch (displaced off both axes, so no spring
+// direction has a zero component: inf * 0 would make the force NaN and hide an overflow):
+// every solve finite, no cell inverted. Returns the centre's final position.
+Vector2 SolveCentreRepeatedly(const Patch& patch, const SpringParameters& parameters,
+  const Vector2& displacement, int solves)
+{
+  const Index centre = GridIndex(2, 1, 1);
+  std::vector<Vector2> positions = patch.Geometry.Positions;
+  positions[centre] += displacement;
+  for (int n = 0; n < solves; ++n)
+  {
+    const VertexSolution solution =
+      SolveVertex(Gather(patch, positions, parameters, centre), parameters, NewtonSettings{});
+    EXPECT_TRUE(solution.Displacement.allFinite() && std::isfinite(solution.Residual))
+      << "solve " << n << ": displacement " << solution.Displacement.transpose()
+      << ", residual " << solution.Residual;
+    if (!solution.Displacement.allFinite())
+    {
+      break;
+    }
+    positions[centre] += solution.Displacement;
+    EXPECT_EQ(CountInvertedCells(positions, patch.Geometry.Quads), 0) << "solve " << n;
+  }
+  return positions[centre];
+}
+
+SpringParameters StiffnessParameters(double c, double d)
+{
+  SpringParameters parameters;
+  parameters.SideStiffnessC = c;
+  parameters.SideStiffnessD = d;
+  return parameters;
+}
+
+std::string StiffnessLabel(double c, double d)
+{
+  std::ostringstream label;
+  label << "c=" << c << " d=" << d;
+  return label.str();
+}
+} // namespace
+
+TEST(VertexSolver, OverflowingSideStiffnessStillFindsTheCentre)
+{
+  // Eq. (8) E = 1 + exp(c (|1 - L/l| - d)) overflows a double once its exponent passes ~709
+  // (here through d, or through c times a strain of 0.2): f_P and its Jacobian become inf or
+  // NaN, yet e^-k f_P has the same zero and the same Newton steps. The displaced centre of a
+  // uniform grid has the grid centre as its equilibrium (by symmetry, for every c and d), and
+  // must get there. (c = 1000 stays below the overflow but above the scaling threshold.)
+  const double h = 1.0;
+  const Patch patch = MakePatch(2, 2, h);
+  const Vector2 grid = patch.Geometry.Positions[GridIndex(2, 1, 1)];
+  for (const auto& [c, d] : std::vector<std::pair<double, double>>{
+         { 1.0, -1e3 }, { 20.0, -50.0 }, { 5e3, 0.0 }, { 1e3, 0.0 }, { 100.0, 10.0 } })
+  {
+    SCOPED_TRACE(StiffnessLabel(c, d));
+    const Vector2 end = SolveCentreRepeatedly(patch, StiffnessParameters(c, d), Vector2(0.2, 0.13) * h, 100);
+    EXPECT_LE((end - grid).norm(), 1e-6 * h) << "the centre stopped at " << end.transpose();
+  }
+}
+
+TEST(VertexSolver, OneOverflowingSideStiffnessStillPushesTheVertex)
+{
+  // The left neighbour wants a side 10x too long, so that side alone has an exponent
+  // c (|1 - L/l| - d) far beyond 709 while the other three stay moderate: f_P is +-inf in
+  // both components (no NaN) and its Jacobian not finite (the unscaled solve read an
+  // uninitialised step there). The compressed side dominates every other spring, so the
+  // centre must move right, away from it.
+  const double h = 1.0;
+  Patch patch = MakePatch(2, 2, h);
+  patch.Geometry.Size[GridIndex(2, 0, 1)] = 20.0 * h;
+  for (const double c : { 100.0, 300.0 })
+  {
+    SCOPED_TRACE(StiffnessLabel(c, 0.0));
+    const Vector2 end = SolveCentreRepeatedly(patch, StiffnessParameters(c, 0.0), Vector2(0.1, 0.07) * h, 30);
+    EXPECT_GT(end.x(), 1.3 * h) << "the centre stopped at " << end.transpose();
+  }
+}
+
+TEST(VertexSolver, SideStiffnessBeyondNewtonsReachStaysFinite)
+{
+  // For c far beyond the filter's range, f_P grows like e^(c strain), whose Newton steps are
+  // about 1/c of a strain: the solve crawls (section "Side stiffness" of ROBUSTNESS.md). It
+  // must still be finite, keep every cell valid and never move the centre away from its
+  // equilibrium; with c = 1e300 the exponents are ~1e299 and the Jacobian's determinant
+  // overflows even after the scaling.
+  const double h = 1.0;
+  const Patch patch = MakePatch(2, 2, h);
+  const Vector2 grid = patch.Geometry.Positions[GridIndex(2, 1, 1)];
+  const Vector2 displacement = Vector2(0.2, 0.13) * h;
+  for (const auto& [c, d] : std::vector<std::pair<double, double>>{
+         { 1e4, 0.0 }, { 1e8, 0.0 }, { 1e300, 0.0 }, { 1e3, -1e5 } })
+  {
+    SCOPED_TRACE(StiffnessLabel(c, d));
+    const Vector2 end = SolveCentreRepeatedly(patch, StiffnessParameters(c, d), displacement, 20);
+    EXPECT_LE((end - grid).norm(), displacement.norm()) << "moved away to " << end.transpose();
+  }
 }

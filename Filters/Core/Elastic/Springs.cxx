@@ -20,12 +20,17 @@ SpringForce StrainDirection(const Vector2& w, double restLength)
   return result;
 }
 
-double SideStiffness(double length, double restLength, double c, double d)
+double SideStiffnessExponent(double length, double restLength, double c, double d)
 {
-  return 1.0 + std::exp(c * (std::abs(1.0 - restLength / length) - d));
+  return c * (std::abs(1.0 - restLength / length) - d);
 }
 
-SpringForce SideSpring(const Vector2& w, double restLength, double c, double d)
+double SideStiffness(double length, double restLength, double c, double d)
+{
+  return 1.0 + std::exp(SideStiffnessExponent(length, restLength, c, d));
+}
+
+SpringForce SideSpring(const Vector2& w, double restLength, double c, double d, double scale)
 {
   SpringForce result;
   const double length = w.norm();
@@ -33,7 +38,11 @@ SpringForce SideSpring(const Vector2& w, double restLength, double c, double d)
   {
     return result;
   }
-  const double stiffness = SideStiffness(length, restLength, c, d);
+  // E e^-k = e^-k + e^(exponent - k): with k = 0, unit is 1 exactly and this is (8) bit for
+  // bit; with k > 0 the exponential no longer overflows where the exponent passes ~709.
+  const double unit = std::exp(-scale);
+  const double stiffness =
+    unit + std::exp(SideStiffnessExponent(length, restLength, c, d) - scale);
   result.Force = w * ((length - restLength) / (restLength * length) * stiffness);
   // Eq. (9), with s = c |1 - L/l|, q = L s w_y^2, r = L s w_x^2.
   const double s = c * std::abs(1.0 - restLength / length);
@@ -41,12 +50,13 @@ SpringForce SideSpring(const Vector2& w, double restLength, double c, double d)
   const double r = restLength * s * w.x() * w.x();
   const double length3 = length * length * length;
   const double denominator = restLength * length3;
+  // (the paper's 1 and E - 1 scaled like E: unit and stiffness - unit)
   result.Jacobian(0, 0) =
-    ((length3 + r - restLength * w.y() * w.y()) * stiffness - r) / denominator;
+    ((length3 + r - restLength * w.y() * w.y()) * stiffness - r * unit) / denominator;
   result.Jacobian(1, 1) =
-    ((length3 + q - restLength * w.x() * w.x()) * stiffness - q) / denominator;
+    ((length3 + q - restLength * w.x() * w.x()) * stiffness - q * unit) / denominator;
   result.Jacobian(0, 1) = result.Jacobian(1, 0) =
-    (stiffness + s * (stiffness - 1.0)) * w.x() * w.y() / length3;
+    (stiffness + s * (stiffness - unit)) * w.x() * w.y() / length3;
   return result;
 }
 

@@ -36,6 +36,9 @@ struct SpringForce
 /// g(w) of eq. (7) and its Jacobian of Lemma 2.1.
 SpringForce StrainDirection(const Vector2& w, double restLength);
 
+/// The exponent of eq. (8), c (|1 - L/l| - d).
+double SideStiffnessExponent(double length, double restLength, double c, double d);
+
 /// Eq. (8): side stiffness E = 1 + exp(c (|1 - L/l| - d)).
 double SideStiffness(double length, double restLength, double c, double d);
 
@@ -55,8 +58,11 @@ inline MovingCorners MovingCornersOf(
   return { { j - p, pi - j, p - k }, { k - p, p - j, pi - k } };
 }
 
-/// Eq. (7) with (8) for a side, Jacobian (9).
-SpringForce SideSpring(const Vector2& w, double restLength, double c, double d);
+/// Eq. (7) with (8) for a side, Jacobian (9), both times e^-k for k = `scale`. A force
+/// scaled by a positive factor has the same zeros and the same Newton steps, and e^-k E
+/// stays finite where E itself overflows (an exponent of (8) above ~709: c = 1e4 at a strain
+/// of 0.07); SolveVertex chooses k. k = 0 is (7)-(9) exactly.
+SpringForce SideSpring(const Vector2& w, double restLength, double c, double d, double scale = 0.0);
 
 /// A diagonal spring of quad {P, J, Pi, K} with P moved by t (eqs. 7, 14, 15).
 struct DiagonalSpringInput

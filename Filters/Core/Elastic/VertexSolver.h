@@ -24,16 +24,21 @@ struct VertexSolution
 {
   Vector2 Displacement = Vector2::Zero(); ///< t*
   int Iterations = 0;
-  double Residual = 0.0; ///< |f(t*)|
+  /// |f(t*)|, times the solve's scale e^-k (1 unless a side stiffness would overflow)
+  double Residual = 0.0;
 };
 
-/// f_P(t) (eq. 7) and its generalized Jacobian (9) + (15).
+/// f_P(t) (eq. 7) and its generalized Jacobian (9) + (15), both times e^-k for k = `scale`
+/// (SideSpring); k = 0 is the paper's f_P.
 SpringForce VertexForce(const VertexSprings& springs, const SpringParameters& parameters,
-  const Vector2& t);
+  const Vector2& t, double scale = 0.0);
 
 /// Semi-smooth Newton from t = 0. Each step is cut back (halved) until the residual decreases
 /// and KeepsQuadsAcceptable (Elastic/Guard.h) holds: that safeguard is what keeps a valid mesh valid, since a
-/// full Newton step can jump across a neighbour.
+/// full Newton step can jump across a neighbour. Where a side stiffness of eq. (8) would
+/// overflow at t = 0 (exponent above 100), the whole solve runs on e^-k f_P, k the largest
+/// exponent: the same zeros and Newton steps, finite; a trial where a spring overflows even
+/// so has a residual astronomically above the current one and is cut back like any other.
 VertexSolution SolveVertex(const VertexSprings& springs, const SpringParameters& parameters,
   const NewtonSettings& settings);
 
