@@ -20,6 +20,7 @@
 #include "RandomMeshes.h"
 
 #include "Quality/QualityMeasures.h"
+#include "Quality/StoppingRule.h"
 #include "Solve/BoundarySliding.h"
 #include "Solve/Sweeps.h"
 
@@ -241,10 +242,47 @@ double DistanceToBoundary(
   return nearest;
 }
 
+// What a run did to the mesh, beside the promises it kept: a smoother that returns its
+// input keeps every promise, so the valid-mesh property also asks for these.
+struct RunEffect
+{
+  /// Some vertex may move (not fixed, and with boundary sliding not a corner).
+  bool AnyMovable = false;
+  /// The largest move of a vertex, relative to its size.
+  double LargestMove = 0.0;
+  /// The quality objective of the stopping rule (StoppingRule.h), before and after.
+  double ObjectiveBefore = 0.0;
+  double ObjectiveAfter = 0.0;
+  /// The line keeps the best iterate by that objective (QualityPatience > 0), the input
+  /// included: it may hand the input back, but never a mesh the objective finds worse.
+  bool KeepsBestIterate = false;
+};
+
+// What a run that keeps every promise must still have done. Every run with a movable vertex
+// moves one, except that a line keeping the best iterate may find the input best (on 7 of
+// the first 100 valid seeds it does) and must then not be worse by its objective. Not asked:
+// that each run lowers the objective, which the elastic method does not minimise (on some
+// graded meshes every line raises it: the springs trade it for their own equilibrium); the
+// tests ask that of most runs of each line (ObjectiveFellInMostRuns).
+std::string EffectProblems(const RunEffect& effect, bool inputValid)
+{
+  std::ostringstream problems;
+  if (effect.AnyMovable && !(effect.LargestMove > 0.0) && !(inputValid && effect.KeepsBestIterate))
+  {
+    problems << "no vertex moved (the smoother returned its input); ";
+  }
+  if (effect.KeepsBestIterate && inputValid && effect.ObjectiveAfter > effect.ObjectiveBefore)
+  {
+    problems << "the kept best iterate is worse than the input by its own objective ("
+             << effect.ObjectiveBefore << " -> " << effect.ObjectiveAfter << "); ";
+  }
+  return problems.str();
+}
+
 // Every property of one run; returns what broke ("" when nothing did).
 std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
   const SmoothingConfiguration& configuration, int sweepCap, Index& invertedBefore,
-  Index& invertedAfter, Index& reachableAfter)
+  Index& invertedAfter, Index& reachableAfter, RunEffect& effect)
 {
   SmoothingSettings settings;
   configuration.Apply(settings);
@@ -276,9 +314,17 @@ std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
       }
     }
   }
+  effect = RunEffect();
+  effect.KeepsBestIterate = settings.QualityPatience > 0;
   for (std::size_t v = 0; v < input.size(); ++v)
   {
     const Vector2& p = one.Positions[v];
+    effect.AnyMovable = effect.AnyMovable || !fixed[v];
+    if (p.allFinite())
+    {
+      effect.LargestMove =
+        std::max(effect.LargestMove, (p - input[v]).norm() / random.Mesh.Size[v]);
+    }
     if (!p.allFinite())
     {
       problems << "vertex " << v << " is not finite: " << p.transpose() << "; ";
@@ -309,6 +355,9 @@ std::string CheckRun(const QuadMesh& mesh, const RandomMesh& random,
   {
     problems << "inverted cells rose from " << invertedBefore << " to " << invertedAfter << "; ";
   }
+  const QualityObjective objective(mesh, random.Mesh.Size);
+  effect.ObjectiveBefore = objective(input);
+  effect.ObjectiveAfter = objective(one.Positions);
   const Index summarized = SummarizeQuality(mesh, one.Positions, random.Mesh.Size).InvertedCells;
   if (summarized != invertedAfter)
   {
@@ -341,7 +390,26 @@ struct Totals
   std::vector<Index> FixableBefore = std::vector<Index>(SmoothingConfigurations().size(), 0);
   std::vector<Index> FixableAfter = std::vector<Index>(SmoothingConfigurations().size(), 0);
   std::vector<long> FixableLeftTangled = std::vector<long>(SmoothingConfigurations().size(), 0);
+  /// Per line: its runs, and those whose quality objective fell.
+  std::vector<long> LineRuns = std::vector<long>(SmoothingConfigurations().size(), 0);
+  std::vector<long> ObjectiveFell = std::vector<long>(SmoothingConfigurations().size(), 0);
 };
+
+// Every selected line lowered the stopping rule's objective in at least half of its runs (a
+// pass-through lowers it in none; on valid seeds 1-100 the worst line, paper-secant, did in
+// 79). Not judged on fewer than 20 runs (a replay of one seed).
+void ExpectObjectiveFellInMostRuns(const Totals& totals)
+{
+  for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
+  {
+    if (Selected(c) && totals.LineRuns[c] >= 20)
+    {
+      EXPECT_GE(2 * totals.ObjectiveFell[c], totals.LineRuns[c])
+        << SmoothingConfigurations()[c].Name << ": the quality objective fell in only "
+        << totals.ObjectiveFell[c] << " of " << totals.LineRuns[c] << " runs";
+    }
+  }
+}
 
 // True when every vertex the tangling moved (those where `tangled` and `original` differ) is
 // free to move back: then the original is a valid mesh with the same fixed vertices.
@@ -396,8 +464,12 @@ Totals Search(const std::function<RandomMesh(std::uint64_t)>& generate, long def
       Index before = 0;
       Index after = 0;
       Index reachable = 0;
-      const std::string problems = CheckRun(built.Mesh, random, SmoothingConfigurations()[c],
-        SweepCap(seed), before, after, reachable);
+      RunEffect effect;
+      std::string problems = CheckRun(built.Mesh, random, SmoothingConfigurations()[c],
+        SweepCap(seed), before, after, reachable, effect);
+      problems += EffectProblems(effect, !wantInverted);
+      totals.ObjectiveFell[c] += effect.ObjectiveAfter < effect.ObjectiveBefore ? 1 : 0;
+      ++totals.LineRuns[c];
       totals.ReachableAfter[c] += reachable;
       ++totals.Runs;
       totals.InvertedBefore[c] += before;
@@ -454,6 +526,7 @@ TEST(Property, ValidMeshesStayValidAndFixedVerticesStayPut)
   const Totals totals = Search(RandomValidMesh, 100, false);
   PrintTotals("valid meshes", totals, SecondsSince(start));
   EXPECT_GT(totals.Meshes, 0);
+  ExpectObjectiveFellInMostRuns(totals);
 }
 
 TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
@@ -477,6 +550,16 @@ TEST(Property, TangledMeshesNeverGetMoreInvertedCells)
               << " meshes left tangled)\n";
   }
   EXPECT_GT(totals.Meshes, 0);
+  // Every line untangles some (seeds 1-50: all of the 177 inverted cells but the
+  // no-untangling line, which leaves 93), not only "does not tangle more".
+  for (std::size_t c = 0; c < SmoothingConfigurations().size(); ++c)
+  {
+    if (Selected(c) && totals.InvertedBefore[c] > 0)
+    {
+      EXPECT_LT(totals.InvertedAfter[c], totals.InvertedBefore[c])
+        << SmoothingConfigurations()[c].Name;
+    }
+  }
   // Item 2 of the robustness promise: the default smoother untangles, not only "does not
   // tangle more". Index 3 is the default, colored Gauss-Seidel.
   ASSERT_STREQ(SmoothingConfigurations()[3].Name, "colored-gauss-seidel");
@@ -548,6 +631,7 @@ TEST(Property, QuadDominantMeshesStayValid)
   long failures = 0;
   long triangleVerticesMoved = 0;
   long splitsNotValid = 0;
+  Totals totals; // only LineRuns and ObjectiveFell
   for (const std::uint64_t seed : Seeds(100))
   {
     const RandomMesh random = RandomValidMesh(seed);
@@ -580,6 +664,11 @@ TEST(Property, QuadDominantMeshesStayValid)
       ++runs;
       std::ostringstream problems;
       const bool elastic = settings.Method == SmoothingMethod::Elastic;
+      RunEffect effect;
+      effect.KeepsBestIterate = settings.QualityPatience > 0;
+      const QualityObjective objective(built.Mesh, random.Mesh.Size);
+      effect.ObjectiveBefore = objective(input);
+      effect.ObjectiveAfter = objective(one.Positions);
       for (std::size_t v = 0; v < input.size(); ++v)
       {
         const Vector2& p = one.Positions[v];
@@ -587,6 +676,12 @@ TEST(Property, QuadDominantMeshesStayValid)
         // those of triangles.
         const bool mayMove = (!fixed[v] && (elastic || !onTriangle[v])) ||
           (slide >= 0.0 && built.Mesh.OnBoundary[v] && !onTriangle[v] && !random.Pinned[v]);
+        effect.AnyMovable = effect.AnyMovable || mayMove;
+        if (p.allFinite())
+        {
+          effect.LargestMove =
+            std::max(effect.LargestMove, (p - input[v]).norm() / random.Mesh.Size[v]);
+        }
         if (!p.allFinite())
         {
           problems << "vertex " << v << " is not finite; ";
@@ -611,6 +706,9 @@ TEST(Property, QuadDominantMeshesStayValid)
       {
         problems << "QualitySummary miscounts the inverted cells; ";
       }
+      problems << EffectProblems(effect, true);
+      ++totals.LineRuns[c];
+      totals.ObjectiveFell[c] += effect.ObjectiveAfter < effect.ObjectiveBefore ? 1 : 0;
       if (!problems.str().empty())
       {
         ADD_FAILURE() << "quad-dominant seed " << seed << " [" << random.Description << "] "
@@ -626,6 +724,7 @@ TEST(Property, QuadDominantMeshesStayValid)
             << " failures, " << splitsNotValid << " splits with a flat triangle skipped, "
             << SecondsSince(start) << " s\n";
   EXPECT_GT(triangleVerticesMoved, 0) << "the elastic lines never moved a triangle's vertex";
+  ExpectObjectiveFellInMostRuns(totals);
 }
 
 TEST(Property, GeneratorsMakeWhatTheySay)
