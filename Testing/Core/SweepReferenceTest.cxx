@@ -12,6 +12,11 @@
 // change of a step moves them by orders of magnitude more. The oscillation damping came later
 // and changes the trajectory by design, so these runs leave it off; its own tests are in
 // OscillationDampingTest.cxx.
+//
+// The default path, damping on, has fingerprints of its own (DefaultPath*): recorded with
+// the code of the commit that added them, they guard the default sweeps against any later
+// change of result, like the ones above. The damped runs settle instead of cycling, so they
+// hold the same tolerance at 100 sweeps.
 #include "GradedQuadMesh.h"
 #include "Solve/Sweeps.h"
 
@@ -37,7 +42,7 @@ struct Fingerprint
   int Sweeps = 0;
 };
 
-Fingerprint Run(SweepMode mode, int sweeps, int threads)
+Fingerprint Run(SweepMode mode, int sweeps, int threads, bool damping)
 {
   ElasticQuadMeshes::GradedQuadMeshOptions options;
   options.TargetVertices = 1500;
@@ -47,7 +52,7 @@ Fingerprint Run(SweepMode mode, int sweeps, int threads)
   SmoothingSettings settings;
   settings.Mode = mode;
   settings.MaximumSweeps = sweeps;
-  settings.Damping.Enabled = false;
+  settings.Damping.Enabled = damping;
   std::vector<Vector2> positions = mesh.Positions;
   const SmoothingResult result = SmoothMesh(topology, mesh.Size, MovableVertices(topology, {}),
     settings, threads == 1 ? ParallelFor(SerialFor) : ThreadedFor(threads), nullptr, positions);
@@ -62,13 +67,14 @@ Fingerprint Run(SweepMode mode, int sweeps, int threads)
   return print;
 }
 
-void ExpectFingerprint(SweepMode mode, int sweeps, const Fingerprint& expected)
+void ExpectFingerprint(
+  SweepMode mode, int sweeps, const Fingerprint& expected, bool damping = false)
 {
   // The mesh spans radii 1 to 4: a fraction of that on sums of ~1500 coordinates.
   const double tolerance = (sweeps == 1 ? 1e-12 : 1e-9) * 4.0 * 1500;
   for (const int threads : { 1, 2 })
   {
-    const Fingerprint got = Run(mode, sweeps, threads);
+    const Fingerprint got = Run(mode, sweeps, threads, damping);
     SCOPED_TRACE(::testing::Message() << std::setprecision(17) << "threads " << threads
                                       << ": got SumX " << got.SumX << " SumY " << got.SumY
                                       << " WeightedX " << got.WeightedX);
@@ -108,4 +114,26 @@ TEST(SweepReference, OneSweepOfEachModeMatchesTheUnoptimisedCode)
     { 2794.6292276561735, 1922.4090249217231, 8358.5934807662761, 1 });
   ExpectFingerprint(SweepMode::GaussSeidel, 1,
     { 2793.1159062226475, 1921.8237054010769, 8354.3569867147635, 1 });
+}
+
+// The default path: oscillation damping on (SmoothingSettings' default, and the filter's).
+TEST(SweepReference, DefaultPathWithDampingColoredGaussSeidel)
+{
+  EXPECT_TRUE(SmoothingSettings().Damping.Enabled);
+  ExpectFingerprint(SweepMode::ColoredGaussSeidel, 25,
+    { 2782.3534804082656, 1916.0627852942312, 8321.3135680682244, 25 }, true);
+  ExpectFingerprint(SweepMode::ColoredGaussSeidel, 100,
+    { 2761.6178622754428, 1905.5617925327174, 8259.0908604409069, 100 }, true);
+}
+
+TEST(SweepReference, DefaultPathWithDampingJacobi)
+{
+  ExpectFingerprint(SweepMode::Jacobi, 25,
+    { 2788.5292603576977, 1918.9447761881504, 8340.0263942545134, 25 }, true);
+}
+
+TEST(SweepReference, DefaultPathWithDampingGaussSeidel)
+{
+  ExpectFingerprint(SweepMode::GaussSeidel, 25,
+    { 2781.6498206099604, 1917.0634284583953, 8319.2058532969531, 25 }, true);
 }
