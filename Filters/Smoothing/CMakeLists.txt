@@ -7,12 +7,14 @@ set(classes
 set(private_sources
   ControllerRankLink.cxx
   PieceExchange.cxx
-  PieceInput.cxx)
+  PieceInput.cxx
+  SettingsCheck.cxx)
 set(private_headers
   ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h
-  PieceInput.h)
+  PieceInput.h
+  SettingsCheck.h)
 
 vtk_module_add_module(ElasticQuad::Smoothing
   CLASSES         ${classes}

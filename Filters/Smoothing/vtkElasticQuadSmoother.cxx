@@ -8,6 +8,7 @@
 
 #include "PieceExchange.h"
 #include "PieceInput.h"
+#include "SettingsCheck.h"
 
 #include "Mesh/LocalSize.h"
 #include "Mesh/MergePieces.h"
@@ -795,6 +796,11 @@ int vtkElasticQuadSmoother::SmoothInput(
     return 0;
   }
   output->Initialize();
+  if (const std::string problem = SettingOutOfRange(this); !problem.empty())
+  {
+    vtkErrorMacro(<< problem << "; the output is empty");
+    return 0;
+  }
   vtkMultiProcessController* controller = this->DistributedController(outputVector);
   if (!controller && input->GetNumberOfCells() == 0)
   {

@@ -58,6 +58,12 @@
  * memory (or any other exception) while smoothing: nothing is thrown out of Update(), not
  * from a vtkSMPTools worker either. An empty input gives an empty output.
  *
+ * Every numeric setter clamps its value to the range its documentation gives (the VTK
+ * idiom: the value read back is the value used, Get<Setting>MinValue()/MaxValue() return
+ * the range, and every value inside it was measured to give a valid, finite result in
+ * bounded time; ROBUSTNESS.md, "Setting ranges"). A NaN, which a clamp lets through, is an
+ * error naming the setting, and the output is empty.
+ *
  * @warning Full-step Jacobi (the paper's Listing 2) oscillates on graded unstructured meshes,
  * so the Jacobi sweep moves each vertex by RelaxationFactor (default 0.5) of its step. Each
  * vertex step is safeguarded so no corner of its quads becomes inverted and no quad's
@@ -343,16 +349,30 @@ public:
   int GetEffectiveShapePhaseSweeps() const;
   ///@}
   ///@{
-  /** Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0. */
-  vtkSetMacro(SideStiffnessC, double);
+  /**
+   * Side stiffness E = 1 + exp(c(|1 - L/l| - d)) (eq. 8). Defaults c = 1, d = 0, the paper's.
+   * c is clamped to [0, 100]: the stiffness grows with the strain |1 - L/l| as the paper
+   * intends (c < 0 would soften strained sides), and beyond c ~ 1e4 the Newton steps, about
+   * 1/c of a strain, crawl and the mesh hardly moves (ROBUSTNESS.md, "Setting ranges"); on
+   * the sample meshes every c above 30 already gave a higher distortion and no lower size
+   * error. d, the strain from which sides stiffen, is clamped to [0, 10]: a negative d only
+   * multiplies the exponential by e^(c|d|), and at d = 10 only sides 11 times too short are
+   * stiffened.
+   */
+  vtkSetClampMacro(SideStiffnessC, double, 0.0, 100.0);
   vtkGetMacro(SideStiffnessC, double);
-  vtkSetMacro(SideStiffnessD, double);
+  vtkSetClampMacro(SideStiffnessD, double, 0.0, 10.0);
   vtkGetMacro(SideStiffnessD, double);
   ///@}
 
   ///@{
-  /** Diagonal weight m_d in E = m_d D_Oddy + 1 (eq. 14). Default 0.5. */
-  vtkSetClampMacro(DiagonalWeight, double, 0.0, VTK_DOUBLE_MAX);
+  /**
+   * Diagonal weight m_d in E = m_d D_Oddy + 1 (eq. 14). Default 0.5, clamped to [0, 1e6]:
+   * from about 1e4 on the diagonals outweigh the sides entirely and the result no longer
+   * changes (measured the same to 3 digits up to 1e150, where the vertex solve's products
+   * begin to leave double range; ROBUSTNESS.md, "Setting ranges").
+   */
+  vtkSetClampMacro(DiagonalWeight, double, 0.0, 1e6);
   vtkGetMacro(DiagonalWeight, double);
   ///@}
 
@@ -364,9 +384,10 @@ public:
    * meshes DiagonalWeight 0 with m_s = 0.5, p = 2 lowers the p99 Oddy distortion by 7-31 %
    * and keeps the mean side size and growth errors below every baseline's
    * (docs/results.md, "Shape against size"); it does not bring the p99 to the baselines'.
-   * Default m_s = 0 (off), p = 2 (clamped to [1, 4]).
+   * Default m_s = 0 (off), p = 2 (clamped to [1, 4]); m_s is clamped to [0, 1e6], like
+   * DiagonalWeight and for the same reason.
    */
-  vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, 1e6);
   vtkGetMacro(DiagonalShapeWeight, double);
   vtkSetClampMacro(DiagonalShapeExponent, double, 1.0, 4.0);
   vtkGetMacro(DiagonalShapeExponent, double);
@@ -392,13 +413,15 @@ public:
 
   ///@{
   /**
-   * Per-vertex Newton: iteration cap (default 20), residual tolerance on |f| (the force
-   * sum is dimensionless; default 1e-10) and step tolerance relative to the local size
-   * (default 1e-8).
+   * Per-vertex Newton: iteration cap (default 20, clamped to [1, 1000]), residual tolerance
+   * on |f| (the force sum is dimensionless; default 1e-10, clamped to [0, 0.01]: at 1 most
+   * vertices already count as in equilibrium where they stand, and above it none moves) and
+   * step tolerance relative to the local size (default 1e-8, >= 0; a large one only ends
+   * each vertex's solve after one Newton step).
    */
   vtkSetClampMacro(MaximumNewtonIterations, int, 1, 1000);
   vtkGetMacro(MaximumNewtonIterations, int);
-  vtkSetClampMacro(NewtonResidualTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(NewtonResidualTolerance, double, 0.0, 0.01);
   vtkGetMacro(NewtonResidualTolerance, double);
   vtkSetClampMacro(NewtonStepTolerance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(NewtonStepTolerance, double);

@@ -10,6 +10,7 @@ add_executable(ElasticQuadFilterTests
   TestFilterSettings.cxx
   TestInputOrder.cxx
   TestGmshInput.cxx
+  TestSettingRanges.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
