@@ -57,22 +57,29 @@ set_tests_properties(quadsmooth.fixtures PROPERTIES
 # quadsmooth_case(NAME EXPECT success|usage|failure ARGS ... [OUTPUT p] [METRICS p]
 #   [REFERENCE input [PINNED array]] [POINTS n QUADS n (of the output; default the grid's)]
 #   [ERROR_MATCH re] [STDOUT_MATCH re] [STDERR_MATCH re] [TABLE_ROWS re...] [JSON_CHECK expr] [QUIET]
-#   [FILTER_VALIDATION])
-# In ARGS/OUTPUT/METRICS/REFERENCE, @FIX@ is the fixture folder and @CASE@ the case's own folder.
+#   [FILTER_VALIDATION] [MOVED] [COMPARE same|differ COMPARE_ARGS ...])
+# MOVED: the output's points differ from REFERENCE's. COMPARE: a second run with COMPARE_ARGS
+# writes @CASE@/reference.vtp; the output's points must be the same as its bit for bit, or
+# differ (RunCase.cmake).
+# In ARGS/OUTPUT/METRICS/REFERENCE/COMPARE_ARGS, @FIX@ is the fixture folder and @CASE@ the
+# case's own folder.
 # Regexes are CMake regexes; avoid ';' and backslashes (write [.] for a literal dot).
 function(quadsmooth_case name)
-  cmake_parse_arguments(PARSE_ARGV 1 qs "QUIET;FILTER_VALIDATION"
-    "EXPECT;OUTPUT;METRICS;REFERENCE;PINNED;POINTS;QUADS;ERROR_MATCH;STDOUT_MATCH;STDERR_MATCH;JSON_CHECK"
-    "ARGS;TABLE_ROWS")
+  cmake_parse_arguments(PARSE_ARGV 1 qs "QUIET;FILTER_VALIDATION;MOVED"
+    "EXPECT;OUTPUT;METRICS;REFERENCE;PINNED;POINTS;QUADS;ERROR_MATCH;STDOUT_MATCH;STDERR_MATCH;JSON_CHECK;COMPARE"
+    "ARGS;TABLE_ROWS;COMPARE_ARGS")
   set(case_dir "${quadsmooth_case_root}/${name}")
-  set(substituted)
-  foreach (arg IN LISTS qs_ARGS)
-    string(REPLACE "@FIX@" "${quadsmooth_fixture_dir}" arg "${arg}")
-    string(REPLACE "@CASE@" "${case_dir}" arg "${arg}")
-    list(APPEND substituted "${arg}")
-  endforeach ()
   # '|' separates the arguments: a ';' would be split by add_test itself.
-  string(REPLACE ";" "|" joined "${substituted}")
+  foreach (list ARGS COMPARE_ARGS)
+    set(substituted)
+    foreach (arg IN LISTS qs_${list})
+      string(REPLACE "@FIX@" "${quadsmooth_fixture_dir}" arg "${arg}")
+      string(REPLACE "@CASE@" "${case_dir}" arg "${arg}")
+      list(APPEND substituted "${arg}")
+    endforeach ()
+    string(REPLACE ";" "|" joined_${list} "${substituted}")
+  endforeach ()
+  set(joined "${joined_ARGS}")
   string(REPLACE ";" "|" rows "${qs_TABLE_ROWS}")
   foreach (var OUTPUT METRICS REFERENCE)
     string(REPLACE "@FIX@" "${quadsmooth_fixture_dir}" qs_${var} "${qs_${var}}")
@@ -108,6 +115,9 @@ function(quadsmooth_case name)
       "-DTABLE_ROWS=${rows}"
       "-DJSON_CHECK=${qs_JSON_CHECK}"
       "-DQUIET=${qs_QUIET}"
+      "-DMOVED=${qs_MOVED}"
+      "-DCOMPARE=${qs_COMPARE}"
+      "-DCOMPARE_ARGS=${joined_COMPARE_ARGS}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCase.cmake")
   set_tests_properties("quadsmooth.${name}" PROPERTIES
     FIXTURES_REQUIRED quadsmooth_inputs
@@ -150,15 +160,21 @@ quadsmooth_case(vtu_pixels_to_vtp EXPECT success
   ARGS @FIX@/pixels.vtu @CASE@/out.vtp --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
   JSON_CHECK "d['input']['InvertedCells'] == 0 and d['output']['InvertedCells'] == 0")
+# (The options_* cases check the settings the metrics report and that the options changed
+# the points: against the input, and against a run without them.)
 quadsmooth_case(options_before_paths EXPECT success
   ARGS --sweep gauss-seidel --max-sweeps 200 --tolerance 1e-3 --threads 1
        --metrics @CASE@/metrics.json @FIX@/grid.vtp @CASE@/out.vtp
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  REFERENCE @FIX@/grid.vtp MOVED
+  COMPARE differ COMPARE_ARGS -q @FIX@/grid.vtp @CASE@/reference.vtp
   JSON_CHECK "d['settings']['oscillation_damping'] is True and d['settings']['sweep'] == 'gauss-seidel' and d['settings']['max_sweeps'] == 200 and d['settings']['tolerance'] == 0.001 and d['settings']['threads'] == 1")
 quadsmooth_case(options_after_paths EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --sweep jacobi --relaxation 0.7 --diagonal-weight 0.25
        --no-diagonal-rescaling --no-oscillation-damping --threads=2 --metrics=@CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
+  REFERENCE @FIX@/grid.vtp MOVED
+  COMPARE differ COMPARE_ARGS -q @FIX@/grid.vtp @CASE@/reference.vtp
   JSON_CHECK "d['settings']['relaxation'] == 0.7 and d['settings']['diagonal_weight'] == 0.25 and d['settings']['diagonal_rescaling'] is False and d['settings']['oscillation_damping'] is False and d['settings']['threads'] == 2")
 # --preset paper: exactly the additions off (guard, damping, quality stop, untangling, shape
 # term), whatever the other options say; every other setting as given or the filter's default.
@@ -179,9 +195,12 @@ quadsmooth_case(no_untangling EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --no-untangling --metrics @CASE@/metrics.json
   OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
   JSON_CHECK "d['settings']['untangling'] is False and d['settings']['preset'] is None")
+# The size array the default takes and a cap the quality stop comes before: the default run's
+# points, moved.
 quadsmooth_case(options_between_paths EXPECT success
   ARGS @FIX@/grid.vtp --size-array size @CASE@/out.vtp --max-sweeps 50
-  OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
+  OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}" REFERENCE @FIX@/grid.vtp MOVED
+  COMPARE same COMPARE_ARGS -q @FIX@/grid.vtp @CASE@/reference.vtp)
 quadsmooth_case(fixed_array EXPECT success
   REFERENCE @FIX@/grid.vtp PINNED fixed
   ARGS --fixed-array fixed @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
@@ -220,17 +239,128 @@ quadsmooth_case(table_and_metrics EXPECT success FILTER_VALIDATION
 quadsmooth_case(help EXPECT success ARGS --help STDOUT_MATCH "Usage: quadsmooth")
 quadsmooth_case(version EXPECT success ARGS --version STDOUT_MATCH "^quadsmooth [0-9]")
 
-# --- every method end to end; the metrics name the method that ran
-foreach (method elastic laplacian giuliani giuliani-sarrate-huerta product)
+# --- every method end to end: the metrics name the method that ran, it lowered the mean
+# distortion, the points moved, and they differ from the next method's (a pass-through, or
+# one method silently running another's rule, fails)
+set(quadsmooth_methods elastic laplacian giuliani giuliani-sarrate-huerta product)
+list(LENGTH quadsmooth_methods quadsmooth_method_count)
+foreach (method IN LISTS quadsmooth_methods)
+  list(FIND quadsmooth_methods ${method} index)
+  math(EXPR next "(${index} + 1) % ${quadsmooth_method_count}")
+  list(GET quadsmooth_methods ${next} other)
   quadsmooth_case(method_${method} EXPECT success
     ARGS --method ${method} @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
     OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json STDOUT_MATCH "${table}"
-    JSON_CHECK "d['settings']['method'] == '${method}' and d['converged'] is True")
+    REFERENCE @FIX@/grid.vtp MOVED
+    COMPARE differ COMPARE_ARGS -q --method ${other} @FIX@/grid.vtp @CASE@/reference.vtp
+    JSON_CHECK "d['settings']['method'] == '${method}' and d['converged'] is True and d['output']['MeanOddyDistortion'] < d['input']['MeanOddyDistortion']")
 endforeach ()
 quadsmooth_case(method_default_is_elastic EXPECT success
   ARGS @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
-  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json
+  OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json REFERENCE @FIX@/grid.vtp MOVED
+  COMPARE same COMPARE_ARGS -q --method elastic @FIX@/grid.vtp @CASE@/reference.vtp
   JSON_CHECK "d['settings']['method'] == 'elastic'")
+
+# --- each option's effect: the run with it against the run without (or with another value):
+# NAME | INPUT (in @FIX@) | ARGS of the run | ARGS of the comparison run | same or differ.
+# Arguments inside a field are separated by spaces; the boundary-sliding runs move boundary
+# points, so only the others are checked against the input's boundary.
+set(quadsmooth_effects
+  "sweep_jacobi|grid.vtp|--sweep jacobi||differ"
+  "relaxation|grid.vtp|--sweep jacobi --relaxation 0.9|--sweep jacobi|differ"
+  "max_sweeps|grid.vtp|--max-sweeps 2||differ"
+  "tolerance|grid.vtp|--quality-patience 0 --tolerance 0.05|--quality-patience 0|differ"
+  "quality_patience|grid.vtp|--quality-patience 0||differ"
+  "threads|grid.vtp|--threads 1|--threads 2|same"
+  "diagonal_weight|grid.vtp|--diagonal-weight 4||differ"
+  "side_stiffness_c|grid.vtp|--side-stiffness-c 10||differ"
+  "side_stiffness_d|grid.vtp|--side-stiffness-d 0.5||differ"
+  "distortion_bound|grid.vtp|--distortion-bound 0||differ"
+  "shape_weight|grid.vtp|--shape-weight 1||differ"
+  "shape_exponent|grid.vtp|--shape-weight 1 --shape-exponent 4|--shape-weight 1|differ"
+  "shape_phase|grid.vtp|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 0|--max-sweeps 2|differ"
+  "shape_phase_threshold|grid.vtp|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 0|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 1e300|differ"
+  "no_diagonal_rescaling|grid.vtp|--no-diagonal-rescaling||differ"
+  "no_oscillation_damping|grid.vtp|--no-oscillation-damping||differ"
+  "no_untangling|tangled.vtp|--no-untangling||differ"
+  "preset_paper|grid.vtp|--preset paper||differ"
+  "fixed_array|grid.vtp|--fixed-array fixed||differ"
+  "slide_boundary|grid.vtp|--slide-boundary||differ"
+  "feature_angle|grid.vtp|--slide-boundary --feature-angle 100|--slide-boundary|differ")
+foreach (row IN LISTS quadsmooth_effects)
+  string(REPLACE "|" ";" fields "${row}")
+  list(GET fields 0 name)
+  list(GET fields 1 input)
+  list(GET fields 2 with)
+  list(GET fields 3 without)
+  list(GET fields 4 expect)
+  separate_arguments(with UNIX_COMMAND "${with}")
+  separate_arguments(without UNIX_COMMAND "${without}")
+  set(reference REFERENCE @FIX@/${input} MOVED)
+  if (with MATCHES "slide-boundary")
+    set(reference)
+  endif ()
+  quadsmooth_case(options_effect_${name} EXPECT success
+    ARGS ${with} -q @FIX@/${input} @CASE@/out.vtp OUTPUT @CASE@/out.vtp ${reference}
+    COMPARE ${expect} COMPARE_ARGS ${without} -q @FIX@/${input} @CASE@/reference.vtp)
+endforeach ()
+
+# --- every numeric option at absurd values (ROBUSTNESS.md, "Setting ranges"): outside the
+# option's documented range a usage error naming the option, inside it a finite, valid
+# mesh (CheckMesh: finite points, boundary bit for bit; no inverted cell, finite figures).
+# A row: the option, then per value of quadsmooth_absurd_values u (usage error) or s (success).
+set(quadsmooth_absurd_values 1e300 -1e300 0 -1 nan inf 2147483647 99999999999999999999)
+set(quadsmooth_absurd_table
+  "--max-sweeps            u u s u u u s u"
+  "--quality-patience      u u s u u u s u"
+  "--shape-phase           u u s u u u s u"
+  "--threads               u u s u u u u u"
+  "--tolerance             s u s u u u s s"
+  "--distortion-bound      s u s u u u s s"
+  "--shape-phase-threshold s u s u u u s s"
+  "--relaxation            u u u u u u u u"
+  "--feature-angle         u u s u u u u u"
+  "--diagonal-weight       u u s u u u u u"
+  "--shape-weight          u u s u u u u u"
+  "--shape-exponent        u u u u u u u u"
+  "--side-stiffness-c      u u s u u u u u"
+  "--side-stiffness-d      u u s u u u u u")
+# The ends of the bounded ranges, and just past them.
+set(quadsmooth_range_ends
+  "--diagonal-weight 1e6 s" "--diagonal-weight 1.000001e6 u"
+  "--shape-weight 1e6 s" "--shape-weight 1.000001e6 u"
+  "--side-stiffness-c 100 s" "--side-stiffness-c 100.0001 u"
+  "--side-stiffness-d 10 s" "--side-stiffness-d 10.0001 u"
+  "--relaxation 0.01 s" "--relaxation 0.0099 u"
+  "--shape-exponent 4 s" "--shape-exponent 4.0001 u" "--shape-exponent 0.9999 u"
+  "--feature-angle 180 s" "--feature-angle 180.0001 u" "--threads 1024 s" "--threads 1025 u")
+set(quadsmooth_absurd_cases ${quadsmooth_range_ends})
+foreach (row IN LISTS quadsmooth_absurd_table)
+  string(REGEX REPLACE " +" ";" fields "${row}")
+  list(POP_FRONT fields option)
+  foreach (value expect IN ZIP_LISTS quadsmooth_absurd_values fields)
+    list(APPEND quadsmooth_absurd_cases "${option} ${value} ${expect}")
+  endforeach ()
+endforeach ()
+set(finite_figures "d['output']['InvertedCells'] == 0 and all(isinstance(v, (int, float)) and abs(v) < 1e300 for v in d['output'].values())")
+foreach (case IN LISTS quadsmooth_absurd_cases)
+  string(REPLACE " " ";" fields "${case}")
+  list(GET fields 0 option)
+  list(GET fields 1 value)
+  list(GET fields 2 expect)
+  string(REGEX REPLACE "^--" "" name "${option}")
+  if (expect STREQUAL "s")
+    quadsmooth_case(absurd.${name}.${value} EXPECT success
+      ARGS ${option} ${value} -q @FIX@/grid.vtp @CASE@/out.vtp --metrics @CASE@/metrics.json
+      OUTPUT @CASE@/out.vtp METRICS @CASE@/metrics.json REFERENCE @FIX@/grid.vtp
+      JSON_CHECK "${finite_figures}")
+  else ()
+    string(REPLACE "." "[.]" value_pattern "${value}")
+    quadsmooth_case(absurd.${name}.${value} EXPECT usage
+      ARGS ${option} ${value} @FIX@/grid.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+      ERROR_MATCH "invalid value '[+]?${value_pattern}' for ${option}: expected ")
+  endif ()
+endforeach ()
 
 # --- usage errors (exit 2)
 quadsmooth_case(unknown_option EXPECT usage

@@ -1,6 +1,7 @@
 // Verifies that a file written by quadsmooth is a readable mesh of the expected size.
 //
 //   QuadsmoothCheckMesh FILE POINTS QUADS [REFERENCE [PINNED_ARRAY]]
+//   QuadsmoothCheckMesh --same A B | --differ A B
 //
 // Reads FILE (.vtp or .vtk) with its own error observer and fails (exit 1, one message on
 // stderr) unless it has POINTS points, QUADS four-point polys, the "size" point array passed
@@ -8,6 +9,11 @@
 // With REFERENCE (the input mesh, any format quadsmooth reads) the points on the reference's
 // bounding box - the fixture grids' boundary - and the points where PINNED_ARRAY is non-zero
 // must be bit-for-bit unchanged: the tool's readers, conversion and writers must not round.
+// Every coordinate must be finite.
+// --same and --differ compare the points of two meshes (.vtp or .vtk, or any format quadsmooth
+// reads) bit for bit: --same fails unless all are equal (e.g. one thread and two), --differ
+// unless one differs (an option that must change the result; a smoother that passes its
+// input through fails every such check).
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -24,6 +30,7 @@
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -120,8 +127,49 @@ std::string CompareFixedPoints(vtkPointSet* reference, vtkPolyData* mesh, const 
 }
 } // namespace
 
+// --same / --differ: 0 when the comparison holds, 1 (with a message) when not.
+int ComparePoints(const std::string& mode, const char* pathA, const char* pathB)
+{
+  vtkNew<Failed> failed;
+  auto a = ReadReference(pathA, failed);
+  auto b = ReadReference(pathB, failed);
+  if (failed->Error || !a || !b)
+  {
+    return Fail(std::string("cannot read ") + pathA + " or " + pathB + ": " + failed->Message);
+  }
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return mode == "--differ" ? 0 : Fail(std::string(pathA) + " and " + pathB + " differ in point count");
+  }
+  vtkIdType firstDifferent = -1;
+  for (vtkIdType v = 0; v < a->GetNumberOfPoints() && firstDifferent < 0; ++v)
+  {
+    double p[3];
+    double q[3];
+    a->GetPoint(v, p);
+    b->GetPoint(v, q);
+    firstDifferent = std::memcmp(p, q, sizeof(p)) != 0 ? v : -1;
+  }
+  if (mode == "--same" && firstDifferent >= 0)
+  {
+    return Fail(std::string(pathA) + " and " + pathB + " differ at point " +
+      std::to_string(firstDifferent) + ": expected the same points bit for bit");
+  }
+  if (mode == "--differ" && firstDifferent < 0)
+  {
+    return Fail(std::string(pathA) + " and " + pathB +
+      " have the same points bit for bit: expected the run to change them");
+  }
+  std::cout << pathA << " and " << pathB << ": as expected (" << mode << ")\n";
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc == 4 && (std::string(argv[1]) == "--same" || std::string(argv[1]) == "--differ"))
+  {
+    return ComparePoints(argv[1], argv[2], argv[3]);
+  }
   if (argc < 4 || argc > 6)
   {
     return Fail("usage: QuadsmoothCheckMesh FILE POINTS QUADS [REFERENCE [PINNED_ARRAY]]");
@@ -162,6 +210,15 @@ int main(int argc, char* argv[])
   {
     return Fail(path + " has " + std::to_string(mesh->GetNumberOfPoints()) + " points, expected " +
       std::to_string(points));
+  }
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    mesh->GetPoint(v, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return Fail(path + ": point " + std::to_string(v) + " has a non-finite coordinate");
+    }
   }
   if (mesh->GetNumberOfPolys() != quads || mesh->GetPolys()->IsHomogeneous() != 4)
   {

@@ -16,6 +16,12 @@
 # -DSTDERR_MATCH=<regex>    success: must match stderr (e.g. a warning)
 # -DQUIET=1                 success: stderr must be empty
 # -DJSON_CHECK=<python expr on d>   success: must be true for the parsed metrics
+# -DMOVED=1                 success, with REFERENCE: OUTPUT's points must differ from the
+#                           input's (a smoother that passes its input through fails)
+# -DCOMPARE=same|differ -DCOMPARE_ARGS=<arguments separated by '|'>   success: a second run
+#                           with these arguments, which must write ${CASE_DIR}/reference.vtp
+#                           and succeed; OUTPUT's points must then be the same bit for bit
+#                           (same) or not (differ): the effect of an option, or its absence
 
 function(fail message)
   message(FATAL_ERROR "${message}\n--- command: ${QUADSMOOTH} ${ARGS}\n--- exit: ${code}\n"
@@ -101,6 +107,28 @@ if (EXPECT STREQUAL "success")
       if (NOT check_code EQUAL 0)
         fail("output check failed: ${check_out}${check_err}")
       endif ()
+    endif ()
+  endif ()
+  if (MOVED)
+    execute_process(COMMAND "${CHECKER}" --differ "${REFERENCE}" "${OUTPUT}"
+      RESULT_VARIABLE moved_code OUTPUT_VARIABLE moved_out ERROR_VARIABLE moved_err)
+    if (NOT moved_code EQUAL 0)
+      fail("the output did not move: ${moved_out}${moved_err}")
+    endif ()
+  endif ()
+  if (COMPARE)
+    string(REPLACE "|" ";" compare_list "${COMPARE_ARGS}")
+    execute_process(
+      COMMAND "${QUADSMOOTH}" ${compare_list}
+      WORKING_DIRECTORY "${CASE_DIR}"
+      RESULT_VARIABLE compare_code OUTPUT_VARIABLE compare_out ERROR_VARIABLE compare_err)
+    if (NOT compare_code EQUAL 0 OR NOT EXISTS "${CASE_DIR}/reference.vtp")
+      fail("the comparison run (${COMPARE_ARGS}) failed with ${compare_code}:\n${compare_err}")
+    endif ()
+    execute_process(COMMAND "${CHECKER}" --${COMPARE} "${OUTPUT}" "${CASE_DIR}/reference.vtp"
+      RESULT_VARIABLE same_code OUTPUT_VARIABLE same_out ERROR_VARIABLE same_err)
+    if (NOT same_code EQUAL 0)
+      fail("against the run with ${COMPARE_ARGS}: ${same_out}${same_err}")
     endif ()
   endif ()
   if (METRICS)

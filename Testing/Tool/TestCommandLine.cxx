@@ -2,8 +2,13 @@
 #include "CommandLine.h"
 #include "FileFormats.h"
 
+#include "vtkNew.h"
+
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -273,4 +278,82 @@ TEST(CommandLine, CompareErrors)
   ExpectError(Parse({ "compare", "a.vtp", "--out", "" }), "--out");
   // "compare" is a subcommand only as the first argument.
   ExpectError(Parse({ "a.vtp", "compare" }), "output 'compare' has no extension");
+}
+
+TEST(CommandLine, RealOptionsTakeTheFiltersRanges)
+{
+  // Each real option accepts exactly its setting's clamp range in the filter (so the tool
+  // never runs a clamped value it was not given), rejects what lies outside with one line
+  // naming the option and the range, and the help gives the range too.
+  vtkNew<vtkElasticQuadSmoother> f;
+  struct Row
+  {
+    const char* Option;
+    double Minimum, Maximum;
+    const char* HelpRange; // as --help writes it ("" when unbounded above)
+  };
+  const Row rows[] = {
+    { "--tolerance", f->GetConvergenceToleranceMinValue(), f->GetConvergenceToleranceMaxValue(), "" },
+    { "--relaxation", f->GetRelaxationFactorMinValue(), f->GetRelaxationFactorMaxValue(), "0.01..1" },
+    { "--diagonal-weight", f->GetDiagonalWeightMinValue(), f->GetDiagonalWeightMaxValue(), "0..1e6" },
+    { "--distortion-bound", f->GetDistortionBoundMinValue(), f->GetDistortionBoundMaxValue(), "" },
+    { "--feature-angle", f->GetFeatureAngleMinValue(), f->GetFeatureAngleMaxValue(), "0..180" },
+    { "--shape-weight", f->GetDiagonalShapeWeightMinValue(), f->GetDiagonalShapeWeightMaxValue(),
+      "0..1e6" },
+    { "--shape-exponent", f->GetDiagonalShapeExponentMinValue(),
+      f->GetDiagonalShapeExponentMaxValue(), "1..4" },
+    { "--shape-phase-threshold", f->GetShapePhaseThresholdMinValue(),
+      f->GetShapePhaseThresholdMaxValue(), "" },
+    { "--side-stiffness-c", f->GetSideStiffnessCMinValue(), f->GetSideStiffnessCMaxValue(),
+      "0..100" },
+    { "--side-stiffness-d", f->GetSideStiffnessDMinValue(), f->GetSideStiffnessDMaxValue(),
+      "0..10" },
+  };
+  const std::string help = quadsmooth::UsageText();
+  auto text = [](double x) {
+    std::ostringstream s;
+    s << std::setprecision(17) << x;
+    return s.str();
+  };
+  for (const Row& row : rows)
+  {
+    SCOPED_TRACE(row.Option);
+    EXPECT_EQ(Parse({ row.Option, text(row.Minimum), "in.vtp", "out.vtp" }).What, ParseResult::Run);
+    ExpectError(Parse({ row.Option, text(std::nextafter(row.Minimum, -HUGE_VAL)), "in.vtp",
+                  "out.vtp" }),
+      std::string("for ") + row.Option + ": expected ");
+    const bool bounded = row.Maximum < VTK_DOUBLE_MAX;
+    if (bounded)
+    {
+      EXPECT_EQ(Parse({ row.Option, text(row.Maximum), "in.vtp", "out.vtp" }).What, ParseResult::Run);
+      ExpectError(Parse({ row.Option, text(std::nextafter(row.Maximum, HUGE_VAL)), "in.vtp",
+                    "out.vtp" }),
+        std::string("for ") + row.Option + ": expected a number from ");
+      const std::size_t at = help.find(std::string("  ") + row.Option + " ");
+      ASSERT_NE(at, std::string::npos);
+      EXPECT_NE(help.substr(at, 200).find(row.HelpRange), std::string::npos)
+        << "the help of " << row.Option << " does not give its range " << row.HelpRange;
+    }
+    else
+    {
+      EXPECT_EQ(Parse({ row.Option, "1e300", "in.vtp", "out.vtp" }).What, ParseResult::Run);
+    }
+    for (const char* absurd : { "nan", "inf", "-inf" })
+    {
+      ExpectError(Parse({ row.Option, absurd, "in.vtp", "out.vtp" }),
+        std::string("invalid value '") + absurd + "' for " + row.Option);
+    }
+  }
+  // compare's weight lists take the ranges of their settings.
+  for (const char* list : { "--diagonal-weights", "--shape-weights" })
+  {
+    SCOPED_TRACE(list);
+    EXPECT_EQ(Parse({ "compare", "a.vtp", list, "0,1e6" }).What, ParseResult::Run);
+    ExpectError(Parse({ "compare", "a.vtp", list, "0,1e300" }),
+      std::string("invalid value '0,1e300' for ") + list + ": expected comma-separated numbers, each a number from 0 to 1e6");
+  }
+  ExpectError(Parse({ "compare", "a.vtp", "--tradeoff-max-sweeps", "1e300" }),
+    "--tradeoff-max-sweeps");
+  ExpectError(Parse({ "compare", "a.vtp", "--tradeoff-max-sweeps", "2147483648" }),
+    "--tradeoff-max-sweeps");
 }

@@ -2,6 +2,8 @@
 
 #include "FileFormats.h"
 
+#include "vtkNew.h"
+
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <sstream>
 
 namespace quadsmooth
 {
@@ -170,26 +173,61 @@ OptionSpec IntegerOption(const char* name, long long minValue, long long maxValu
           } };
 }
 
-// An option whose value must be a real number in [minValue, maxValue], stored in `field`.
-OptionSpec RealOption(const char* name, double minValue, double maxValue, const char* expected,
-  std::optional<double> Options::*field)
+// A bound as the help text writes it: 1e6, not 1e+06.
+std::string BoundText(double value)
+{
+  std::ostringstream text;
+  text << value;
+  std::string s = text.str();
+  for (const char* padded : { "e+0", "e+", "e-0" })
+  {
+    const std::size_t at = s.find(padded);
+    if (at != std::string::npos)
+    {
+      s.replace(at, std::char_traits<char>::length(padded), padded[1] == '-' ? "e-" : "e");
+      break;
+    }
+  }
+  return s;
+}
+
+// The range of a real setting of the filter: its vtkSetClampMacro bounds, so that the tool
+// rejects exactly the values the filter would clamp, in the filter's own numbers. No upper
+// bound is written as ">= min".
+struct RealRange
+{
+  double Minimum;
+  double Maximum;
+  std::string Text() const
+  {
+    return Maximum >= VTK_DOUBLE_MAX ? "a finite number >= " + BoundText(Minimum)
+                                     : "a number from " + BoundText(Minimum) + " to " +
+        BoundText(Maximum);
+  }
+  double UpperBound() const { return Maximum >= VTK_DOUBLE_MAX ? HUGE_VAL : Maximum; }
+};
+
+// An option whose value must be a real number in `range`, stored in `field`.
+OptionSpec RealOption(const char* name, const RealRange& range, std::optional<double> Options::*field)
 {
   return { name, true, [=](Options& o, const std::string& v) -> std::string {
             double x = 0;
-            if (!ParseReal(v, minValue, maxValue, x))
+            if (!ParseReal(v, range.Minimum, range.UpperBound(), x))
             {
-              return BadValue(name, v, expected);
+              return BadValue(name, v, range.Text().c_str());
             }
             o.*field = x;
             return {};
           } };
 }
 
-// A comma-separated list of weights >= 0 (a compare sweep), or 'none' for no sweep.
-OptionSpec WeightListOption(const char* name, std::vector<double> Options::*field)
+// A comma-separated list of weights in `range` (a compare sweep), or 'none' for no sweep.
+OptionSpec WeightListOption(
+  const char* name, const RealRange& range, std::vector<double> Options::*field)
 {
   return { name, true, [=](Options& o, const std::string& v) -> std::string {
-            const char* expected = "comma-separated finite numbers >= 0, or 'none'";
+            const std::string expected = "comma-separated numbers, each " + range.Text() +
+              ", or 'none'";
             std::vector<double>& weights = o.*field;
             weights.clear();
             if (v == "none")
@@ -199,14 +237,14 @@ OptionSpec WeightListOption(const char* name, std::vector<double> Options::*fiel
             std::vector<std::string> items;
             if (!SplitList(v, items))
             {
-              return BadValue(name, v, expected);
+              return BadValue(name, v, expected.c_str());
             }
             for (const auto& item : items)
             {
               double w = 0;
-              if (!ParseReal(item, 0.0, HUGE_VAL, w))
+              if (!ParseReal(item, range.Minimum, range.UpperBound(), w))
               {
-                return BadValue(name, v, expected);
+                return BadValue(name, v, expected.c_str());
               }
               weights.push_back(w);
             }
@@ -220,8 +258,32 @@ OptionSpec OnlyFor(int commands, OptionSpec spec)
   return spec;
 }
 
+// The ranges of the filter's real settings, read from a filter (vtkSetClampMacro's
+// Get<Setting>MinValue/MaxValue are members).
+struct FilterRanges
+{
+  RealRange Tolerance, Relaxation, DiagonalWeight, DistortionBound, FeatureAngle, ShapeWeight,
+    ShapeExponent, ShapePhaseThreshold, SideStiffnessC, SideStiffnessD;
+};
+
+FilterRanges RangesOfTheFilter()
+{
+  vtkNew<vtkElasticQuadSmoother> f;
+  return { { f->GetConvergenceToleranceMinValue(), f->GetConvergenceToleranceMaxValue() },
+    { f->GetRelaxationFactorMinValue(), f->GetRelaxationFactorMaxValue() },
+    { f->GetDiagonalWeightMinValue(), f->GetDiagonalWeightMaxValue() },
+    { f->GetDistortionBoundMinValue(), f->GetDistortionBoundMaxValue() },
+    { f->GetFeatureAngleMinValue(), f->GetFeatureAngleMaxValue() },
+    { f->GetDiagonalShapeWeightMinValue(), f->GetDiagonalShapeWeightMaxValue() },
+    { f->GetDiagonalShapeExponentMinValue(), f->GetDiagonalShapeExponentMaxValue() },
+    { f->GetShapePhaseThresholdMinValue(), f->GetShapePhaseThresholdMaxValue() },
+    { f->GetSideStiffnessCMinValue(), f->GetSideStiffnessCMaxValue() },
+    { f->GetSideStiffnessDMinValue(), f->GetSideStiffnessDMaxValue() } };
+}
+
 const std::vector<OptionSpec>& OptionTable()
 {
+  static const FilterRanges ranges = RangesOfTheFilter();
   static const std::vector<OptionSpec> table = {
     { "--size-array", true,
       [](Options& o, const std::string& v) -> std::string {
@@ -265,17 +327,18 @@ const std::vector<OptionSpec>& OptionTable()
         return {};
       } },
     IntegerOption("--max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::MaxSweeps),
-    RealOption("--tolerance", 0.0, HUGE_VAL, "a finite number >= 0", &Options::Tolerance),
+    RealOption("--tolerance", ranges.Tolerance, &Options::Tolerance),
     IntegerOption(
       "--quality-patience", 0, INT_MAX, "an integer >= 0", &Options::QualityPatience),
     // The filter clamps to [0, 1024]; saying so beats silently using a different count.
     IntegerOption("--threads", 0, 1024, "an integer from 0 (all cores) to 1024", &Options::Threads),
-    // Same range as the filter's clamp, so what is printed in the metrics is what ran.
-    RealOption("--relaxation", 0.01, 1.0, "a number from 0.01 to 1", &Options::Relaxation),
-    RealOption(
-      "--diagonal-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DiagonalWeight),
-    RealOption(
-      "--distortion-bound", 0.0, HUGE_VAL, "a finite number >= 0", &Options::DistortionBound),
+    // The real options take the filter's clamp ranges, so what the metrics print is what
+    // was asked for.
+    RealOption("--relaxation", ranges.Relaxation, &Options::Relaxation),
+    RealOption("--diagonal-weight", ranges.DiagonalWeight, &Options::DiagonalWeight),
+    RealOption("--distortion-bound", ranges.DistortionBound, &Options::DistortionBound),
+    RealOption("--side-stiffness-c", ranges.SideStiffnessC, &Options::SideStiffnessC),
+    RealOption("--side-stiffness-d", ranges.SideStiffnessD, &Options::SideStiffnessD),
     { "--no-untangling", false,
       [](Options& o, const std::string&) -> std::string {
         o.NoUntangling = true;
@@ -286,14 +349,12 @@ const std::vector<OptionSpec>& OptionTable()
         o.SlideBoundary = true;
         return {};
       } },
-    // The filter's clamp, so what the metrics print is what ran.
-    RealOption("--feature-angle", 0.0, 180.0, "a number from 0 to 180", &Options::FeatureAngle),
-    RealOption("--shape-weight", 0.0, HUGE_VAL, "a finite number >= 0", &Options::ShapeWeight),
-    RealOption("--shape-exponent", 1.0, 4.0, "a number from 1 to 4", &Options::ShapeExponent),
+    RealOption("--feature-angle", ranges.FeatureAngle, &Options::FeatureAngle),
+    RealOption("--shape-weight", ranges.ShapeWeight, &Options::ShapeWeight),
+    RealOption("--shape-exponent", ranges.ShapeExponent, &Options::ShapeExponent),
     IntegerOption(
       "--shape-phase", 0, INT_MAX, "an integer >= 0", &Options::ShapePhaseSweeps),
-    RealOption("--shape-phase-threshold", 0.0, HUGE_VAL, "a finite number >= 0",
-      &Options::ShapePhaseThreshold),
+    RealOption("--shape-phase-threshold", ranges.ShapePhaseThreshold, &Options::ShapePhaseThreshold),
     { "--preset", true,
       [](Options& o, const std::string& v) -> std::string {
         if (v != "paper")
@@ -364,8 +425,10 @@ const std::vector<OptionSpec>& OptionTable()
         return {};
       },
       ForCompare },
-    OnlyFor(ForCompare, WeightListOption("--diagonal-weights", &Options::TradeoffWeights)),
-    OnlyFor(ForCompare, WeightListOption("--shape-weights", &Options::ShapeTradeoffWeights)),
+    OnlyFor(ForCompare,
+      WeightListOption("--diagonal-weights", ranges.DiagonalWeight, &Options::TradeoffWeights)),
+    OnlyFor(ForCompare,
+      WeightListOption("--shape-weights", ranges.ShapeWeight, &Options::ShapeTradeoffWeights)),
     OnlyFor(ForCompare,
       IntegerOption(
         "--tradeoff-max-sweeps", 0, INT_MAX, "an integer >= 0", &Options::TradeoffMaxSweeps)),
@@ -652,22 +715,28 @@ Options (before or after the paths; '--name=value' also works):
                           methods"; their comparison on the sample meshes: docs/results.md)
   --sweep MODE            colored-gauss-seidel (default, parallel), gauss-seidel
                           (sequential) or jacobi (parallel, many more sweeps)
-  --max-sweeps N          sweep cap (filter default 5000)
-  --tolerance T           stop when every move is below T times the local size
-                          (filter default 1e-4)
+  --max-sweeps N          sweep cap, an integer >= 0 (filter default 5000)
+  --tolerance T           stop when every move is below T times the local size, >= 0
+                          (filter default 1e-4; 0 sweeps to the cap or the quality stop)
   --quality-patience N    keep the best sweep by measured quality and stop once its
                           gain over the last N sweeps is at most 1 % of its gain so far;
-                          0 = sweep to the tolerance (filter default 10)
+                          0 = sweep to the tolerance (an integer >= 0, filter default 10)
   --threads N             worker threads, 0 = all cores (default)
   --relaxation W          fraction of each Newton step taken in a Jacobi sweep, 0.01..1
                           (filter default 0.5)
-  --diagonal-weight M     diagonal spring weight m_d (filter default 0.5)
+  --diagonal-weight M     diagonal spring weight m_d, 0..1e6 (filter default 0.5; from
+                          about 1e4 on the diagonals outweigh the sides entirely)
+  --side-stiffness-c C    c of the side stiffness 1 + exp(c(|1 - L/l| - d)), 0..100
+                          (filter default 1, the paper's)
+  --side-stiffness-d D    d of the same, the strain from which sides stiffen, 0..10
+                          (filter default 0, the paper's)
   --no-diagonal-rescaling do not rescale ideal diagonals to the desired sizes
   --no-oscillation-damping
                           every vertex takes its full step, as in the paper (default:
                           damp vertices that swing back and forth; not in the paper)
   --distortion-bound B    no move may raise a quad's Oddy distortion above both the worst
-                          around the moving vertex and B (filter default 2; not in the paper)
+                          around the moving vertex and B, >= 0 (filter default 2; not in
+                          the paper)
   --no-untangling         leave inverted input cells to the smoothing (default: untangle
                           them first; not in the paper)
   --slide-boundary        boundary nodes slide along the input's boundary polyline instead
@@ -675,14 +744,16 @@ Options (before or after the paths; '--name=value' also works):
                           30 degrees), fixed points, gmsh's geometric points (the ends of
                           its curves) and one node of each closed loop without a corner
                           stay (default: boundary fixed; not in the paper)
-  --feature-angle DEG     with --slide-boundary: the boundary turn that makes a corner
+  --feature-angle DEG     with --slide-boundary: the boundary turn that makes a corner,
+                          0..180
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
-                          m_d D + 1 + m_s D^p (default 0 = off; not in the paper)
+                          m_d D + 1 + m_s D^p, 0..1e6 (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)
-  --shape-phase N         N sweeps of the final shape phase: vertices of quads with Oddy
-                          distortion above --shape-phase-threshold (default 0.5) move to
-                          lower it where no size or growth error rises (default 0 = off;
-                          not in the paper)
+  --shape-phase N         N sweeps of the final shape phase (an integer >= 0): vertices of
+                          quads with Oddy distortion above --shape-phase-threshold (>= 0,
+                          default 0.5) move to lower it where no size or growth error
+                          rises; it ends early once no vertex moves (default 0 = off; not
+                          in the paper)
   --preset paper          the paper's method as printed: the distortion bound, the
                           oscillation damping, the quality stop (sweeps to the tolerance),
                           the untangling stage, the shape term and the shape phase off,
@@ -703,12 +774,13 @@ and every method in the plane p99 Oddy distortion against mean side size error, 
 Pareto front of all of them). It prints the table. Its own options:
   --out DIR               output folder (created if missing; files in it are replaced)
   --methods A,B,...       only these methods, in this order (default: all)
-  --diagonal-weights LIST m_d values of the trade-off sweep, e.g. 0,0.5,2, or 'none'
-                          (default 0,0.1,0.25,0.5,1,2,4)
-  --shape-weights LIST    m_s values of the shape sweep: the elastic method with m_d 0,
-                          the shape term m_s D^p and 20 shape-phase sweeps (or
+  --diagonal-weights LIST m_d values of the trade-off sweep, each 0..1e6, e.g. 0,0.5,2,
+                          or 'none' (default 0,0.1,0.25,0.5,1,2,4)
+  --shape-weights LIST    m_s values (each 0..1e6) of the shape sweep: the elastic method
+                          with m_d 0, the shape term m_s D^p and 20 shape-phase sweeps (or
                           --shape-phase N), or 'none' (default 0.25,0.5,1,2)
-  --tradeoff-max-sweeps N sweep cap of the trade-off runs only (large m_d settles slowly)
+  --tradeoff-max-sweeps N sweep cap of the trade-off runs only, an integer >= 0 (large m_d
+                          settles slowly)
   --no-figures            skip the PNG figures (no pvpython needed)
 The smoothing options above apply to every method (--diagonal-weight to the elastic row;
 the sweep sets its own); --method and --metrics do not apply to compare.

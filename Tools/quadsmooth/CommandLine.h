@@ -67,6 +67,8 @@ struct Options
   std::optional<int> Threads;
   std::optional<double> Relaxation;
   std::optional<double> DiagonalWeight;
+  std::optional<double> SideStiffnessC; // c and d of eq. (8)
+  std::optional<double> SideStiffnessD;
   std::optional<double> DistortionBound;
   std::optional<double> FeatureAngle;
   std::optional<double> ShapeWeight;

@@ -113,6 +113,14 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options, vtkPoly
   {
     smoother->SetDiagonalWeight(*options.DiagonalWeight);
   }
+  if (options.SideStiffnessC)
+  {
+    smoother->SetSideStiffnessC(*options.SideStiffnessC);
+  }
+  if (options.SideStiffnessD)
+  {
+    smoother->SetSideStiffnessD(*options.SideStiffnessD);
+  }
   if (options.DistortionBound)
   {
     smoother->SetDistortionBound(*options.DistortionBound);
