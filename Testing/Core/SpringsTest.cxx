@@ -165,7 +165,7 @@ TEST(Springs, ScaledSideSpringIsEMinusKTimesTheSpring)
   // is the unscaled spring bit for bit. Where the unscaled stiffness overflows (exponent
   // c (|1 - L/l| - d) = 2000 here), the scaled spring with k = that exponent is finite and
   // has the direction of the spring's pull: the stiffness is then e^-k + 1 ~ 1.
-  const std::uint64_t seed = TestSeed(405);
+  const std::uint64_t seed = TestSeed(408);
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int sample = 0; sample < 500; ++sample)
