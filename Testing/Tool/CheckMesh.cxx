@@ -9,7 +9,7 @@
 // With REFERENCE (the input mesh, any format quadsmooth reads) the points on the reference's
 // bounding box - the fixture grids' boundary - and the points where PINNED_ARRAY is non-zero
 // must be bit-for-bit unchanged: the tool's readers, conversion and writers must not round.
-// Every coordinate must be finite.
+// Every point of a quad must be finite.
 // --same and --differ compare the points of two meshes (.vtp or .vtk, or any format quadsmooth
 // reads) bit for bit: --same fails unless all are equal (e.g. one thread and two), --differ
 // unless one differs (an option that must change the result; a smoother that passes its
@@ -211,13 +211,21 @@ int main(int argc, char* argv[])
     return Fail(path + " has " + std::to_string(mesh->GetNumberOfPoints()) + " points, expected " +
       std::to_string(points));
   }
-  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  // (the points of the quads: an unused point passes through as it came, NaN included)
+  vtkIdType cellSize = 0;
+  const vtkIdType* cellPoints = nullptr;
+  vtkCellArray* cells = mesh->GetPolys();
+  for (cells->InitTraversal(); cells->GetNextCell(cellSize, cellPoints);)
   {
-    double p[3];
-    mesh->GetPoint(v, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    for (vtkIdType i = 0; i < cellSize; ++i)
     {
-      return Fail(path + ": point " + std::to_string(v) + " has a non-finite coordinate");
+      double p[3];
+      mesh->GetPoint(cellPoints[i], p);
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      {
+        return Fail(path + ": point " + std::to_string(cellPoints[i]) +
+          " of a quad has a non-finite coordinate");
+      }
     }
   }
   if (mesh->GetNumberOfPolys() != quads || mesh->GetPolys()->IsHomogeneous() != 4)
