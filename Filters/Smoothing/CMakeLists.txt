@@ -9,14 +9,16 @@ set(private_sources
   PieceExchange.cxx
   PieceInput.cxx
   PieceOutput.cxx
-  RankAgreement.cxx)
+  RankAgreement.cxx
+  SettingsCheck.cxx)
 set(private_headers
   ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h
   PieceInput.h
   PieceOutput.h
-  RankAgreement.h)
+  RankAgreement.h
+  SettingsCheck.h)
 
 vtk_module_add_module(ElasticQuad::Smoothing
   CLASSES         ${classes}

@@ -10,6 +10,7 @@
 #include "PieceInput.h"
 #include "PieceOutput.h"
 #include "RankAgreement.h"
+#include "SettingsCheck.h"
 
 #include "Pipeline/PieceSmoothing.h"
 #include "Pipeline/SummaryRow.h"
@@ -518,6 +519,11 @@ int vtkElasticQuadSmoother::SmoothInput(
                   << " ranks: merge the blocks first (ParaView's Merge Blocks filter, "
                      "vtkMergeBlocks) into one mesh, which the ranks then smooth together, or "
                      "smooth the multiblock on one rank");
+    return 0;
+  }
+  if (const std::string problem = SettingOutOfRange(this); !problem.empty())
+  {
+    vtkErrorMacro(<< problem << "; the output is empty");
     return 0;
   }
   vtkMultiProcessController* controller = this->DistributedController(outputVector);

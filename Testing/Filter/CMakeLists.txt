@@ -11,6 +11,7 @@ add_executable(ElasticQuadFilterTests
   TestInputOrder.cxx
   TestOutputPorts.cxx
   TestGmshInput.cxx
+  TestSettingRanges.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE

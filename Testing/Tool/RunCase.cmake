@@ -16,10 +16,25 @@
 # -DSTDERR_MATCH=<regex>    success: must match stderr (e.g. a warning)
 # -DQUIET=1                 success: stderr must be empty
 # -DJSON_CHECK=<python expr on d>   success: must be true for the parsed metrics
+# -DMOVED=1                 success, with REFERENCE: OUTPUT's points must differ from the
+#                           input's (a smoother that passes its input through fails)
+# -DCOMPARE=same|differ -DCOMPARE_ARGS=<arguments separated by '|'>   success: a second run
+#                           with these arguments, which must write ${CASE_DIR}/reference.vtp
+#                           and succeed; OUTPUT's points must then be the same bit for bit
+#                           (same) or not (differ): the effect of an option, or its absence
 
 function(fail message)
   message(FATAL_ERROR "${message}\n--- command: ${QUADSMOOTH} ${ARGS}\n--- exit: ${code}\n"
     "--- stdout:\n${out}\n--- stderr:\n${err}")
+endfunction()
+
+# CheckMesh --same / --differ of the points of meshes a and b; a failure says `what` first.
+function(compare_points mode a b what)
+  execute_process(COMMAND "${CHECKER}" --${mode} "${a}" "${b}"
+    RESULT_VARIABLE points_code OUTPUT_VARIABLE points_out ERROR_VARIABLE points_err)
+  if (NOT points_code EQUAL 0)
+    fail("${what}: ${points_out}${points_err}")
+  endif ()
 endfunction()
 
 foreach (required QUADSMOOTH EXPECT CASE_DIR)
@@ -102,6 +117,21 @@ if (EXPECT STREQUAL "success")
         fail("output check failed: ${check_out}${check_err}")
       endif ()
     endif ()
+  endif ()
+  if (MOVED)
+    compare_points(differ "${REFERENCE}" "${OUTPUT}" "the output did not move")
+  endif ()
+  if (COMPARE)
+    string(REPLACE "|" ";" compare_list "${COMPARE_ARGS}")
+    execute_process(
+      COMMAND "${QUADSMOOTH}" ${compare_list}
+      WORKING_DIRECTORY "${CASE_DIR}"
+      RESULT_VARIABLE compare_code OUTPUT_VARIABLE compare_out ERROR_VARIABLE compare_err)
+    if (NOT compare_code EQUAL 0 OR NOT EXISTS "${CASE_DIR}/reference.vtp")
+      fail("the comparison run (${COMPARE_ARGS}) failed with ${compare_code}:\n${compare_err}")
+    endif ()
+    compare_points(${COMPARE} "${OUTPUT}" "${CASE_DIR}/reference.vtp"
+      "against the run with ${COMPARE_ARGS}")
   endif ()
   if (METRICS)
     if (NOT EXISTS "${METRICS}")
