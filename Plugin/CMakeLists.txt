@@ -38,3 +38,21 @@ paraview_add_plugin(ElasticQuadSmoothing
   MODULES            ElasticQuad::Smoothing ElasticQuad::IOGmsh
   SERVER_MANAGER_XML ElasticQuadSmoother.xml GmshFiles.xml
   XML_DOCUMENTATION  ${elasticquad_plugin_help})
+
+if (elasticquad_plugin_help)
+  # ParaView 5.11's paraview_client_documentation() lists the XML files among its DEPENDS
+  # through a variable it never sets, and the .qch depends on that step only by target, so an
+  # edited XML left the help pages (and the .qch embedded in the plugin) as they were first
+  # made: an incremental build tested and shipped stale help. Add the file-level
+  # dependencies to the same custom commands (APPEND works on outputs of this directory).
+  set(elasticquad_help_dir "${CMAKE_CURRENT_BINARY_DIR}/paraview_help")
+  add_custom_command(
+    OUTPUT "${elasticquad_help_dir}/ElasticQuadSmoothing_doc.xslt"
+    APPEND
+    DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ElasticQuadSmoother.xml"
+            "${CMAKE_CURRENT_SOURCE_DIR}/GmshFiles.xml")
+  add_custom_command(
+    OUTPUT "${elasticquad_help_dir}/ElasticQuadSmoothing.qch"
+    APPEND
+    DEPENDS "${elasticquad_help_dir}/ElasticQuadSmoothing_doc.xslt")
+endif ()
