@@ -3,59 +3,49 @@
     <!-- The panel: properties are listed in the order of the groups at the end (ParaView
          puts a group's members together at its first member, so the XML order below is the
          panel order too). Experts' knobs are panel_visibility="advanced" (the gear button).
-         A property is shown only where it acts: Relaxation Factor for Jacobi, the springs
-         for Method Elastic, the per-vertex solve settings for every method but Laplacian
-         (whose target is closed-form), Number Of Threads for the parallel sweep modes.
-         Testing/Python/TestPlugin.py checks the groups and these rules. -->
+         A property is shown only where it acts: Size Smoothing Rings when the size comes
+         from the mesh, Feature Angle with Boundary Sliding, Relaxation Factor for Jacobi, the
+         springs for Method Elastic, the per-vertex solve settings for every method but
+         Laplacian (whose target is closed-form), the paper's omissions while Paper Preset is
+         off. Testing/Python/TestPlugin.py checks the groups and these rules, TestPanelInGUI.py
+         the panel the GUI builds from them.
+         The help page (the "?" button) is made from the <Documentation> texts by ParaView's
+         XSL, which copies them as plain text into one block: markup is not kept, so the
+         filter's text is in short parts that each start with what they are about. -->
     <SourceProxy name="ElasticQuadSmoother"
                  class="vtkElasticQuadSmoother"
                  label="Elastic Quad Smoother">
       <Documentation
         long_help="Move the interior vertices of a planar quad mesh so that element sides follow a size field and elements become well shaped: nonlinear side and diagonal springs (Blecua and Falco) or one of four baseline rules."
         short_help="Smooth a planar quad mesh towards a size field.">
-        Moves the interior vertices of a planar quadrilateral mesh so that element sides
-        follow a desired size field and elements become well shaped; the topology never
-        changes. The default method, Elastic (C. Blecua and A. Falco), makes every quad side
-        a spring whose rest length comes from the size field and every diagonal a spring
-        whose rest length minimises the Oddy distortion of its quad and whose stiffness grows
-        with that distortion; Laplacian, Giuliani, Giuliani (Sarrate-Huerta) and Product are
-        the baselines the paper compares against (see Method). Each vertex is solved on its
-        own, in sweeps over the mesh (see Sweep Mode), until every vertex's move falls below
-        Convergence Tolerance, the measured quality has not improved for Quality Patience
-        sweeps, or Maximum Number Of Sweeps is reached.
-        Input: a vtkPolyData or vtkUnstructuredGrid (RedistributeDataSet's output, say) of
-        quads lying in one plane (any plane), with an optional one-component point array
-        giving the desired side length at every vertex (Size Source). The triangles of a
-        quad-dominant mesh are smoothed with the quads (the baselines leave their points
-        fixed); vertex and line cells pass through and their points never move. On pvserver
-        or pvbatch with several ranks the whole mesh is smoothed as one, the ranks sharing
-        the sweeps: the result is the serial one. The output is of the input's type.
-        Vertices on the boundary (edges used by a single cell) and vertices flagged in the
-        optional Fixed Points Array never move: their coordinates are copied exactly.
-        Clockwise quads are re-oriented, with a warning. Bad input (other cells,
-        sizes that are missing, zero, negative or not finite, coordinates that are not
-        finite, a non-planar mesh, a quad that names a point twice, an edge shared by more
-        than two quads) is reported as an error in the Output Messages window and gives an
-        empty output. A valid input never gives an inverted cell, and the result is the same
-        for any number of threads or ranks and any numbering of the input.
-        Output: the input with moved points (same precision as the input's) and its point,
-        cell and field data, plus the cell arrays OddyDistortion (the largest of the four
-        corner values 2(Q^2 - 1), Q = (|a|^2 + |b|^2) / (2 a x b) for the corner's edges a and
-        b; 0 for a square, 1e6 for an inverted corner), SideSizeError (the worst of the
-        cell's four |length - L| / L, L the mean desired size at the side's two ends) and
-        GrowthError (degrees: at interior vertices with exactly four edges, how far the size
-        change between two opposite edges differs from the size field's, the largest value
-        at the cell's corners; NaN where no corner qualifies), and the field array
-        QualitySummary, whose tuple 0 measures the input and tuple 1 the output, with the
-        components MeanOddyDistortion, P99OddyDistortion, MeanSideSizeError,
-        SidesWithin10Percent (fraction of sides within 10 % of their desired length),
-        MaxGrowthError, MeanAbsGrowthError (degrees), InvertedCells, Sweeps, Converged (1 if
-        the run ended on Convergence Tolerance or Quality Patience rather than on the sweep
-        cap), SmoothingSeconds (these three are 0 in tuple 0), MaxGrowthErrorStructured and
-        MeanAbsGrowthErrorStructured (degrees: the growth error at structured vertices only,
-        those with four edges whose four side neighbours have four edges too, as the paper
-        measures it). Show it in a Spreadsheet
-        view with Attribute: Field Data.
+        Moves the interior vertices of a planar quadrilateral mesh so that element sides take
+        their desired length and elements become well shaped; the topology never changes.
+        The default method, Elastic (C. Blecua and A. Falco), makes every side and diagonal a
+        nonlinear spring and solves each vertex's equilibrium in sweeps over the mesh; the
+        four other methods are the baselines the paper compares against.
+        INPUT: a vtkPolyData or vtkUnstructuredGrid of quads (triangles too) lying in one
+        plane; vertex and line cells pass through and their points never move. Optional: a
+        point array of desired side lengths (Size Array; without one the mesh's own size is
+        used) and a mask of points to keep (Fixed Points Array). Boundary points never move,
+        unless Boundary Sliding is on. Bad input is reported in the Output Messages window
+        and gives an empty output.
+        OUTPUT: the input with moved points (a valid input never gives an inverted cell) and
+        the cell arrays OddyDistortion (each cell's worst corner value 2(Q^2 - 1),
+        Q = (|a|^2 + |b|^2) / (2 a x b) for the corner's edges a and b: 0 for a square, 1e6
+        for an inverted corner), SideSizeError (the worst of the cell's |length - L| / L, L
+        the desired length of the side) and GrowthError (degrees: how far the size change
+        across each interior vertex with four edges differs from the size field's; NaN where
+        no corner has four edges), and the field array QualitySummary: tuple 0 measures the
+        input and tuple 1 the output (MeanOddyDistortion, P99OddyDistortion,
+        MeanSideSizeError, SidesWithin10Percent, MaxGrowthError, MeanAbsGrowthError,
+        InvertedCells, Sweeps, Converged, SmoothingSeconds, MaxGrowthErrorStructured and
+        MeanAbsGrowthErrorStructured, the last two at vertices whose neighbours all have four
+        edges, as the paper measures); a Spreadsheet view shows it with Attribute Field
+        Data.
+        MAIN SETTINGS: Size Source (where the desired lengths come from), Method, Sweep Mode,
+        and when to stop: Max Sweeps, Convergence Tolerance and Quality Patience. Paper
+        Preset runs the paper's method as printed. The result is the same for any number of
+        threads or ranks and any numbering of the input.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -67,18 +57,19 @@
           <DataType value="vtkPolyData" />
           <DataType value="vtkUnstructuredGrid" />
         </DataTypeDomain>
-        <!-- The size field is optional (a bare mesh gets its own local size), so its domain
-             must not make the filter unavailable. -->
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"
-                          optional="1" />
-        <!-- The mask is optional, so its domain must not make the filter unavailable. -->
-        <InputArrayDomain name="fixed_array" attribute_type="point" number_of_components="1"
+        <!-- The arrays Size Array and Fixed Points Array offer: one-component point arrays.
+             Both are optional (optional="1": an input without such an array can still be
+             smoothed). ParaView's help page prints every InputArrayDomain as "The dataset
+             must contain a field array (point) with 1 component(s)" whatever optional says;
+             one domain for both choosers prints it once, and the Documentation below says
+             what it means. -->
+        <InputArrayDomain name="point_arrays" attribute_type="point" number_of_components="1"
                           optional="1" />
         <Documentation>A vtkPolyData or vtkUnstructuredGrid of quads lying in one plane.
         Triangles are smoothed with the quads; vertex and line cells (gmsh writes its point
         and boundary line elements with the mesh) pass through unchanged and their points
-        never move. A point array of
-        desired side lengths is optional (Size Source).</Documentation>
+        never move. Point arrays are optional: the restriction below only says which arrays
+        Size Array and Fixed Points Array offer (one-component point arrays).</Documentation>
       </InputProperty>
 
       <!-- ================================== Size ================================== -->
@@ -95,7 +86,7 @@
           <Entry value="3" text="Constant" />
         </EnumerationDomain>
         <Documentation>Where the desired side length at each vertex comes from. Automatic
-        (default): the Size Array if the input has one, otherwise the mesh's own local size.
+        (default): the Size Array if the input has it, otherwise the mesh's own local size.
         Point Array: the Size Array, which must exist. Mesh: at each vertex the mean length of
         its sides, averaged over Size Smoothing Rings rings of neighbours, which keeps the
         mesh's grading and removes its cell-to-cell noise. Constant: Constant Size everywhere.
@@ -104,8 +95,17 @@
         used.</Documentation>
       </IntVectorProperty>
 
-      <!-- SetInputArrayToProcess(idx, port, connection, association, name). The full-length
-           default (";"-separated) carries idx 0 and prefers an array called "size". -->
+      <!-- SetInputArrayToProcess(idx, port, connection, association, name). Its default is
+           the full-length form (ParaView's own for a named array, as in its particle
+           tracker's): "size" when the input has such an array. Otherwise ParaView falls back
+           to the input's active array of the domain's attribute_type, then to the first entry
+           of the list: attribute_type names an attribute no array here can be
+           (HigherOrderDegrees: three components, and only higher-order cells, which the
+           filter does not take, have it), and the list, sorted by name, starts with the
+           "no array" entry "(none)" ("(" sorts before digits and letters). So the default
+           is "size" or "(none)" (the mesh's own size), never some other array (gmsh's node
+           tags, say): the vtkElasticQuadSmoother default. data_type: floating-point arrays
+           only (integer arrays are ids and flags, not lengths). -->
       <StringVectorProperty name="SizeArray"
                             label="Size Array"
                             command="SetInputArrayToProcess"
@@ -114,45 +114,59 @@
                             default_values_delimiter=";"
                             default_values="0;0;0;0;size"
                             animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+        <ArrayListDomain name="array_list" input_domain_name="point_arrays"
+                         attribute_type="HigherOrderDegrees" data_type="VTK_FLOAT VTK_DOUBLE"
+                         none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>One-component point array with the desired element side length at
-        each vertex; every value must be positive and finite. Defaults to the array named
-        "size"; an input without one gets the mesh's own size under Size Source Automatic
-        (another point array is used only when chosen here). A side's desired length
-        is the mean of the values at its two ends. Elastic and Product move the vertices
-        towards these sizes; Laplacian, Giuliani and Giuliani (Sarrate-Huerta) do not read
-        them in their rule, but every method uses them to scale Convergence Tolerance and the
-        per-vertex solve's tolerances, for Quality Patience's measure and for the output
-        quality arrays. Used when Size Source is Automatic (if the input has the array) or
-        Point Array.</Documentation>
+        <Documentation>One-component floating-point point array with the desired element
+        side length at each vertex; every value must be positive and finite. Default: the
+        array named "size" if the input has one, otherwise (none), which under Size Source
+        Automatic means the mesh's own size. A side's desired length is the mean of the
+        values at its two ends. Elastic and Product move the vertices towards these sizes;
+        Laplacian, Giuliani and Giuliani (Sarrate-Huerta) do not read them in their rule,
+        but every method uses them to scale Convergence Tolerance and the per-vertex solve's
+        tolerances, for Quality Patience's measure and for the output quality arrays. Used
+        when Size Source is Automatic or Point Array (hidden otherwise).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="SizeSource" values="0 1" />
-          <!-- Keep the XML default "size": without it ParaView would pick the input's first
-               point array, which may be anything (gmsh's node tags, say); an input without
-               a "size" array then gets the mesh's own size under Automatic. -->
-          <NoDefault />
         </Hints>
       </StringVectorProperty>
 
+      <!-- No max in the domain: ParaView 5.11 gives an integer with both ends a slider, and
+           the useful values (0 to a few) would be a sliver of 0..1000; the setter clamps to
+           1000 (vtkSetClampMacro). -->
       <IntVectorProperty name="SizeSmoothingRings"
                          label="Size Smoothing Rings"
                          command="SetSizeSmoothingRings"
                          number_of_elements="1"
                          default_values="2"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="20" />
-        <Documentation>For the mesh's own size (Size Source Mesh, or Automatic on an input
-        without a size array): how many rings of side neighbours each vertex's mean side
-        length is averaged over. 0 keeps every vertex's own mean side length; the default 2
-        keeps the mesh's grading and removes the cell-to-cell noise.</Documentation>
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>When the size comes from the mesh (Size Source Mesh, or Automatic
+        with Size Array (none) or an array the input does not have; hidden otherwise): how
+        many rings of side neighbours each vertex's mean side length is averaged over, from 0
+        to 1000. 0 keeps every vertex's own mean side length; the default 2 keeps the mesh's
+        grading and removes the cell-to-cell noise.</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="SizeSource" values="0 2" />
+          <!-- Mesh, or Automatic while Size Array names no array of the input (the
+               decorator's number_of_components="0": "(none)" or a name the input lacks). -->
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="SizeSource" value="2" />
+              <Expression type="and">
+                <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                         property="SizeSource" value="0" />
+                <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                         property="SizeArray" index="4"
+                                         number_of_components="0" />
+              </Expression>
+            </Expression>
+          </PropertyWidgetDecorator>
         </Hints>
       </IntVectorProperty>
 
@@ -161,7 +175,7 @@
                             command="SetConstantSize"
                             number_of_elements="1"
                             default_values="1">
-        <DoubleRangeDomain name="range" min="1e-300" />
+        <DoubleRangeDomain name="range" min="2.2250738585072014e-308" />
         <Documentation>Size Source Constant only: the desired side length at every vertex,
         in the mesh's units.</Documentation>
         <Hints>
@@ -170,26 +184,36 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <!-- ============================== Fixed Points ============================== -->
 
+      <!-- Default: GmshGeometricPoint (the gmsh Mesh Reader's mask of the nodes on gmsh's
+           geometric points) when the input has it, else "(none)": the same fallbacks as
+           Size Array's, for the same reasons (the samples' active scalars are "size", which
+           as a mask would pin every point). Any numeric type: a Calculator's mask is
+           double. -->
       <StringVectorProperty name="FixedPointsArray"
                             label="Fixed Points Array"
                             command="SetInputArrayToProcess"
                             number_of_elements="5"
                             element_types="0 0 0 0 2"
                             default_values_delimiter=";"
-                            default_values="1;0;0;0;None"
+                            default_values="1;0;0;0;GmshGeometricPoint"
                             animateable="0">
-        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="fixed_array"
-                         none_string="None">
+        <ArrayListDomain name="array_list" input_domain_name="point_arrays"
+                         attribute_type="HigherOrderDegrees" none_string="(none)">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>Optional one-component point array that pins vertices: where it is
-        non-zero the vertex never moves (its coordinates are copied exactly). None (the
-        default) pins no vertex; boundary vertices are always fixed either
-        way.</Documentation>
+        non-zero the vertex never moves (its coordinates are copied exactly). Default:
+        GmshGeometricPoint when the input has it (the gmsh Mesh Reader writes it: 1 on the
+        nodes where gmsh's curves end, which keeps them in place with Boundary Sliding),
+        otherwise (none), which pins no vertex. Boundary vertices are fixed either way unless
+        Boundary Sliding is on.</Documentation>
       </StringVectorProperty>
+
+      <!-- ================================ Boundary ================================ -->
 
       <IntVectorProperty name="BoundarySliding"
                          label="Boundary Sliding"
@@ -213,8 +237,13 @@
                             default_values="30.0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180" />
-        <Documentation>With Boundary Sliding: a boundary point where the boundary turns by
-        more than this many degrees is a corner and stays fixed.</Documentation>
+        <Documentation>With Boundary Sliding (hidden without it): a boundary point where the
+        boundary turns by more than this many degrees, from 0 to 180, is a corner and stays
+        fixed.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="BoundarySliding" value="1" />
+        </Hints>
       </DoubleVectorProperty>
 
       <!-- ================================= Method ================================= -->
@@ -259,8 +288,12 @@
         is off for the run, and its property is hidden while this is on: the distortion
         guard (Distortion Bound), Oscillation Damping, the quality stop (Quality Patience:
         the run sweeps to Convergence Tolerance), Untangling, the diagonal shape term
-        (Diagonal Shape Weight) and the final shape phase (Shape Phase Sweeps). Every other property applies as set. Turning it off again
-        restores the hidden properties' own values. Off by default.</Documentation>
+        (Diagonal Shape Weight) and the final shape phase (Shape Phase Sweeps). Every other
+        property applies as set, Sweep Mode and Relaxation Factor included: the paper has two
+        procedures, its sequential one (Sweep Mode Gauss-Seidel) and its parallel one (Jacobi
+        with Relaxation Factor 1), and the default Colored Gauss-Seidel is neither, so choose
+        the one to reproduce. Turning the preset off again restores the hidden properties'
+        own values. Off by default.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="SweepMode"
@@ -350,27 +383,33 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <!-- c and d of the paper's eq. (8). The domains say what the formula is for (a side
+           stiffens, not softens, as its length error grows: c >= 0; d is a relative length
+           error: d >= 0); the setters take any value today (vtkSetMacro), so a script may
+           still set a negative one. -->
       <DoubleVectorProperty name="SideStiffnessC"
-                            label="Side Stiffness C"
+                            label="Side Stiffening Rate"
                             command="SetSideStiffnessC"
                             number_of_elements="1"
                             default_values="1.0"
                             panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
         <Documentation>c in the side spring stiffness E = 1 + exp(c (|1 - L/l| - d)) (the
         paper's eq. 8), L the side's desired length and l its current length: how fast a side
-        stiffens as its length departs from the desired one. 0 gives every side the constant
-        stiffness 2.</Documentation>
+        stiffens as its length departs from the desired one, 0 or more (default 1, the
+        paper's). 0 gives every side the constant stiffness 2.</Documentation>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="SideStiffnessD"
-                            label="Side Stiffness D"
+                            label="Side Stiffening Onset"
                             command="SetSideStiffnessD"
                             number_of_elements="1"
                             default_values="0.0"
                             panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
         <Documentation>d in the side spring stiffness E = 1 + exp(c (|1 - L/l| - d)) (the
-        paper's eq. 8): the relative length error |1 - L/l| at which the stiffening sets
-        in.</Documentation>
+        paper's eq. 8): the relative length error |1 - L/l|, 0 or more, beyond which the
+        exponential stiffening dominates (default 0, the paper's).</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="DiagonalRescaling"
@@ -407,7 +446,7 @@
       <!-- =========================== Sweeps and Stopping =========================== -->
 
       <IntVectorProperty name="MaximumNumberOfSweeps"
-                         label="Maximum Number Of Sweeps"
+                         label="Max Sweeps"
                          command="SetMaximumNumberOfSweeps"
                          number_of_elements="1"
                          default_values="5000">
@@ -444,7 +483,7 @@
         The rule does not stop while the best sweep still has an inverted cell. On graded
         meshes the side size error is lowest after a few dozen sweeps and rises again as the
         springs settle, so this gives a better mesh in fewer sweeps. 0 turns the rule off:
-        sweep until Convergence Tolerance or Maximum Number Of Sweeps, as the paper does, and
+        sweep until Convergence Tolerance or Max Sweeps, as the paper does, and
         output the last sweep.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
@@ -557,18 +596,20 @@
 
       <!-- ============================= Per-Vertex Solve ============================= -->
 
+      <!-- A plain entry: no max in the domain (ParaView 5.11 makes an integer with both ends
+           a slider); the setter clamps to 1000. -->
       <IntVectorProperty name="MaximumNewtonIterations"
-                         label="Maximum Newton Iterations"
+                         label="Max Newton Iterations"
                          command="SetMaximumNewtonIterations"
                          number_of_elements="1"
                          default_values="20"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="1000" />
-        <Documentation>Iteration cap of each vertex's solve in a sweep: the semi-smooth
-        Newton solve of the spring forces (Elastic), or the Newton minimisation of the
-        vertex objective (the distortion term of both Giuliani methods, Product). Not used
-        by Laplacian, whose
-        target is the neighbours' mean (hidden there).</Documentation>
+        <IntRangeDomain name="range" min="1" />
+        <Documentation>Iteration cap of each vertex's solve in a sweep, from 1 to 1000
+        (default 20): the semi-smooth Newton solve of the spring forces (Elastic), or the
+        Newton minimisation of the vertex objective (the distortion term of both Giuliani
+        methods, Product). Not used by Laplacian, whose target is the neighbours' mean
+        (hidden there).</Documentation>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="NewtonResidualTolerance"
@@ -597,16 +638,26 @@
 
       <!-- =============================== Performance =============================== -->
 
+      <!-- A plain entry: no max in the domain (see Max Newton Iterations); the setter
+           clamps to 1024. Shown for every sweep mode: under Gauss-Seidel the sweeps are
+           sequential, but untangling, the quality scoring of every sweep and the damping
+           still run on the threads. -->
       <IntVectorProperty name="NumberOfThreads"
                          label="Number Of Threads"
                          command="SetNumberOfThreads"
                          number_of_elements="1"
                          default_values="0"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="1024" />
-        <Documentation>Threads for the parallel sweep modes, Colored Gauss-Seidel and Jacobi
-        (Gauss-Seidel runs on one thread, and this is hidden there); 0 uses every core. The
-        result is the same bit for bit for any number of threads.</Documentation>
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Threads of the smoothing's parallel loops on each process (every
+        pvserver or pvbatch rank has its own), from 0 to 1024: the sweeps of Colored
+        Gauss-Seidel and Jacobi, and in every sweep mode untangling, the quality scoring
+        after each sweep (Quality Patience) and the oscillation damping; Gauss-Seidel's
+        sweeps themselves run one vertex after the other. 0 (the default) leaves the number
+        to VTK's thread backend: every core. The filter runs on the STDThread backend, or on
+        the one the environment variable VTK_SMP_BACKEND_IN_USE names (Sequential: one
+        thread). The result is the same bit for bit for any number of
+        threads.</Documentation>
       </IntVectorProperty>
 
       <!-- The groups, in panel order. A group's Hints apply to each of its properties. -->
@@ -618,6 +669,8 @@
       </PropertyGroup>
       <PropertyGroup label="Fixed Points">
         <Property name="FixedPointsArray" />
+      </PropertyGroup>
+      <PropertyGroup label="Boundary">
         <Property name="BoundarySliding" />
         <Property name="FeatureAngle" />
       </PropertyGroup>
@@ -665,11 +718,6 @@
       </PropertyGroup>
       <PropertyGroup label="Performance">
         <Property name="NumberOfThreads" />
-        <Hints>
-          <!-- The parallel sweep modes only: Gauss-Seidel is sequential. -->
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="SweepMode" value="1" inverse="1" />
-        </Hints>
       </PropertyGroup>
 
       <Hints>

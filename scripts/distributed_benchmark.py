@@ -17,7 +17,7 @@ cut = RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh]))
 cut.UpdatePipeline()
 smoother = ElasticQuadSmoother(Input=cut, NumberOfThreads=threads)  # noqa: F821
 if sweeps > 0:
-    smoother.MaximumNumberOfSweeps = sweeps
+    smoother.MaxSweeps = sweeps
     smoother.QualityPatience = 0
 start = time.time()
 smoother.UpdatePipeline()

@@ -60,8 +60,10 @@ const char* const SummaryComponentNames[] = { "MeanOddyDistortion", "P99OddyDist
 constexpr int NumberOfSummaryComponents =
   static_cast<int>(sizeof(SummaryComponentNames) / sizeof(SummaryComponentNames[0]));
 
-// The name the user chose for input array `index`, or "" if none was set (or "None", which
-// is what ParaView's array chooser sends for "no array").
+// The name the user chose for input array `index`, or "" if none was set or the name is one
+// of the "no array" entries of ParaView's array choosers: "None" (ParaView's usual one) or
+// "(none)" (the plugin's, Plugin/ElasticQuadSmoother.xml: it sorts before every array name,
+// which keeps the chooser's fallback default on it).
 std::string SelectedArrayName(vtkAlgorithm* algorithm, int index)
 {
   vtkInformationVector* arrays =
@@ -76,7 +78,7 @@ std::string SelectedArrayName(vtkAlgorithm* algorithm, int index)
     return {};
   }
   const std::string name = info->Get(vtkDataObject::FIELD_NAME());
-  return name == "None" ? std::string() : name;
+  return name == "None" || name == "(none)" ? std::string() : name;
 }
 
 // Turns the core's range loop into vtkSMPTools::For; an exception in a worker is carried

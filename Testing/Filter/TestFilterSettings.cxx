@@ -100,6 +100,42 @@ TEST(Settings, FixedPointsDoNotMove)
   EXPECT_FALSE(SamePointsBitwise(input, smoother->GetOutput(), { 11 }));
 }
 
+// The plugin's array choosers send "None" or "(none)" for "no array": neither may be taken for
+// an array name (a mask named so would be missing, an error).
+TEST(Settings, TheNoArrayEntriesSelectNoArray)
+{
+  auto input = ReadSampleMesh("plate_with_hole.vtp");
+  vtkNew<vtkElasticQuadSmoother> plain;
+  plain->SetInputData(input);
+  plain->SetMaximumNumberOfSweeps(20);
+  plain->Update();
+  for (const char* none : { "None", "(none)" })
+  {
+    vtkNew<vtkElasticQuadSmoother> smoother;
+    smoother->SetInputData(input);
+    smoother->SetMaximumNumberOfSweeps(20);
+    smoother->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, none);
+    smoother->Update();
+    ASSERT_EQ(smoother->GetOutput()->GetNumberOfPoints(), input->GetNumberOfPoints()) << none;
+    EXPECT_TRUE(SamePointsBitwise(plain->GetOutput(), smoother->GetOutput(),
+      AllPoints(input))) << none;
+  }
+  // "(none)" as the size array under Automatic: the mesh's own size, as for an input without
+  // one.
+  vtkNew<vtkElasticQuadSmoother> meshSize;
+  meshSize->SetInputData(input);
+  meshSize->SetMaximumNumberOfSweeps(20);
+  meshSize->SetSizeSourceToMesh();
+  meshSize->Update();
+  vtkNew<vtkElasticQuadSmoother> automatic;
+  automatic->SetInputData(input);
+  automatic->SetMaximumNumberOfSweeps(20);
+  automatic->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "(none)");
+  automatic->Update();
+  ASSERT_EQ(automatic->GetOutput()->GetNumberOfPoints(), input->GetNumberOfPoints());
+  EXPECT_TRUE(SamePointsBitwise(meshSize->GetOutput(), automatic->GetOutput(), AllPoints(input)));
+}
+
 TEST(Settings, ATiltedPlaneSmoothsLikeTheXYPlane)
 {
   auto flat = MakeGrid(6, 5, 0.3);

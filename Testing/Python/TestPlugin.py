@@ -36,7 +36,8 @@ elasticquad = checks.attempt("import elasticquad", lambda: __import__("elasticqu
 # exactly where it does not act.
 PANEL_GROUPS = [
     ("Size", ["SizeSource", "SizeArray", "SizeSmoothingRings", "ConstantSize"]),
-    ("Fixed Points", ["FixedPointsArray", "BoundarySliding", "FeatureAngle"]),
+    ("Fixed Points", ["FixedPointsArray"]),
+    ("Boundary", ["BoundarySliding", "FeatureAngle"]),
     ("Method", ["Method", "PaperPreset", "SweepMode", "RelaxationFactor"]),
     ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
@@ -64,16 +65,18 @@ PAPER_PRESET_OVERRIDES = {"QualityPatience", "OscillationDamping", "DistortionBo
                           "ShapePhaseThreshold"}
 
 
-def acts(name, method, mode, source, preset=0):
-    """Whether property `name` changes the result for this Method, SweepMode, SizeSource and
-    PaperPreset (Automatic counts as both the array and the mesh's size: which one depends on
-    the input)."""
+def acts(name, method, mode, source, preset=0, sliding=0, has_size=True):
+    """Whether property `name` changes the result for this Method, SweepMode, SizeSource,
+    PaperPreset and BoundarySliding, and whether the input has the array Size Array names
+    (Automatic takes it if there, otherwise the mesh's own size)."""
     if preset and name in PAPER_PRESET_OVERRIDES:
         return False
     if name == "SizeArray":
         return source in (AUTOMATIC, POINT_ARRAY)
     if name == "SizeSmoothingRings":
-        return source in (AUTOMATIC, MESH)
+        return source == MESH or (source == AUTOMATIC and not has_size)
+    if name == "FeatureAngle":
+        return bool(sliding)
     if name == "ConstantSize":
         return source == CONSTANT
     if name == "RelaxationFactor":
@@ -82,8 +85,8 @@ def acts(name, method, mode, source, preset=0):
         return method == ELASTIC
     if name in dict(PANEL_GROUPS)["Per-Vertex Solve"]:
         return method != LAPLACIAN  # Laplacian's target is closed-form
-    if name == "NumberOfThreads":
-        return mode != GAUSS_SEIDEL  # the sequential sweep
+    # NumberOfThreads acts in every sweep mode: under Gauss-Seidel untangling, the quality
+    # scoring and the damping still run on the threads.
     return True
 
 
@@ -97,12 +100,37 @@ def decorators(hints):
     return found
 
 
+# The properties a decorator may look at, and what this test knows of each.
+CONTROLLING = ("Method", "SweepMode", "SizeSource", "PaperPreset", "BoundarySliding",
+               "SizeArray")
+
+
 def shown(element, values):
-    """What a GenericDecorator in visibility mode decides for the controlling values."""
-    value = element.GetAttribute("value")
-    accepted = [value] if value is not None else (element.GetAttribute("values") or "").split()
-    match = str(values[element.GetAttribute("property")]) in accepted
+    """What a visibility decorator decides for the controlling values: a GenericDecorator on a
+    value (or, with number_of_components on SizeArray, on whether the input has the array it
+    names: 1 component if so, 0 if not), or a CompositeDecorator's and/or tree of them."""
+    if element.GetName() == "Expression":
+        parts = [shown(element.GetNestedElement(i), values)
+                 for i in range(element.GetNumberOfNestedElements())]
+        return all(parts) if element.GetAttribute("type") == "and" else any(parts)
+    if element.GetAttribute("type") == "CompositeDecorator":
+        return shown(element.GetNestedElement(0), values)
+    components = element.GetAttribute("number_of_components")
+    if components is not None:
+        match = (1 if values["HasSizeArray"] else 0) == int(components)
+    else:
+        value = element.GetAttribute("value")
+        accepted = [value] if value is not None else (element.GetAttribute("values") or "").split()
+        match = str(values[element.GetAttribute("property")]) in accepted
     return not match if element.GetAttribute("inverse") == "1" else match
+
+
+def decorator_leaves(element):
+    """The GenericDecorators of a decorator element (itself, or those of its composite tree)."""
+    if element.GetAttribute("type") == "GenericDecorator":
+        return [element]
+    return [leaf for i in range(element.GetNumberOfNestedElements())
+            for leaf in decorator_leaves(element.GetNestedElement(i))]
 
 
 def check_panel(proxy):
@@ -156,26 +184,37 @@ def check_panel(proxy):
         rules[name] = (decorators(smproxy.GetProperty(name).GetHints())
                        + decorators(group_hints.get(name)))
         for element in rules[name]:
-            checks.check("decorator of %s is a visibility GenericDecorator on Method, "
-                         "SweepMode or SizeSource" % name,
-                         element.GetAttribute("type") == "GenericDecorator"
-                         and element.GetAttribute("mode") == "visibility"
-                         and element.GetAttribute("property") in ("Method", "SweepMode",
-                                                                  "SizeSource", "PaperPreset"),
+            leaves = decorator_leaves(element)
+            checks.check("decorator of %s is a visibility GenericDecorator (or a composite of "
+                         "them) on %s" % (name, ", ".join(CONTROLLING)),
+                         element.GetAttribute("type") in ("GenericDecorator", "CompositeDecorator")
+                         and leaves and all(
+                             leaf.GetAttribute("mode") == "visibility"
+                             and leaf.GetAttribute("property") in CONTROLLING
+                             and (leaf.GetAttribute("property") != "SizeArray"
+                                  or (leaf.GetAttribute("number_of_components") is not None
+                                      and leaf.GetAttribute("index") == "4"))
+                             for leaf in leaves),
                          element.GetAttribute("type"))
     wrong = []
     for method in METHODS:
         for mode in SWEEP_MODES:
             for source in SIZE_SOURCES:
                 for preset in (0, 1):
-                    values = {"Method": method, "SweepMode": mode, "SizeSource": source,
-                              "PaperPreset": preset}
-                    for name, elements in rules.items():
-                        visible = all(shown(element, values) for element in elements)
-                        if visible != acts(name, method, mode, source, preset):
-                            wrong.append("%s %s under %s/%s/%s/preset %d" % (
-                                "shown" if visible else "hidden", name, METHODS[method],
-                                SWEEP_MODES[mode], SIZE_SOURCES[source], preset))
+                    for sliding in (0, 1):
+                        for has_size in (True, False):
+                            values = {"Method": method, "SweepMode": mode,
+                                      "SizeSource": source, "PaperPreset": preset,
+                                      "BoundarySliding": sliding, "HasSizeArray": has_size}
+                            for name, elements in rules.items():
+                                visible = all(shown(element, values) for element in elements)
+                                if visible != acts(name, method, mode, source, preset, sliding,
+                                                   has_size):
+                                    wrong.append("%s %s under %s/%s/%s/preset %d/sliding %d/%s" % (
+                                        "shown" if visible else "hidden", name,
+                                        METHODS[method], SWEEP_MODES[mode],
+                                        SIZE_SOURCES[source], preset, sliding,
+                                        "size array" if has_size else "no size array"))
     checks.check("each property is shown exactly where it acts", not wrong,
                  "%d wrong, e.g. %s" % (len(wrong), "; ".join(wrong[:6])))
 
@@ -194,6 +233,54 @@ def check_panel(proxy):
         checks.check("%s's documentation is self-contained" % name, not stale, stale)
 
 
+# Setters that take any value although the panel's domain has a bound (the domain says what the
+# formula is for, Plugin/ElasticQuadSmoother.xml); a clamp at the domain's bound passes too.
+UNCLAMPED_SETTERS = {"SideStiffnessC", "SideStiffnessD"}
+
+
+def check_ranges(smproxy, cls):
+    """Each range domain is the setter's clamp (vtkSetClampMacro): the same minimum, the same
+    maximum where the domain has one. An integer domain without a maximum is a plain entry
+    (ParaView 5.11 makes one with both ends a slider): the setter's cap, if any, must then be
+    named in the property's documentation."""
+    from vtkmodules.vtkCommonCore import VTK_INT_MAX
+
+    for i in range(smproxy.GetNumberOfPropertyGroups()):
+        group = smproxy.GetPropertyGroup(i)
+        for j in range(group.GetNumberOfProperties()):
+            prop = group.GetProperty(j)
+            name = smproxy.GetPropertyName(prop)
+            domain = prop.GetDomain("range")
+            if domain is None or not domain.IsA("vtkSMIntRangeDomain") \
+                    and not domain.IsA("vtkSMDoubleRangeDomain"):
+                continue
+            setter = getattr(cls, prop.GetCommand(), None)
+            getter = getattr(cls, "Get" + prop.GetCommand()[3:], None)
+            if not checks.check("%s's setter and getter exist" % name, setter and getter):
+                continue
+            integer = domain.IsA("vtkSMIntRangeDomain")
+            if domain.GetMinimumExists(0):
+                low = domain.GetMinimum(0)
+                probe = cls()
+                getattr(probe, prop.GetCommand())(low - 1 if integer else low - 1.0)
+                got = getattr(probe, "Get" + prop.GetCommand()[3:])()
+                checks.check("%s: the domain's minimum is the setter's" % name,
+                             got == low or (name in UNCLAMPED_SETTERS and got == low - 1),
+                             "domain %r, setter gives %r for %r" % (low, got, low - 1))
+            probe = cls()
+            huge = VTK_INT_MAX if integer else 1e300
+            getattr(probe, prop.GetCommand())(huge)
+            cap = getattr(probe, "Get" + prop.GetCommand()[3:])()
+            if domain.GetMaximumExists(0):
+                checks.check("%s: the domain's maximum is the setter's" % name,
+                             cap == domain.GetMaximum(0),
+                             "domain %r, setter caps at %r" % (domain.GetMaximum(0), cap))
+            elif integer and cap < huge:
+                doc = prop.GetDocumentation().GetDescription() if prop.GetDocumentation() else ""
+                checks.check("%s: a plain entry whose documentation names the setter's cap %d"
+                             % (name, cap), str(cap) in doc, doc)
+
+
 # pvbatch runs this script on rank 0 only, so under mpiexec one rank writes.
 mesh_file = eqtest.write_mesh(tempfile.mkdtemp(prefix="eqtest-pv-"))
 reader = OpenDataFile(mesh_file)
@@ -210,8 +297,19 @@ if "ElasticQuadSmoother" in globals() and reader is not None:
 if smoother is not None:
     checks.check("default SizeArray prefers 'size' over the first array",
                  list(smoother.SizeArray) == ["POINTS", "size"], list(smoother.SizeArray))
-    checks.check("default FixedPointsArray is None",
-                 list(smoother.FixedPointsArray)[-1] == "None", list(smoother.FixedPointsArray))
+    checks.check("default FixedPointsArray is (none) without GmshGeometricPoint",
+                 list(smoother.FixedPointsArray)[-1] == "(none)", list(smoother.FixedPointsArray))
+
+    # The choosers: Size Array offers floating-point arrays only ("fixed" is an int array),
+    # each starts with the "no array" entry, which sorts first.
+    def offered(name):
+        domain = smoother.GetProperty(name).SMProperty.GetDomain("array_list")
+        return [domain.GetString(i) for i in range(domain.GetNumberOfStrings())]
+    checks.check("Size Array offers (none) and the floating-point arrays",
+                 offered("SizeArray") == ["(none)", "size"], offered("SizeArray"))
+    checks.check("Fixed Points Array offers (none) and every one-component point array",
+                 offered("FixedPointsArray") == ["(none)", "fixed", "size"],
+                 offered("FixedPointsArray"))
 
     # Every property once: name -> (value to set, getter, expected getter value).
     settings = {
@@ -223,7 +321,7 @@ if smoother is not None:
         "Method": ("Giuliani (Sarrate-Huerta)", "GetMethod", 3),
         "SweepMode": ("Gauss-Seidel", "GetSweepMode", 1),
         "RelaxationFactor": (0.75, "GetRelaxationFactor", 0.75),
-        "MaximumNumberOfSweeps": (200, "GetMaximumNumberOfSweeps", 200),
+        "MaxSweeps": (200, "GetMaximumNumberOfSweeps", 200),
         "ConvergenceTolerance": (1e-5, "GetConvergenceTolerance", 1e-5),
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
@@ -236,12 +334,12 @@ if smoother is not None:
         "DiagonalShapeExponent": (3.0, "GetDiagonalShapeExponent", 3.0),
         "ShapePhaseSweeps": (4, "GetShapePhaseSweeps", 4),
         "ShapePhaseThreshold": (0.8, "GetShapePhaseThreshold", 0.8),
-        "SideStiffnessC": (1.5, "GetSideStiffnessC", 1.5),
-        "SideStiffnessD": (0.1, "GetSideStiffnessD", 0.1),
+        "SideStiffeningRate": (1.5, "GetSideStiffnessC", 1.5),
+        "SideStiffeningOnset": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),
         "DiagonalRescaling": (0, "GetDiagonalRescaling", False),
         "DiagonalJacobian": ("Paper secant", "GetDiagonalJacobian", 1),
-        "MaximumNewtonIterations": (25, "GetMaximumNewtonIterations", 25),
+        "MaxNewtonIterations": (25, "GetMaximumNewtonIterations", 25),
         "NewtonResidualTolerance": (1e-11, "GetNewtonResidualTolerance", 1e-11),
         "NewtonStepTolerance": (1e-9, "GetNewtonStepTolerance", 1e-9),
         "DistortionBound": (3.0, "GetDistortionBound", 3.0),
@@ -270,6 +368,8 @@ if smoother is not None:
                  "untested: %s" % sorted(set(smoother.ListProperties()) - {"Input"} - set(settings)))
 
     check_panel(smoother)
+    if cls is not None:
+        check_ranges(smoother.SMProxy, cls)
 
     for name, (value, _, _) in settings.items():
         checks.attempt("set %s" % name, lambda n=name, v=value: setattr(smoother, n, v))
