@@ -20,6 +20,8 @@ packages=(
   libbenchmark-dev time
   # the paraview GUI test and quadsmooth compare's figures run under a virtual X server
   xvfb xauth
+  # the GUI panel test reads the running GUI's widgets through PyQt5 (same Qt 5 as ParaView)
+  python3-pyqt5
   # the plugin's GUI help pages (Plugin/CMakeLists.txt, XML_DOCUMENTATION): Qt's xmlpatterns,
   # Qt5Help's CMake files and qhelpgenerator; build tools only, the plugin links no Qt
   qtxmlpatterns5-dev-tools qttools5-dev qttools5-dev-tools

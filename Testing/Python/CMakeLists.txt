@@ -132,3 +132,14 @@ elasticquad_python_test(Python.Distributed.paraview-gui.pvserver.mpi2
 set_tests_properties(Python.Distributed.paraview-gui.pvserver.mpi2 PROPERTIES PROCESSORS 2
   RUN_SERIAL ON ENVIRONMENT
   "${test_env};SERVER_ARGUMENTS=--disable-xdisplay-test;ELASTICQUAD_TEST_MESH=${PROJECT_SOURCE_DIR}/Data/l_shape.vtp")
+
+# (f) the panel, the result and the help as a new user meets them in the paraview GUI: the
+# widgets the GUI builds from the XML (their visibility rules, defaults, labels, plain
+# entries), Apply's colouring, the quality table in a spreadsheet view and the help page, on
+# a sample and on a gmsh mesh. The GUI's widgets are read with PyQt5 (python3-pyqt5).
+elasticquad_python_test(Python.Plugin.paraview-gui.panel
+  bash "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh"
+  "${XVFB_RUN_EXECUTABLE}" "${PARAVIEW_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPanelInGUI.py")
+set_tests_properties(Python.Plugin.paraview-gui.panel PROPERTIES RUN_SERIAL ON
+  FIXTURES_REQUIRED gmsh_meshes ENVIRONMENT
+  "${test_env};ELASTICQUAD_TEST_MESH=${PROJECT_SOURCE_DIR}/Data/plate_with_hole.vtp;ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh")
