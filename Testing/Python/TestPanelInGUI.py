@@ -101,6 +101,9 @@ def check_sample(app, qt, simple):
         return
     simple.Render(view)
     settle(app)
+    points = smoother.GetDataInformation().GetNumberOfPoints()
+    checks.check("Apply smoothed the sample with the defaults (no error, every point)",
+                 points == reader.GetDataInformation().GetNumberOfPoints() and points > 0, points)
 
     # The result, coloured by the cell quality the filter computes (the filter makes
     # OddyDistortion its active cell scalars, so Apply colours by it).
@@ -164,6 +167,11 @@ def check_sample(app, qt, simple):
     show_advanced(app, panel, QToolButton)
     checks.check("Size Array shows 'size' (no '(?)')", combo_text(panel, "SizeArray", QComboBox)
                  == "size", combo_text(panel, "SizeArray", QComboBox))
+    # The sample's active point scalars are "size": ParaView's fallback must not make it the
+    # mask (every point would be pinned).
+    checks.check("Fixed Points Array shows (none) on a mesh without GmshGeometricPoint",
+                 combo_text(panel, "FixedPointsArray", QComboBox) == "(none)",
+                 combo_text(panel, "FixedPointsArray", QComboBox))
     checks.check("Size Smoothing Rings is hidden while a size array is used",
                  visible(panel, "BoundarySliding", QWidget)
                  and not visible(panel, "SizeSmoothingRings", QWidget))
