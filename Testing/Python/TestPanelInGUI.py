@@ -13,20 +13,14 @@ ELASTICQUAD_GMSH_MESH (a gmsh .msh, from the gmsh.make_meshes fixture), ELASTICQ
 (receives OK or FAIL: the GUI turns no Python error into an exit code).
 """
 import os
-import time
 import traceback
 
+import eqgui
 import eqtest
+from eqgui import settle
 
 checks = eqtest.Checks("TestPanelInGUI")
 PANEL_LABEL_MAX_LINES = 2  # at ParaView's default dock width
-
-
-def settle(app, seconds=0.5):
-    """Let the GUI handle its events (the panel and the decorators update on them)."""
-    end = time.time() + seconds
-    while time.time() < end:
-        app.processEvents()
 
 
 def smoother_panel(app, QWidget):
@@ -63,31 +57,9 @@ def combo_text(panel, name, QComboBox):
 
 
 def create_from_menu(app, simple, source):
-    """Create the filter on `source` as a user does: its entry in the Filters menu (Quad
-    Mesh), then the Properties panel's Apply button. (A filter created from Python counts as
-    applied: its Apply button stays off and ParaView does not show it as it shows a new
-    filter.) The new filter, or None."""
-    from PyQt5.QtWidgets import QMenu, QPushButton
-
-    simple.SetActiveSource(source)
-    settle(app)
-    menus = [m for m in app.allWidgets() if isinstance(m, QMenu) and m.objectName() == "menuFilters"]
-    actions = [a for m in menus for sub in m.findChildren(QMenu) if sub.title() == "Quad Mesh"
-               for a in sub.actions() if a.text().replace("&", "") == "Elastic Quad Smoother"]
-    if not checks.check("Filters > Quad Mesh > Elastic Quad Smoother", len(actions) >= 1,
-                        len(actions)):
-        return None
-    actions[0].trigger()
-    settle(app)
-    created = simple.GetActiveSource()
-    if not checks.check("the menu created the filter", created is not None
-                        and created.GetXMLName() == "ElasticQuadSmoother"):
-        return None
-    buttons = [b for b in app.allWidgets()
-               if isinstance(b, QPushButton) and b.objectName() == "Accept" and b.isVisible()]
-    if checks.check("Apply is up for the new filter", buttons and buttons[0].isEnabled()):
-        buttons[0].click()
-        settle(app, 2.0)
+    """The filter, created from the Filters menu and applied (eqgui.create_from_menu)."""
+    created, problem = eqgui.create_from_menu(app, simple, source)
+    checks.check("the filter created from the Filters menu and applied", not problem, problem)
     return created
 
 
@@ -261,12 +233,12 @@ def main():
 
     checks.attempt("LoadPlugin", lambda: simple.LoadPlugin(eqtest.plugin_path(), ns=vars(simple)))
     try:
-        from PyQt5.QtWidgets import (QApplication, QCheckBox, QComboBox, QLabel, QPushButton,
-                                     QSlider, QTableView, QToolButton, QWidget)
+        from PyQt5.QtWidgets import (QCheckBox, QComboBox, QLabel, QPushButton, QSlider,
+                                     QTableView, QToolButton, QWidget)
     except ImportError as error:
         checks.check("PyQt5 for the GUI's widgets (Debian: python3-pyqt5)", False, error)
         return
-    app = QApplication.instance()
+    app = eqgui.application()
     if not checks.check("the GUI's QApplication", app is not None):
         return
     qt = (QWidget, QLabel, QComboBox, QSlider, QToolButton, QPushButton, QCheckBox, QTableView)
