@@ -32,7 +32,12 @@ rows = list(db.execute("SELECT d.Data FROM FileNameTable n JOIN FileDataTable d 
                        "ON n.FileId = d.Id WHERE n.Name = ?", (PAGE,)))
 if checks.check("the help holds %s" % PAGE, len(rows) == 1, "%d pages of that name" % len(rows)):
     # Qt's qCompress: a 4-byte big-endian length, then zlib.
-    page = zlib.decompress(bytes(rows[0][0])[4:]).decode("utf-8")
+    raw = zlib.decompress(bytes(rows[0][0])[4:])
+    # The generated page names no charset, and the GUI's help browser reads it as Latin-1:
+    # a character outside ASCII in the XML's Documentation would show as mojibake.
+    checks.check("the page is plain ASCII", all(b < 128 for b in raw),
+                 [raw[i - 20:i + 4] for i, b in enumerate(raw) if b >= 128][:3])
+    page = raw.decode("utf-8")
     checks.check("the page is the filter's", "<title>Elastic Quad Smoother</title>" in page,
                  page[:200])
     missing = [label for label in LABELS if ">%s<" % label not in page]
