@@ -188,6 +188,9 @@ try:
                               ("%s as polydata" % mesh, surface),
                               ("%s with a ghost layer" % mesh, ghosts),
                               ("%s from a .pvtp" % mesh, parallel_file)):
+            # As Apply does in the GUI: the array defaults (Size Array "size", the serial
+            # run's) come from the updated input's arrays.
+            source.UpdatePipeline()
             smoother = ElasticQuadSmoother(  # noqa: F821 - from LoadPlugin
                 Input=source, BoundarySliding=int(sliding))
             smoother.UpdatePipeline()

@@ -42,8 +42,11 @@ def serial_run():
 
 def distributed_run():
     LoadPlugin(eqtest.plugin_path(), remote=True, ns=globals())
-    smoother = ElasticQuadSmoother(  # noqa: F821 - from LoadPlugin
-        Input=RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh_path])))
+    cut = RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh_path]))
+    # As Apply does in the GUI: the panel's array defaults (Size Array "size") come from the
+    # updated input's arrays.
+    cut.UpdatePipeline()
+    smoother = ElasticQuadSmoother(Input=cut)  # noqa: F821 - from LoadPlugin
     view = GetActiveViewOrCreate("RenderView")
     Show(smoother, view)
     Render(view)
