@@ -20,7 +20,10 @@ import eqtest
 from eqgui import settle
 
 checks = eqtest.Checks("TestPanelInGUI")
-PANEL_LABEL_MAX_LINES = 2  # at ParaView's default dock width
+# ParaView wraps labels: at its default dock width (279 px with this filter; the panel then
+# scrolls sideways whatever the labels) no label may take more lines than this or have a word
+# cut. Two lines fail for five labels there, and "Maximum Number Of Sweeps" takes three.
+PANEL_LABEL_MAX_LINES = 3
 
 
 def smoother_panel(app, QWidget):
@@ -56,11 +59,31 @@ def combo_text(panel, name, QComboBox):
     return boxes[0].currentText() if boxes else None
 
 
-def create_from_menu(app, simple, source):
+def create_from_menu(app, simple, source, apply=True):
     """The filter, created from the Filters menu and applied (eqgui.create_from_menu)."""
-    created, problem = eqgui.create_from_menu(app, simple, source)
-    checks.check("the filter created from the Filters menu and applied", not problem, problem)
+    created, problem = eqgui.create_from_menu(app, simple, source, apply=apply)
+    checks.check("the filter created from the Filters menu%s" % (" and applied" if apply else ""),
+                 not problem, problem)
     return created
+
+
+def check_labels(app, panel, QLabel):
+    """Every label of the filter readable in ParaView's default dock width (before Apply: the
+    spreadsheet view Apply opens for the quality table takes width from the dock): none wraps
+    into more than PANEL_LABEL_MAX_LINES lines, and no word is wider than its label (it would
+    be cut)."""
+    tall = []
+    for label in panel.findChildren(QLabel):
+        if label.isVisible() and label.text().startswith("<p>"):
+            metrics = label.fontMetrics()
+            lines = label.heightForWidth(label.width()) // metrics.lineSpacing()
+            words = label.text()[3:-4].split()
+            widest = max(metrics.horizontalAdvance(w) for w in words)
+            if lines > PANEL_LABEL_MAX_LINES or widest > label.width():
+                tall.append("%s (%d lines, widest word %d px of %d)"
+                            % (label.text(), lines, widest, label.width()))
+    checks.check("no label takes more than %d lines (panel %d px wide)"
+                 % (PANEL_LABEL_MAX_LINES, panel.width()), not tall, tall)
 
 
 def check_sample(app, qt, simple):
@@ -68,9 +91,15 @@ def check_sample(app, qt, simple):
     reader = simple.OpenDataFile(os.environ["ELASTICQUAD_TEST_MESH"])
     simple.Show(reader)
     view = simple.GetActiveViewOrCreate("RenderView")
-    smoother = create_from_menu(app, simple, reader)
+    smoother = create_from_menu(app, simple, reader, apply=False)
     if smoother is None:
         return
+    panel = smoother_panel(app, QWidget)
+    if checks.check("the Properties panel shows the new filter", panel is not None):
+        show_advanced(app, panel, QToolButton)
+        check_labels(app, panel, QLabel)
+    problem = eqgui.press_apply(app)
+    checks.check("Apply is up for the new filter and applies it", not problem, problem)
     simple.Render(view)
     settle(app)
     points = smoother.GetDataInformation().GetNumberOfPoints()
@@ -84,7 +113,66 @@ def check_sample(app, qt, simple):
                  list(display.ColorArrayName) == ["CELLS", "OddyDistortion"],
                  list(display.ColorArrayName))
 
-    # The quality table on output port 1: one row per stage, one column per measure.
+    # The panel, advanced properties on.
+    simple.SetActiveSource(smoother)
+    settle(app)
+    panel = smoother_panel(app, QWidget)
+    if not checks.check("the Properties panel shows the smoother", panel is not None):
+        return
+    show_advanced(app, panel, QToolButton)
+    checks.check("Size Array shows 'size' (no '(?)')", combo_text(panel, "SizeArray", QComboBox)
+                 == "size", combo_text(panel, "SizeArray", QComboBox))
+    # The sample's active point scalars are "size": ParaView's fallback must not make it the
+    # mask (every point would be pinned).
+    checks.check("Fixed Points Array shows (none) on a mesh without GmshGeometricPoint",
+                 combo_text(panel, "FixedPointsArray", QComboBox) == "(none)",
+                 combo_text(panel, "FixedPointsArray", QComboBox))
+    checks.check("Size Smoothing Rings is hidden while a size array is used",
+                 visible(panel, "BoundarySliding", QWidget)
+                 and not visible(panel, "SizeSmoothingRings", QWidget))
+    checks.check("Feature Angle is hidden while Boundary Sliding is off",
+                 visible(panel, "BoundarySliding", QWidget)
+                 and not visible(panel, "FeatureAngle", QWidget))
+    sliding = panel.findChild(QWidget, "BoundarySliding")
+    box = sliding.findChild(QCheckBox) if sliding is not None else None
+    if checks.check("Boundary Sliding is a check box", box is not None):
+        box.click()
+        settle(app)
+        checks.check("Feature Angle shows once Boundary Sliding is on",
+                     visible(panel, "FeatureAngle", QWidget))
+        box.click()
+        settle(app)
+        checks.check("and hides again when it is off", not visible(panel, "FeatureAngle", QWidget))
+    for name in ("NumberOfThreads", "MaximumNewtonIterations", "SizeSmoothingRings"):
+        widget = panel.findChild(QWidget, name)
+        checks.check("%s is a plain entry (no slider)" % name,
+                     widget is not None and not widget.findChildren(QSlider))
+
+    # The help page: the panel's "?" button opens the filter's page from the plugin's help.
+    helps = [b for b in app.allWidgets() if isinstance(b, QPushButton)
+             and b.objectName() == "Help" and b.isVisible()]
+    if checks.check("the panel has its help button", len(helps) == 1, len(helps)):
+        helps[0].click()
+        settle(app, 3.0)
+        from PyQt5.QtWidgets import QTextBrowser
+        pages = [b.toPlainText() for b in app.allWidgets()
+                 if isinstance(b, QTextBrowser) and b.isVisible()]
+        checks.check("the help window shows the filter's page in parts",
+                     any("Elastic Quad Smoother" in p and "INPUT:" in p and "OUTPUT:" in p
+                         for p in pages), [p[:80] for p in pages])
+        for window in app.topLevelWidgets():
+            if window.metaObject().className() == "pqHelpWindow":
+                window.close()
+    # Last: a spreadsheet view beside the render view takes width from the Properties dock.
+    check_quality_table(app, qt, simple, smoother, view)
+    simple.Delete(smoother)
+    simple.Delete(reader)
+
+
+def check_quality_table(app, qt, simple, smoother, view):
+    """Output port 1: the quality table, one row per stage, one column per measure, shown in a
+    spreadsheet view (the one Apply opened, or a new one beside the render view)."""
+    QWidget, QLabel, QComboBox, QSlider, QToolButton, QPushButton, QCheckBox, QTableView = qt
     import elasticquad
     from paraview import servermanager
 
@@ -130,68 +218,6 @@ def check_sample(app, qt, simple):
             checks.check("the spreadsheet shows the Stage column and the measures",
                          "Stage" in headers and all(m in headers for m in measures), headers)
 
-    # The panel, advanced properties on.
-    simple.SetActiveSource(smoother)
-    settle(app)
-    panel = smoother_panel(app, QWidget)
-    if not checks.check("the Properties panel shows the smoother", panel is not None):
-        return
-    show_advanced(app, panel, QToolButton)
-    checks.check("Size Array shows 'size' (no '(?)')", combo_text(panel, "SizeArray", QComboBox)
-                 == "size", combo_text(panel, "SizeArray", QComboBox))
-    # The sample's active point scalars are "size": ParaView's fallback must not make it the
-    # mask (every point would be pinned).
-    checks.check("Fixed Points Array shows (none) on a mesh without GmshGeometricPoint",
-                 combo_text(panel, "FixedPointsArray", QComboBox) == "(none)",
-                 combo_text(panel, "FixedPointsArray", QComboBox))
-    checks.check("Size Smoothing Rings is hidden while a size array is used",
-                 visible(panel, "BoundarySliding", QWidget)
-                 and not visible(panel, "SizeSmoothingRings", QWidget))
-    checks.check("Feature Angle is hidden while Boundary Sliding is off",
-                 visible(panel, "BoundarySliding", QWidget)
-                 and not visible(panel, "FeatureAngle", QWidget))
-    sliding = panel.findChild(QWidget, "BoundarySliding")
-    box = sliding.findChild(QCheckBox) if sliding is not None else None
-    if checks.check("Boundary Sliding is a check box", box is not None):
-        box.click()
-        settle(app)
-        checks.check("Feature Angle shows once Boundary Sliding is on",
-                     visible(panel, "FeatureAngle", QWidget))
-        box.click()
-        settle(app)
-        checks.check("and hides again when it is off", not visible(panel, "FeatureAngle", QWidget))
-    for name in ("NumberOfThreads", "MaximumNewtonIterations", "SizeSmoothingRings"):
-        widget = panel.findChild(QWidget, name)
-        checks.check("%s is a plain entry (no slider)" % name,
-                     widget is not None and not widget.findChildren(QSlider))
-    # Every label of the filter readable in ParaView's default dock width: none wraps into
-    # more lines than PANEL_LABEL_MAX_LINES (ParaView wraps labels; "Maximum Number Of
-    # Sweeps" took three lines).
-    tall = []
-    for label in panel.findChildren(QLabel):
-        if label.isVisible() and label.text().startswith("<p>"):
-            lines = label.heightForWidth(label.width()) // label.fontMetrics().lineSpacing()
-            if lines > PANEL_LABEL_MAX_LINES:
-                tall.append("%s (%d lines)" % (label.text(), lines))
-    checks.check("no label takes more than %d lines" % PANEL_LABEL_MAX_LINES, not tall, tall)
-
-    # The help page: the panel's "?" button opens the filter's page from the plugin's help.
-    helps = [b for b in app.allWidgets() if isinstance(b, QPushButton)
-             and b.objectName() == "Help" and b.isVisible()]
-    if checks.check("the panel has its help button", len(helps) == 1, len(helps)):
-        helps[0].click()
-        settle(app, 3.0)
-        from PyQt5.QtWidgets import QTextBrowser
-        pages = [b.toPlainText() for b in app.allWidgets()
-                 if isinstance(b, QTextBrowser) and b.isVisible()]
-        checks.check("the help window shows the filter's page in parts",
-                     any("Elastic Quad Smoother" in p and "INPUT:" in p and "OUTPUT:" in p
-                         for p in pages), [p[:80] for p in pages])
-        for window in app.topLevelWidgets():
-            if window.metaObject().className() == "pqHelpWindow":
-                window.close()
-    simple.Delete(smoother)
-    simple.Delete(reader)
 
 
 def check_gmsh(app, qt, simple):

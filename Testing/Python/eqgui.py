@@ -19,12 +19,13 @@ def settle(app, seconds=0.5):
         app.processEvents()
 
 
-def create_from_menu(app, simple, source, label="Elastic Quad Smoother", category="Quad Mesh"):
-    """Create a filter on `source` as a user does: its entry in the Filters menu, then the
-    Properties panel's Apply button (a filter created from Python counts as applied: its
-    Apply button stays off and ParaView does not show it as it shows a new filter).
-    Returns (filter or None, what went wrong or "")."""
-    from PyQt5.QtWidgets import QMenu, QPushButton
+def create_from_menu(app, simple, source, label="Elastic Quad Smoother", category="Quad Mesh",
+                     apply=True):
+    """Create a filter on `source` as a user does: its entry in the Filters menu, then (if
+    `apply`) the Properties panel's Apply button (a filter created from Python counts as
+    applied: its Apply button stays off and ParaView does not show it as it shows a new
+    filter). Returns (filter or None, what went wrong or "")."""
+    from PyQt5.QtWidgets import QMenu
 
     simple.SetActiveSource(source)
     settle(app)
@@ -38,10 +39,17 @@ def create_from_menu(app, simple, source, label="Elastic Quad Smoother", categor
     created = simple.GetActiveSource()
     if created is None or created is source:
         return None, "the menu entry created nothing"
+    return created, press_apply(app) if apply else ""
+
+
+def press_apply(app):
+    """Press the Properties panel's Apply button; what went wrong, or ""."""
+    from PyQt5.QtWidgets import QPushButton
+
     buttons = [b for b in app.allWidgets()
                if isinstance(b, QPushButton) and b.objectName() == "Accept" and b.isVisible()]
     if not buttons or not buttons[0].isEnabled():
-        return created, "Apply is not up for the new filter"
+        return "Apply is not up for the new filter"
     buttons[0].click()
     settle(app, 2.0)
-    return created, ""
+    return ""
