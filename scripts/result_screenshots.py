@@ -1,6 +1,7 @@
 """The GUI stage of scripts/result_screenshots.sh (runs in `paraview --script`): the filter
 from the Filters menu and Apply on $RESULT_MESH, then the render view and the quality table
-(output port 1) in a spreadsheet view saved to $RESULT_DIR as small palette PNGs; "OK" and
+(output port 1) in a spreadsheet view saved to $RESULT_DIR as small palette PNGs (the render
+view with SaveScreenshot, the spreadsheet's widget grabbed through PyQt5); "OK" and
 the files, or "FAIL" and why, go to $RESULT_MARKER."""
 import os
 import traceback
@@ -52,9 +53,35 @@ def main():
         layout.AssignView(layout.SplitVertical(0, 0.7), sheet)
         simple.Show(quality, sheet)
         sheets = [sheet]
+    # The table maximized in its layout, without the row numbers, the run time (which varies
+    # from run to run) and the two structured-vertex growth errors, so that the columns,
+    # Stage among them (ParaView orders them by name), fit the figure's width.
+    sheet = sheets[0]
+    sheet.HiddenColumnLabels = ["Row ID", "SmoothingSeconds", "MaxGrowthErrorStructured",
+                                "MeanAbsGrowthErrorStructured"]
+    main = [w for w in app.topLevelWidgets() if w.metaObject().className() == "ParaViewMainWindow"]
+    if main:
+        main[0].resize(1600, 900)
+    layout = simple.GetLayout(sheet)
+    layout.MaximizeCell(layout.GetViewLocation(sheet))
+    simple.Render(sheet)
     eqgui.settle(app, 1.0)
+    # SaveScreenshot writes nothing for a spreadsheet view in the 5.11 GUI: grab its widget.
+    from PyQt5.QtWidgets import QTableView
+
+    widgets = [w for w in app.allWidgets() if isinstance(w, QTableView) and w.isVisible()
+               and w.metaObject().className() == "pqSpreadSheetViewWidget"]
+    if not widgets:
+        raise RuntimeError("no spreadsheet on screen")
+    sheet_widget = max(widgets, key=lambda w: w.width())
+    sheet_widget.resizeColumnsToContents()
+    eqgui.settle(app, 0.5)
+    header = sheet_widget.horizontalHeader()
+    width = min(sheet_widget.width(), header.length() + sheet_widget.verticalHeader().width() + 4)
+    height = header.height() + sum(sheet_widget.rowHeight(r)
+                                   for r in range(sheet_widget.model().rowCount())) + 4
     table = os.path.join(os.environ["RESULT_DIR"], "plugin_quality_table.png")
-    simple.SaveScreenshot(table, sheets[0], ImageResolution=[1400, 110])
+    sheet_widget.grab().copy(0, 0, width, height).save(table)
     palette_png(table)
     written.append(table)
     return written

@@ -25,7 +25,7 @@ status=0
 env HOME="$work/home" XDG_RUNTIME_DIR="$work/run" PYTHONPATH="$root/Testing/Python" \
   RESULT_PLUGIN="$plugin" RESULT_MESH="$mesh" RESULT_DIR="$output_dir" \
   RESULT_MARKER="$work/marker" \
-  timeout 300 xvfb-run -a -s "-screen 0 1280x1024x24" \
+  timeout 300 xvfb-run -a -s "-screen 0 1600x1200x24" \
   paraview --dr --script="$root/scripts/result_screenshots.py" --exit > "$work/output" 2>&1 ||
   status=$?
 cat "$work/output"
