@@ -40,8 +40,8 @@
         MeanSideSizeError, SidesWithin10Percent, MaxGrowthError, MeanAbsGrowthError,
         InvertedCells, Sweeps, Converged, SmoothingSeconds, MaxGrowthErrorStructured and
         MeanAbsGrowthErrorStructured, the last two at vertices whose neighbours all have four
-        edges, as the paper measures); a Spreadsheet view shows it with Attribute Field
-        Data.
+        edges, as the paper measures). Output port 1 holds the same figures as a table, one
+        row per stage (input, output), which Apply opens in a spreadsheet view.
         MAIN SETTINGS: Size Source (where the desired lengths come from), Method, Sweep Mode,
         and when to stop: Max Sweeps, Convergence Tolerance and Quality Patience. Paper
         Preset runs the paper's method as printed. The result is the same for any number of
