@@ -36,12 +36,10 @@
         the desired length of the side) and GrowthError (degrees: how far the size change
         across each interior vertex with four edges differs from the size field's; NaN where
         no corner has four edges), and the field array QualitySummary: tuple 0 measures the
-        input and tuple 1 the output (MeanOddyDistortion, P99OddyDistortion,
-        MeanSideSizeError, SidesWithin10Percent, MaxGrowthError, MeanAbsGrowthError,
-        InvertedCells, Sweeps, Converged, SmoothingSeconds, MaxGrowthErrorStructured and
-        MeanAbsGrowthErrorStructured, the last two at vertices whose neighbours all have four
-        edges, as the paper measures). Output port 1 holds the same figures as a table, one
-        row per stage (input, output), which Apply opens in a spreadsheet view.
+        input and tuple 1 the output (mean and 99th percentile Oddy distortion, side size and
+        growth errors, inverted cells, sweeps, convergence, time). Output port 1 holds the
+        same figures as a table, one row per stage (input, output), which Apply opens in a
+        spreadsheet view.
         MAIN SETTINGS: Size Source (where the desired lengths come from), Method, Sweep Mode,
         and when to stop: Max Sweeps, Convergence Tolerance and Quality Patience. Paper
         Preset runs the paper's method as printed. The result is the same for any number of
