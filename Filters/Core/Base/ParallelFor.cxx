@@ -1,4 +1,4 @@
-#include "Solve/ParallelFor.h"
+#include "Base/ParallelFor.h"
 
 namespace ElasticQuad
 {
