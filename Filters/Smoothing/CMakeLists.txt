@@ -9,6 +9,7 @@ set(private_sources
   PieceExchange.cxx
   PieceInput.cxx)
 set(private_headers
+  CellPointCount.h
   ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h

@@ -1,5 +1,7 @@
 #include "PieceInput.h"
 
+#include "CellPointCount.h"
+
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Mesh/QuadMesh.h"
@@ -7,7 +9,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -25,21 +26,15 @@ namespace
 {
 using namespace ElasticQuad;
 
-std::string DescribeCellSize(vtkIdType size)
-{
-  switch (size)
-  {
-    case 3:
-      return "a triangle";
-    case 4:
-      return "a quad";
-    default:
-      return "a polygon with " + std::to_string(size) + " points";
-  }
-}
-
 const char* const OnlyQuads =
   "only quads and triangles are smoothed (vertex and line cells pass through)";
+
+// A polygon other than a triangle or a quad; `kind` is how the input calls it.
+std::string PolygonError(vtkIdType cellId, const std::string& kind, vtkIdType size)
+{
+  return "cell " + std::to_string(cellId) + " is " + kind + " with " + std::to_string(size) +
+    " points; only quads and triangles are accepted (split it into quads and triangles)";
+}
 
 // One cell's points: a quad or a triangle goes to the piece, the points of vertex and line
 // cells are pinned (a gmsh line element marks a boundary or an embedded curve, a point
@@ -129,8 +124,7 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
       iterator->GetCurrentCell(size, ids);
       if (polys && size != 4 && size != 3)
       {
-        return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads and triangles are accepted";
+        return PolygonError(cellId, "a polygon", size);
       }
       std::string error = !polys ? reader.Pin(cellId, size, ids, flag)
         : size == 4             ? reader.AddQuad(cellId, ids)
@@ -153,7 +147,12 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
     vtkIdType size;
     const vtkIdType* ids;
     input->GetCellPoints(cellId, size, ids, points);
-    std::string error;
+    // Before its ids are read as a quad's four or a triangle's three.
+    std::string error = ElasticQuadCells::CheckPointCount(cellId, type, size);
+    if (!error.empty())
+    {
+      return error;
+    }
     switch (type)
     {
       case VTK_QUAD:
@@ -171,11 +170,18 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
         error = reader.AddTriangle(cellId, ids);
         break;
       case VTK_POLYGON:
-        return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads and triangles are accepted";
+        // A grid's polygon is not read as a quad or a triangle even with 4 or 3 points: its
+        // type says it is neither.
+        if (size == 4 || size == 3)
+        {
+          return "cell " + std::to_string(cellId) + " is a vtkPolygon with " +
+            std::to_string(size) + " points; only vtkQuad and vtkTriangle cells are smoothed: " +
+            "give it the cell type " + (size == 4 ? "VTK_QUAD (9)" : "VTK_TRIANGLE (5)");
+        }
+        return PolygonError(cellId, "a vtkPolygon", size);
       default:
         return "cell " + std::to_string(cellId) + " is a " +
-          vtkCellTypes::GetClassNameFromTypeId(type) + "; " + OnlyQuads;
+          ElasticQuadCells::CellTypeName(type) + "; " + OnlyQuads;
     }
     if (!error.empty())
     {

@@ -5,9 +5,11 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
@@ -177,5 +179,34 @@ Outcome Smooth(vtkPolyData* input, const std::function<void(vtkElasticQuadSmooth
   smoother->Update();
   Outcome outcome{ messages->Errors, messages->Warnings, vtkSmartPointer<vtkPolyData>::New() };
   outcome.Output->DeepCopy(smoother->GetOutput());
+  return outcome;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(mesh->GetPoints());
+  grid->GetPointData()->ShallowCopy(mesh->GetPointData());
+  grid->Allocate(mesh->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    grid->InsertNextCell(VTK_QUAD, ids);
+  }
+  return grid;
+}
+
+GridOutcome SmoothGrid(vtkUnstructuredGrid* input)
+{
+  vtkNew<vtkElasticQuadSmoother> smoother;
+  vtkNew<MessageRecorder> recorder;
+  smoother->AddObserver(vtkCommand::ErrorEvent, recorder);
+  smoother->AddObserver(vtkCommand::WarningEvent, recorder);
+  smoother->SetInputData(input);
+  smoother->Update();
+  GridOutcome outcome{ recorder->Errors, recorder->Warnings, nullptr };
+  outcome.Output = vtk::TakeSmartPointer(smoother->GetOutputDataObject(0)->NewInstance());
+  outcome.Output->DeepCopy(smoother->GetOutputDataObject(0));
   return outcome;
 }

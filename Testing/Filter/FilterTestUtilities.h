@@ -11,6 +11,7 @@
 #include <vector>
 
 class vtkElasticQuadSmoother;
+class vtkUnstructuredGrid;
 
 /// An nx-by-ny grid of unit-spaced quads (counter-clockwise) with a `size` point array of 1,
 /// interior points perturbed by up to `jitter` (seeded).
@@ -39,6 +40,21 @@ struct Outcome
 
 /// Runs a fresh smoother on `input`, after `setup` if given.
 Outcome Smooth(vtkPolyData* input, const std::function<void(vtkElasticQuadSmoother*)>& setup = {});
+
+/// `mesh` (quads only) as a vtkUnstructuredGrid of VTK_QUAD cells, sharing its points and
+/// point data.
+vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh);
+
+/// What one run of the smoother on a vtkUnstructuredGrid gave (its output is one too).
+struct GridOutcome
+{
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+  vtkSmartPointer<vtkDataObject> Output;
+};
+
+/// Runs a fresh smoother on `input`.
+GridOutcome SmoothGrid(vtkUnstructuredGrid* input);
 
 /// True when points `ids` of a and b are bitwise identical.
 bool SamePointsBitwise(vtkPolyData* a, vtkPolyData* b, const std::vector<vtkIdType>& ids);

@@ -5,11 +5,13 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +42,66 @@ TEST(BadInput, PolygonIsRejected)
   auto mesh = MakeGrid(3, 3, 0.1);
   const vtkIdType pentagon[5] = { 0, 1, 2, 6, 5 };
   mesh->GetPolys()->InsertNextCell(5, pentagon);
-  ExpectRejected(mesh, "cell 9 is a polygon with 5 points; only quads and triangles are accepted");
+  ExpectRejected(mesh,
+    "cell 9 is a polygon with 5 points; only quads and triangles are accepted (split it into "
+    "quads and triangles)");
+}
+
+// A 3x3 grid of VTK_QUAD cells (16 points) and one more cell of `type` on `ids`.
+vtkSmartPointer<vtkUnstructuredGrid> GridWithCell(int type, const std::vector<vtkIdType>& ids)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> grid = AsUnstructuredGrid(MakeGrid(3, 3, 0.1));
+  grid->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+  return grid;
+}
+
+void ExpectGridRejected(vtkUnstructuredGrid* grid, const std::string& message)
+{
+  const GridOutcome outcome = SmoothGrid(grid);
+  ASSERT_EQ(outcome.Errors.size(), 1u);
+  EXPECT_NE(outcome.Errors[0].find(message), std::string::npos) << outcome.Errors[0];
+  EXPECT_EQ(vtkUnstructuredGrid::SafeDownCast(outcome.Output)->GetNumberOfPoints(), 0);
+}
+
+TEST(BadInput, GridCellWithAPointCountItsTypeCannotHaveIsRejected)
+{
+  // The cell's ids are checked before they are read as a quad's four or a triangle's three
+  // (a VTK_QUAD of 3 ids read the id after its end).
+  const char* const broken = ": the input's cell connectivity is broken (repair or re-export the file)";
+  const struct
+  {
+    int Type;
+    std::vector<vtkIdType> Ids;
+    const char* Message;
+  } cases[] = {
+    { VTK_QUAD, { 5, 6, 10 }, "cell 9 is a vtkQuad with 3 points, but a vtkQuad has exactly 4" },
+    { VTK_QUAD, { 5, 6, 10, 9, 8 }, "cell 9 is a vtkQuad with 5 points, but a vtkQuad has exactly 4" },
+    { VTK_TRIANGLE, { 5, 6, 10, 9 },
+      "cell 9 is a vtkTriangle with 4 points, but a vtkTriangle has exactly 3" },
+    { VTK_TRIANGLE, { 5, 6 }, "cell 9 is a vtkTriangle with 2 points, but a vtkTriangle has exactly 3" },
+    { VTK_VERTEX, { 5, 6 }, "cell 9 is a vtkVertex with 2 points, but a vtkVertex has exactly 1" },
+    { VTK_LINE, { 5 }, "cell 9 is a vtkLine with 1 point, but a vtkLine has exactly 2" },
+    { VTK_LINE, { 5, 6, 7 }, "cell 9 is a vtkLine with 3 points, but a vtkLine has exactly 2" },
+    { VTK_POLY_LINE, { 5 }, "cell 9 is a vtkPolyLine with 1 point, but a vtkPolyLine has at least 2" },
+  };
+  for (const auto& bad : cases)
+  {
+    SCOPED_TRACE(bad.Message);
+    ExpectGridRejected(GridWithCell(bad.Type, bad.Ids), std::string(bad.Message) + broken);
+  }
+}
+
+TEST(BadInput, GridPolygonsAreNotCalledQuads)
+{
+  ExpectGridRejected(GridWithCell(VTK_POLYGON, { 5, 6, 10, 9 }),
+    "cell 9 is a vtkPolygon with 4 points; only vtkQuad and vtkTriangle cells are smoothed: give "
+    "it the cell type VTK_QUAD (9)");
+  ExpectGridRejected(GridWithCell(VTK_POLYGON, { 5, 6, 10 }),
+    "cell 9 is a vtkPolygon with 3 points; only vtkQuad and vtkTriangle cells are smoothed: give "
+    "it the cell type VTK_TRIANGLE (5)");
+  ExpectGridRejected(GridWithCell(VTK_POLYGON, { 5, 6, 10, 9, 8 }),
+    "cell 9 is a vtkPolygon with 5 points; only quads and triangles are accepted (split it into "
+    "quads and triangles)");
 }
 
 TEST(BadInput, TriangleStripsAreRejected)

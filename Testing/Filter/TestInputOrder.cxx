@@ -72,41 +72,6 @@ vtkSmartPointer<vtkPolyData> Renumbered(vtkPolyData* mesh, const std::vector<vtk
   return out;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh)
-{
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(mesh->GetPoints());
-  grid->GetPointData()->ShallowCopy(mesh->GetPointData());
-  grid->Allocate(mesh->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    mesh->GetCellPoints(c, ids);
-    grid->InsertNextCell(VTK_QUAD, ids);
-  }
-  return grid;
-}
-
-struct GridOutcome
-{
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-  vtkSmartPointer<vtkDataObject> Output;
-};
-
-GridOutcome SmoothGrid(vtkUnstructuredGrid* input)
-{
-  vtkNew<vtkElasticQuadSmoother> smoother;
-  vtkNew<MessageRecorder> recorder;
-  smoother->AddObserver(vtkCommand::ErrorEvent, recorder);
-  smoother->AddObserver(vtkCommand::WarningEvent, recorder);
-  smoother->SetInputData(input);
-  smoother->Update();
-  GridOutcome outcome{ recorder->Errors, recorder->Warnings, nullptr };
-  outcome.Output = vtk::TakeSmartPointer(smoother->GetOutputDataObject(0)->NewInstance());
-  outcome.Output->DeepCopy(smoother->GetOutputDataObject(0));
-  return outcome;
-}
 } // namespace
 
 TEST(InputOrder, RenumberedPointsAndCellsGiveTheSameResult)

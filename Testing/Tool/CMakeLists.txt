@@ -300,6 +300,17 @@ quadsmooth_case(vtu_with_triangle EXPECT success
   ARGS @FIX@/triangle.vtu @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
   STDOUT_MATCH "[(]49 points, 35 quads, 1 triangles[)]"
   JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
+# A cell whose point count does not fit its type is a broken file, named as such (not "a
+# vtkQuad ...; only quads can be smoothed"); a 4-point polygon is not called a quad.
+quadsmooth_case(quad_of_3_points EXPECT failure
+  ARGS @FIX@/quad_of_3.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkQuad with 3 points, but a vtkQuad has exactly 4: the input's cell connectivity is broken [(]repair or re-export the file[)]")
+quadsmooth_case(triangle_of_4_points EXPECT failure
+  ARGS @FIX@/triangle_of_4.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkTriangle with 4 points, but a vtkTriangle has exactly 3: the input's cell connectivity is broken")
+quadsmooth_case(polygon_of_4_points EXPECT failure
+  ARGS @FIX@/polygon_of_4.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkPolygon [(]VTK cell type 7[)][^\n]*: give it the cell type VTK_QUAD [(]9[)]")
 # Without --size-array a mesh with no "size" array gets its own local size ...
 quadsmooth_case(no_size_array_uses_the_mesh_size EXPECT success
   ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")

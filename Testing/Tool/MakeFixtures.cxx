@@ -11,6 +11,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -136,6 +137,29 @@ vtkSmartPointer<vtkUnstructuredGrid> ToGrid(
   return ug;
 }
 
+// The grid of `mesh` with its last cell stored as `type` with that quad's first `count` ids: a
+// point count that does not fit the type (a quad with 3, a triangle with 4) is a broken file,
+// a polygon of 4 is a cell of another type.
+vtkSmartPointer<vtkUnstructuredGrid> WithLastCellAs(vtkPolyData* mesh, int type, vtkIdType count)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> ug = ToGrid(mesh, false);
+  vtkNew<vtkIdList> quad;
+  ug->GetCellPoints(ug->GetNumberOfCells() - 1, quad);
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIdList> ids;
+  std::vector<int> types;
+  for (vtkIdType c = 0; c + 1 < ug->GetNumberOfCells(); ++c)
+  {
+    ug->GetCellPoints(c, ids);
+    cells->InsertNextCell(ids);
+    types.push_back(ug->GetCellType(c));
+  }
+  cells->InsertNextCell(static_cast<int>(count), quad->GetPointer(0));
+  types.push_back(type);
+  ug->SetCells(types.data(), cells);
+  return ug;
+}
+
 bool WriteVtp(vtkPolyData* mesh, const std::string& path)
 {
   vtkNew<vtkXMLPolyDataWriter> w;
@@ -247,6 +271,9 @@ int main(int argc, char* argv[])
     ok &= WriteVtp(noSize, dir + "nosize.vtp");
   }
   ok &= WriteVtu(ToGrid(grid, true), dir + "triangle.vtu");
+  ok &= WriteVtu(WithLastCellAs(grid, VTK_QUAD, 3), dir + "quad_of_3.vtu");
+  ok &= WriteVtu(WithLastCellAs(grid, VTK_TRIANGLE, 4), dir + "triangle_of_4.vtu");
+  ok &= WriteVtu(WithLastCellAs(grid, VTK_POLYGON, 4), dir + "polygon_of_4.vtu");
   {
     vtkNew<vtkImageData> image;
     image->SetDimensions(3, 3, 1);

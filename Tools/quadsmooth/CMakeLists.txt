@@ -64,6 +64,8 @@ target_link_libraries(quadsmooth
     VTK::vtksys
 )
 target_compile_definitions(quadsmooth PRIVATE "QUADSMOOTH_VERSION=\"${quadsmooth_version}\"")
+# CellPointCount.h: the point count of each cell type, checked in the filter's own words.
+target_include_directories(quadsmooth PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
 include(GNUInstallDirs)
 
 # compare's figures: the runner compare_figures.sh (pvpython directly or under xvfb-run) and

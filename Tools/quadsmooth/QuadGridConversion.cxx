@@ -1,9 +1,10 @@
 #include "QuadGridConversion.h"
 
+#include "CellPointCount.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -34,7 +35,13 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
   {
     const int type = grid->GetCellType(c);
     grid->GetCellPoints(c, ids);
-    if ((type == VTK_QUAD || type == VTK_PIXEL) && ids->GetNumberOfIds() == 4)
+    // A quad with 3 ids or a triangle with 4 is a broken file, not a cell of another type.
+    error = ElasticQuadCells::CheckPointCount(c, type, ids->GetNumberOfIds());
+    if (!error.empty())
+    {
+      return nullptr;
+    }
+    if (type == VTK_QUAD || type == VTK_PIXEL)
     {
       vtkIdType quad[4] = { ids->GetId(0), ids->GetId(1), ids->GetId(2), ids->GetId(3) };
       if (type == VTK_PIXEL)
@@ -46,30 +53,33 @@ vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::
       polyCells.push_back(c);
       continue;
     }
-    if (type == VTK_TRIANGLE && ids->GetNumberOfIds() == 3)
+    if (type == VTK_TRIANGLE)
     {
-      polys->InsertNextCell(ids); // a quad-dominant mesh: the smoother passes it through
+      polys->InsertNextCell(ids); // a quad-dominant mesh's triangle, smoothed with the quads
       polyCells.push_back(c);
       continue;
     }
     // gmsh writes its point and boundary line elements with the mesh: they pass through
     // (the smoother keeps their points where they are).
-    if (type == VTK_VERTEX && ids->GetNumberOfIds() == 1)
+    if (type == VTK_VERTEX)
     {
       verts->InsertNextCell(ids);
       vertCells.push_back(c);
       continue;
     }
-    if (type == VTK_LINE && ids->GetNumberOfIds() == 2)
+    if (type == VTK_LINE)
     {
       lines->InsertNextCell(ids);
       lineCells.push_back(c);
       continue;
     }
-    const char* typeName = vtkCellTypes::GetClassNameFromTypeId(type);
-    error = "cell " + std::to_string(c) + " is a " +
-      (typeName && *typeName ? std::string(typeName) : "cell") + " (VTK cell type " +
-      std::to_string(type) + "); only quads (vtkQuad), with triangle, vertex and line cells, can be smoothed";
+    error = "cell " + std::to_string(c) + " is a " + ElasticQuadCells::CellTypeName(type) +
+      " (VTK cell type " + std::to_string(type) +
+      "); only quads (vtkQuad, vtkPixel), with triangle, vertex and line cells, can be smoothed" +
+      (type == VTK_POLYGON && (ids->GetNumberOfIds() == 4 || ids->GetNumberOfIds() == 3)
+          ? std::string(": give it the cell type ") +
+            (ids->GetNumberOfIds() == 4 ? "VTK_QUAD (9)" : "VTK_TRIANGLE (5)")
+          : std::string());
     return nullptr;
   }
 

@@ -20,6 +20,8 @@ namespace quadsmooth
  * all are quads, else in vtkPolyData's order (verts, lines, polys; each in the grid's order).
  * Any other cell type is refused here with a message naming the type and the cell, instead
  * of being silently dropped: the conversion would otherwise change the mesh being smoothed.
+ * A cell whose point count does not fit its type (a VTK_QUAD of 3 ids) is refused as a broken
+ * file, in the filter's words (Filters/Smoothing/CellPointCount.h).
  * Returns null and sets error on failure.
  */
 vtkSmartPointer<vtkPolyData> QuadGridToPolyData(vtkUnstructuredGrid* grid, std::string& error);
