@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Ranks against threads (issue 15): the benchmark mesh of each SIZE (default 1e5 1e6) cut over
-# the ranks by RedistributeDataSet and smoothed with SWEEPS fixed sweeps (0, the default:
+# Ranks against threads (issue 15): the benchmark mesh of each SIZE (default 1e5 1e6) given
+# global point ids (GenerateGlobalIds), cut over the ranks by RedistributeDataSet and smoothed with SWEEPS fixed sweeps (0, the default:
 # the default run, quality stop included), once per RANKS:THREADS pair of RUNS (default
 # "1:1 2:1 1:2"), REPEAT times (default 3), the pairs alternated so all see the same machine
 # load. No binding (OpenMPI binds up to 2 ranks to one core each, which would put a rank's

@@ -1,5 +1,6 @@
 """One timing of the filter under pvbatch on however many ranks mpiexec gave it (run by
-scripts/distributed-benchmark.sh): MESH.vtp cut over the ranks by RedistributeDataSet, then
+scripts/distributed-benchmark.sh): MESH.vtp given global point ids by GenerateGlobalIds (how
+the distributed merge joins the pieces) and cut over the ranks by RedistributeDataSet, then
 the smoother with THREADS threads per rank and either a fixed number of sweeps SWEEPS (no
 quality stop) or, with SWEEPS 0, the default run. Prints one line: ranks, threads, points,
 sweeps, the filter's wall time on rank 0, the sweeps' own time (QualitySummary's
@@ -9,11 +10,11 @@ import sys
 import time
 
 from paraview import servermanager
-from paraview.simple import LoadPlugin, RedistributeDataSet, XMLPolyDataReader
+from paraview.simple import GenerateGlobalIds, LoadPlugin, RedistributeDataSet, XMLPolyDataReader
 
 plugin, mesh, sweeps, threads = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
 LoadPlugin(plugin, ns=globals())
-cut = RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh]))
+cut = RedistributeDataSet(Input=GenerateGlobalIds(Input=XMLPolyDataReader(FileName=[mesh])))
 cut.UpdatePipeline()
 smoother = ElasticQuadSmoother(Input=cut, NumberOfThreads=threads)  # noqa: F821
 if sweeps > 0:

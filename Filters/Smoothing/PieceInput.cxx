@@ -381,10 +381,12 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
   {
     return error;
   }
-  if (mesh.Quads.empty())
+  if (mesh.Quads.empty() && mesh.Triangles.empty())
   {
     return {}; // nothing here to smooth (a rank with an empty piece): its arrays do not matter
   }
+  // A piece of triangles alone is read whole: on one rank of a distributed run its sizes,
+  // pins and ids belong to the merged mesh like any piece's.
   if (options.SizeFromArray && !(error = ReadSizes(options.Size, mesh, mesh.Size)).empty())
   {
     return error;

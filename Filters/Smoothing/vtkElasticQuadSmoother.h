@@ -454,7 +454,8 @@ public:
    * Boundary Sliding; otherwise rank 0 sweeps alone) and rank 0 sends each rank its share of
    * the result: the output is the serial one bit for bit, on any number of ranks and any
    * partition (seams are not boundary; points shared by pieces are matched by the point
-   * data's global ids, or else by equal coordinates). The output's field data SweepRanks
+   * data's global ids alone: pieces without them are an error when more than one rank holds
+   * cells). The output's field data SweepRanks
    * says how many ranks shared the sweeps. Set nullptr to smooth each piece on its own, with
    * its seams fixed.
    */

@@ -16,18 +16,67 @@ using namespace ElasticQuadTest;
 
 namespace
 {
-// The test mesh as one piece, lifted into a tilted plane, with sizes and a few pins.
+// The test mesh as one piece, lifted into a tilted plane, with sizes, a few pins and global
+// point ids (in another order than the points: nothing may depend on how they are numbered).
 MeshPiece WholePiece(const PlanarMesh& mesh)
 {
   MeshPiece piece;
   for (const Vector2& p : mesh.Positions)
   {
+    piece.Identity.push_back(5000 - 3 * static_cast<std::int64_t>(piece.Points.size()));
     piece.Points.emplace_back(p.x(), p.y(), 0.25 * p.x() - 0.5 * p.y() + 3.0);
     piece.Size.push_back(0.1 + 0.01 * p.x());
     piece.Pinned.push_back(piece.Points.size() % 7 == 0 ? 1 : 0);
   }
   piece.Quads = mesh.Quads;
   return piece;
+}
+
+MeshPiece SubPiece(const MeshPiece& whole, const std::vector<Index>& keep, std::mt19937_64& random);
+
+// An nx x ny grid (WholePiece) cut by a slit along row j = `row` from i = 1 to nx - 1: the
+// slit's inner points are there twice, at one place, the copies (added last, with ids of their
+// own and sizes and pins that differ from the originals') used by the quads above.
+MeshPiece SlitPiece(int nx, int ny, int row)
+{
+  MeshPiece piece = WholePiece(UniformGrid(nx, ny, 1.0));
+  for (int i = 2; i < nx - 1; ++i)
+  {
+    const Index original = row * (nx + 1) + i;
+    const Index copy = static_cast<Index>(piece.Points.size());
+    piece.Points.push_back(piece.Points[original]);
+    piece.Size.push_back(2.0 * piece.Size[original]);
+    piece.Pinned.push_back(piece.Pinned[original] ? 0 : 1);
+    piece.Identity.push_back(-1 - copy);
+    for (Quad& quad : piece.Quads)
+    {
+      const bool above = piece.Points[quad[0]].y() >= row && piece.Points[quad[2]].y() > row;
+      for (Index& v : quad)
+      {
+        v = above && v == original ? copy : v;
+      }
+    }
+  }
+  return piece;
+}
+
+// The quads of `whole` whose centre is above (or below) y = `row`, as a piece of its own.
+MeshPiece HalfOf(const MeshPiece& whole, double row, bool above, std::mt19937_64& random)
+{
+  std::vector<Index> keep;
+  for (Index q = 0; q < static_cast<Index>(whole.Quads.size()); ++q)
+  {
+    double y = 0.0;
+    for (Index v : whole.Quads[q])
+    {
+      y += whole.Points[v].y() / 4.0;
+    }
+    if ((y > row) == above)
+    {
+      keep.push_back(q);
+    }
+  }
+  return SubPiece(whole, keep, random);
 }
 
 // The quads `keep` of `whole` as a piece of its own: only the points they use, numbered in a
@@ -198,10 +247,6 @@ TEST(MergePieces, AnyPartitionWithGhostLayersGivesTheWholeMesh)
 TEST(MergePieces, GlobalIdsJoinPointsAndKeepCoincidentOnesApart)
 {
   MeshPiece whole = WholePiece(UniformGrid(4, 3, 1.0));
-  for (std::size_t v = 0; v < whole.Points.size(); ++v)
-  {
-    whole.Identity.push_back(1000 + 3 * static_cast<std::int64_t>(v));
-  }
   const MergedMesh reference = MergePieces({ whole });
   const MergedMesh merged = MergePieces(Partition(whole, 2, 0.0, 3));
   ExpectSameMesh(reference, merged);
@@ -260,9 +305,59 @@ TEST(MergePieces, PiecesMustAgreeOnSizesAndIds)
     std::string::npos)
     << MergePieces(pieces).Error;
   pieces = Partition(whole, 2, 0.0, 4);
-  pieces[0].Identity.assign(pieces[0].Points.size(), 7);
+  pieces[0].Identity.clear();
   EXPECT_NE(MergePieces(pieces).Error.find("global point ids"), std::string::npos);
   pieces = Partition(whole, 2, 0.0, 4);
   pieces[0].Quads[0][1] = 1000;
   EXPECT_NE(MergePieces(pieces).Error.find("naming point 1000"), std::string::npos);
+}
+
+TEST(MergePieces, PiecesWithoutGlobalIdsAreNotJoinedByCoordinates)
+{
+  MeshPiece whole = WholePiece(UniformGrid(5, 4, 1.0));
+  whole.Identity.clear();
+  // A lone piece needs no ids (the others are empty): a serial run, or one rank holding all.
+  std::vector<MeshPiece> alone = { MeshPiece(), whole, MeshPiece() };
+  EXPECT_TRUE(MergePieces(alone).Error.empty()) << MergePieces(alone).Error;
+  std::vector<MeshPiece> pieces = Partition(whole, 2, 0.0, 4);
+  const MergedMesh merged = MergePieces(pieces);
+  EXPECT_NE(merged.Error.find("the pieces have no global point ids, which is how their shared "
+                              "points are found"),
+    std::string::npos)
+    << merged.Error;
+  EXPECT_NE(merged.Error.find("give every point of the whole mesh its own global id before the "
+                              "mesh is cut into pieces"),
+    std::string::npos)
+    << merged.Error;
+}
+
+TEST(MergePieces, ASlitCutAlongItsLengthStaysOpenAndIsNumberedAsInOnePiece)
+{
+  // The serial reference: the slit mesh as one piece without ids (the filter reads no ids in a
+  // serial run), its coincident points kept apart.
+  MeshPiece slit = SlitPiece(6, 4, 2);
+  MeshPiece withoutIds = slit;
+  withoutIds.Identity.clear();
+  const MergedMesh reference = MergePieces({ withoutIds });
+  ASSERT_TRUE(reference.Error.empty()) << reference.Error;
+  EXPECT_EQ(reference.Points.size(), slit.Points.size()) << "the slit was closed";
+  // The same mesh cut along the slit (the quads above on one piece, those below on the other:
+  // each side's points are alone on their piece, the slit's ends on both), and cut across it:
+  // the serial mesh bit for bit, in the same numbering, whatever the ids' order.
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+  {
+    std::mt19937_64 random(seed);
+    const std::vector<MeshPiece> along = { HalfOf(slit, 2.0, true, random), MeshPiece(),
+      HalfOf(slit, 2.0, false, random) };
+    const MergedMesh merged = MergePieces(along);
+    ExpectSameMesh(reference, merged);
+    ExpectMapsAreRight(along, merged);
+    ExpectSameMesh(reference, MergePieces(Partition(slit, 3, 0.0, seed)));
+  }
+  // Numbered differently, one piece gives the same mesh too.
+  std::mt19937_64 random(9);
+  std::vector<Index> all(slit.Quads.size());
+  std::iota(all.begin(), all.end(), 0);
+  MeshPiece renumbered = SubPiece(withoutIds, all, random);
+  ExpectSameMesh(reference, MergePieces({ renumbered }));
 }

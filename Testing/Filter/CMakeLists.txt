@@ -10,6 +10,7 @@ add_executable(ElasticQuadFilterTests
   TestFilterSettings.cxx
   TestInputOrder.cxx
   TestGmshInput.cxx
+  TestPieceInput.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
@@ -17,9 +18,12 @@ target_link_libraries(ElasticQuadFilterTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
   VTK::IOXML
   GTest::gtest_main)
-# ElasticQuadSMPFor.h, the module's internal SMP adapter, is tested directly.
+# ElasticQuadSMPFor.h, the module's internal SMP adapter, and PieceInput.h, its reading of a
+# rank's piece (exported by the library), are tested directly; PieceInput.h names the core's
+# MeshPiece (headers only: the core is linked into the module, not here).
 target_include_directories(ElasticQuadFilterTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing" "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(ElasticQuadFilterTests PRIVATE Eigen3::Eigen)
 target_compile_definitions(ElasticQuadFilterTests PRIVATE
   ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadFilterTests

@@ -238,18 +238,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     return 0;
   }
-  // Without a quad nothing is smoothed: the points stay where they were (checked below), the
-  // size array and the mask are not read (as for a rank's empty piece), and there is no
-  // QualitySummary (ROBUSTNESS.md, "cells but no quad").
+  // Without a quad nothing is smoothed: the points stay where they were (checked below) and
+  // there is no QualitySummary; without a quad or a triangle the size array and the mask are
+  // not read either (as for a rank's empty piece; ROBUSTNESS.md, "cells but no quad").
   const bool anyQuad = std::any_of(decoded.Cells.begin(), decoded.Cells.end(),
     [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4; });
+  const bool anyQuadOrTriangle = std::any_of(decoded.Cells.begin(), decoded.Cells.end(),
+    [](const std::vector<ElasticQuad::Index>& cell) { return cell.size() == 4 || cell.size() == 3; });
   if (numberOfCells > 0)
   {
     // Vertex and line cells are accepted (they pass through and pin their points), and so are
     // triangles (smoothed with the quads).
     const bool badArrays = maskMode >= 2 || twoComponentSizes ||
       static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints;
-    const bool badOnTheVTKSide = (anyQuad && badArrays) || !quadsAndTriangles;
+    const bool badOnTheVTKSide = (anyQuadOrTriangle && badArrays) || !quadsAndTriangles;
     if (badOnTheVTKSide)
     {
       Finding("a bad mask, size array or cell type was accepted without an error");

@@ -72,8 +72,10 @@ set_tests_properties(Python.Plugin.gmsh PROPERTIES
 # filter applied from a pvpython client.
 find_program(PVSERVER_EXECUTABLE pvserver)
 set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py")
+# "slit": a grid cut by a slit, made by the script (two points at each place along the slit,
+# told apart by their global ids only).
 set(sample_meshes holdout_channel.vtp l_shape.vtp plate_with_hole.vtp rectangle_circle.vtp
-  two_holes.vtp)
+  two_holes.vtp slit)
 foreach (ranks IN ITEMS 2 3)
   elasticquad_python_test(Python.Distributed.pvbatch.mpi${ranks}
     "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np ${ranks}

@@ -2,10 +2,14 @@
 DATA_DIR MESH...`, or as `pvpython TestDistributed.py --server PORT DATA_DIR MESH...` against
 `mpiexec -n N pvserver --server-port=PORT` (run_pvserver_test.sh): each sample mesh, cut over the N ranks by RedistributeDataSet, must give
 the serial result bit for bit, point by point, matched through an "Ids" point array added
-before the cut (beside the file's arrays: GenerateIds would make it the active scalars in
-place of the "size" array, and both runs would then smooth to the mesh's own size). Every way the data arrives is tried: the unstructured grid RedistributeDataSet
+before the cut, the point data's global ids, numbering the points backwards (the distributed
+merge joins points by them alone, and must not take its order from them; GenerateIds would also make it the active scalars in place of the "size" array, and
+both runs would then smooth to the mesh's own size). The mesh name "slit" is a grid cut by a
+slit (eqtest.make_slit_mesh: two points at each place along it, which only the global ids
+tell apart), made here. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
 makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
-written in parallel and read back. With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
+written in parallel and read back. The same mesh without global ids must be refused (empty
+output, and under pvbatch the error naming the missing ids). With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
 and distributed, has Boundary Sliding on. With ELASTICQUAD_TEST_QUAD_DOMINANT=1 each mesh first
 has every fifth quad split into two triangles (a quad-dominant mesh, whose triangles' points
 move too).
@@ -21,6 +25,8 @@ from paraview.simple import (Connect, ExtractSurface, GhostCellsGenerator,
                              LoadPlugin, ProcessIdScalars,
                              RedistributeDataSet, SaveData, XMLPartitionedPolydataReader,
                              XMLPolyDataReader)
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkIdList, vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
@@ -29,7 +35,8 @@ import eqtest
 
 checks = eqtest.Checks("TestDistributed")
 arguments = sys.argv[1:]
-if arguments[:1] == ["--server"]:
+server = arguments[:1] == ["--server"]
+if server:
     port, arguments = int(arguments[1]), arguments[2:]
     checks.attempt("connect to pvserver on port %d" % port, lambda: Connect("localhost", port))
     # Loaded on the server, the plugin's proxies reach the client too.
@@ -50,19 +57,24 @@ print("quad-dominant: %s" % ("yes" if quad_dominant else "no"))
 
 
 def prepare_input(path, folder, split):
-    """The mesh at `path` with an "Ids" point array added, and with `split` every fifth quad
-    split along its diagonal from its first point, written to `folder`; returns the new path
-    and the split quads' point ids."""
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    mesh = reader.GetOutput()
+    """The mesh at `path` (or the slit mesh for "slit") with an "Ids" point array added as
+    its global ids, and with `split` every fifth quad split along its diagonal from its first
+    point, written to `folder`; returns the new path and the split quads' point ids."""
+    if os.path.basename(path) == "slit":
+        mesh = eqtest.make_slit_mesh()[0]
+        mesh.GetPointData().RemoveArray("GlobalIds")
+        path += ".vtp"
+    else:
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(path)
+        reader.Update()
+        mesh = reader.GetOutput()
     ids = vtkIdTypeArray()
     ids.SetName("Ids")
     ids.SetNumberOfTuples(mesh.GetNumberOfPoints())
     for v in range(mesh.GetNumberOfPoints()):
-        ids.SetValue(v, v)
-    mesh.GetPointData().AddArray(ids)
+        ids.SetValue(v, mesh.GetNumberOfPoints() - 1 - v)  # not the points' order: see compare
+    mesh.GetPointData().SetGlobalIds(ids)
     corners = set()
     if split:
         polys = vtkCellArray()
@@ -86,7 +98,36 @@ def prepare_input(path, folder, split):
     writer.SetFileName(prepared)
     writer.SetInputData(mesh)
     writer.Write()
+    # The same without global ids ("Ids" a plain array), which a distributed run must refuse.
+    mesh.GetPointData().SetGlobalIds(None)
+    mesh.GetPointData().AddArray(ids)
+    writer.SetFileName(prepared.replace(".vtp", "_no_ids.vtp"))
+    writer.Write()
     return prepared, corners
+
+
+def refused_without_global_ids(label, path):
+    """The mesh at `path`, without global point ids, cut over the ranks: the pieces cannot be
+    joined (equal coordinates could be a seam or the two sides of a slit), so the smoother
+    must refuse them, with an empty output, rather than join them by their coordinates."""
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(_obj, _event, message):
+        errors.append(message)
+
+    surface = ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(FileName=[path])))
+    smoother = ElasticQuadSmoother(Input=surface)  # noqa: F821 - from LoadPlugin
+    # Under pvbatch the client-side object is rank 0's filter itself, which reports the error;
+    # under pvserver it is a copy that never runs.
+    smoother.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    smoother.UpdatePipeline()
+    points = smoother.GetDataInformation().GetNumberOfPoints()
+    checks.check("%s without global ids: refused, the output is empty" % label, points == 0,
+                 "%d points" % points)
+    if not server:
+        checks.check("%s without global ids: the error says why" % label,
+                     any("the pieces have no global point ids" in e for e in errors), errors)
 
 
 def serial_result(path):
@@ -112,7 +153,9 @@ def summary_rows(mesh):
 
 def compare(label, original, serial, distributed):
     """Every point of `distributed` (seam points come once per rank holding them) against the
-    serial point of the same id; seam points must have moved as in the serial run."""
+    serial point of the same id; seam points must have moved as in the serial run. A seam
+    point is one that comes more than once (not one of several ProcessId values: with global
+    ids GhostCellsGenerator gives a shared point its owner's point data on every rank)."""
     ids = distributed.GetPointData().GetArray("Ids")
     owner = distributed.GetPointData().GetArray("ProcessId")
     if not checks.check("%s: has Ids and ProcessId" % label, ids is not None and owner is not None):
@@ -123,8 +166,8 @@ def compare(label, original, serial, distributed):
     holders = {}
     different, worst = 0, 0.0
     for i in range(distributed.GetNumberOfPoints()):
-        k = int(ids.GetValue(i))
-        holders.setdefault(k, set()).add(int(owner.GetValue(i)))
+        k = serial.GetNumberOfPoints() - 1 - int(ids.GetValue(i))  # the point's serial id
+        holders[k] = holders.get(k, 0) + 1
         p, q = distributed.GetPoint(i), serial.GetPoint(k)
         if p != q:
             different += 1
@@ -134,7 +177,7 @@ def compare(label, original, serial, distributed):
                  seen == serial.GetNumberOfPoints(), seen)
     checks.check("%s: every point equals the serial one bit for bit" % label, different == 0,
                  "%d differ, by up to %g" % (different, worst))
-    seam = [k for k, h in holders.items() if len(h) > 1]
+    seam = [k for k, copies in holders.items() if copies > 1]
     moved = [k for k in seam if serial.GetPoint(k) != original.GetPoint(k)]
     print("%s: %d seam points, %d of them moved (as in the serial run)" %
           (label, len(seam), len(moved)))
@@ -200,6 +243,7 @@ try:
             result = checks.attempt("%s: smooth" % label, lambda: servermanager.Fetch(fetched))
             if result is not None:
                 compare(label, original, serial, result)
+        refused_without_global_ids(mesh, path.replace(".vtp", "_no_ids.vtp"))
 finally:
     shutil.rmtree(scratch, ignore_errors=True)
 

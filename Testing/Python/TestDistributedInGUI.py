@@ -1,6 +1,8 @@
 """The paraview GUI connected to `mpiexec -np 2 pvserver` (issue 15; run_pvserver_test.sh with
 run_gui_test.sh as the client, `paraview --server-url=cs://localhost:PORT --script=THIS`):
-the plugin loaded on the server, ELASTICQUAD_TEST_MESH read and cut over the ranks by
+the plugin loaded on the server, ELASTICQUAD_TEST_MESH read, given global point ids by
+GenerateGlobalIds (how the distributed merge joins the pieces; the mesh has no slit, whose
+coincident points GenerateGlobalIds would join) and cut over the ranks by
 RedistributeDataSet, the smoother applied and shown in a render view as a GUI user would.
 Both ranks must have shared the sweeps (SweepRanks 2), every point must come back, and the
 QualitySummary (but its time) must be that of the serial run, the wrapped filter alone on the
@@ -10,8 +12,8 @@ goes to the file ELASTICQUAD_MARKER ("OK" or "FAIL").
 import os
 
 from paraview import servermanager
-from paraview.simple import (ExtractSurface, GetActiveViewOrCreate, LoadPlugin,
-                             RedistributeDataSet, Render, Show, XMLPolyDataReader)
+from paraview.simple import (ExtractSurface, GenerateGlobalIds, GetActiveViewOrCreate,
+                             LoadPlugin, RedistributeDataSet, Render, Show, XMLPolyDataReader)
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import eqtest
@@ -43,7 +45,8 @@ def serial_run():
 def distributed_run():
     LoadPlugin(eqtest.plugin_path(), remote=True, ns=globals())
     smoother = ElasticQuadSmoother(  # noqa: F821 - from LoadPlugin
-        Input=RedistributeDataSet(Input=XMLPolyDataReader(FileName=[mesh_path])))
+        Input=RedistributeDataSet(
+            Input=GenerateGlobalIds(Input=XMLPolyDataReader(FileName=[mesh_path]))))
     view = GetActiveViewOrCreate("RenderView")
     Show(smoother, view)
     Render(view)

@@ -106,6 +106,52 @@ def check_smoothed(checks, before, displaced, after):
                  None not in mean and mean[1] < mean[0], mean)
 
 
+def make_slit_mesh(nx=12, ny=8, slit=(3, 9), row=4):
+    """An nx x ny grid of unit quads cut by a slit along y = row from x = slit[0] to slit[1]:
+    the slit's inner points (x strictly between its ends) are there twice, at the same
+    coordinates, one for the quads above and one for those below, so the slit's two sides are
+    boundary and stay where they are. Interior points are pulled off the grid (seeded), the
+    point array "size" is 1 and the point data's global ids ("GlobalIds") number the points
+    0..n-1 (the copies last): what tells the coincident points apart once the mesh is cut.
+    Returns (mesh, the ids of the slit's copies)."""
+    import random
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+
+    rng = random.Random(5)
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()  # as the sample meshes: RedistributeDataSet makes float points double
+    point_of = {}
+    for j in range(ny + 1):
+        for i in range(nx + 1):
+            dx = dy = 0.0
+            if 0 < i < nx and 0 < j < ny and j != row:
+                dx, dy = rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2)
+            point_of[(i, j)] = pts.InsertNextPoint(i + dx, j + dy, 0.0)
+    upper = {}
+    for i in range(slit[0] + 1, slit[1]):
+        upper[i] = pts.InsertNextPoint(*pts.GetPoint(point_of[(i, row)]))
+    quads = vtkCellArray()
+    for j in range(ny):
+        for i in range(nx):
+            corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)]
+            ids = [upper[c[0]] if c[1] == row and j == row and c[0] in upper else point_of[c]
+                   for c in corners]
+            quads.InsertNextCell(4, ids)
+    mesh = vtkPolyData()
+    mesh.SetPoints(pts)
+    mesh.SetPolys(quads)
+    size = vtkDoubleArray()
+    size.SetName("size")
+    ids = vtkIdTypeArray()
+    ids.SetName("GlobalIds")
+    for v in range(pts.GetNumberOfPoints()):
+        size.InsertNextValue(1.0)
+        ids.InsertNextValue(v)
+    mesh.GetPointData().AddArray(size)
+    mesh.GetPointData().SetGlobalIds(ids)
+    return mesh, sorted(upper.values())
+
+
 def write_mesh(directory=None):
     """Write make_mesh() as .vtp and return its path."""
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter

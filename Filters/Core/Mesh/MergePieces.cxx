@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <tuple>
+#include <unordered_map>
 
 namespace ElasticQuad
 {
@@ -120,6 +122,115 @@ std::string CheckPieces(const std::vector<MeshPiece>& pieces, bool& sizes, bool&
   return {};
 }
 
+// A cell as its corners' positions, sorted (a triangle's fourth is +infinity): an order of
+// the geometry alone, whatever the cell's numbering, rotation or piece.
+using CellPlace = std::array<std::array<double, 3>, 4>;
+
+template <std::size_t N>
+CellPlace PlaceOf(const MeshPiece& piece, const std::array<Index, N>& cell)
+{
+  constexpr double none = std::numeric_limits<double>::infinity();
+  CellPlace place;
+  place.fill({ none, none, none });
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    const Vector3& x = piece.Points[cell[i]];
+    place[i] = { x.x(), x.y(), x.z() };
+  }
+  std::sort(place.begin(), place.end());
+  return place;
+}
+
+// Merged points at one position (the two sides of a slit, two corners of a cell put at one
+// place) follow each other in the curve order, among themselves in the order of their keys:
+// the input's numbering in a serial run, the global ids in a distributed one, which need not
+// agree. They are put in an order of the geometry instead, by the smallest of the cells that
+// use them (CellPlace), so the serial and the distributed numbering are the same; the keys
+// decide only between points that no cell tells apart.
+void OrderCoincidentPoints(const std::vector<MeshPiece>& pieces, MergedMesh& merged)
+{
+  const std::size_t n = merged.Points.size();
+  std::vector<std::pair<std::size_t, std::size_t>> runs; // [first, last) of each
+  for (std::size_t first = 0, last = 1; first < n; first = last++)
+  {
+    while (last < n && merged.Points[last] == merged.Points[first])
+    {
+      ++last;
+    }
+    if (last - first > 1)
+    {
+      runs.emplace_back(first, last);
+    }
+  }
+  if (runs.empty())
+  {
+    return; // the usual case: no two points at one place
+  }
+  std::vector<std::uint8_t> coincident(n, 0);
+  std::unordered_map<Index, CellPlace> smallest;
+  for (const auto& [first, last] : runs)
+  {
+    for (std::size_t m = first; m < last; ++m)
+    {
+      coincident[m] = 1;
+      CellPlace& place = smallest[static_cast<Index>(m)];
+      for (auto& corner : place)
+      {
+        corner.fill(std::numeric_limits<double>::infinity());
+      }
+    }
+  }
+  const auto visit = [&](std::size_t p, const auto& cells) {
+    for (const auto& cell : cells)
+    {
+      for (Index v : cell)
+      {
+        const Index m = merged.PointOf[p][v];
+        if (coincident[m])
+        {
+          smallest[m] = std::min(smallest[m], PlaceOf(pieces[p], cell));
+        }
+      }
+    }
+  };
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    visit(p, pieces[p].Quads);
+    visit(p, pieces[p].Triangles);
+  }
+  std::unordered_map<Index, Index> moved; // old merged index -> new
+  for (const auto& [first, last] : runs)
+  {
+    std::vector<Index> order(last - first);
+    std::iota(order.begin(), order.end(), static_cast<Index>(first));
+    std::stable_sort(order.begin(), order.end(),
+      [&](Index a, Index b) { return smallest[a] < smallest[b]; });
+    std::vector<std::uint8_t> pinned(order.size());
+    std::vector<double> size(merged.Size.empty() ? 0 : order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      moved[order[k]] = static_cast<Index>(first + k);
+      pinned[k] = merged.Pinned[order[k]];
+      if (!size.empty())
+      {
+        size[k] = merged.Size[order[k]];
+      }
+    }
+    std::copy(pinned.begin(), pinned.end(), merged.Pinned.begin() + first);
+    std::copy(size.begin(), size.end(), merged.Size.begin() + (size.empty() ? 0 : first));
+  }
+  for (std::vector<Index>& pointOf : merged.PointOf)
+  {
+    for (Index& m : pointOf)
+    {
+      if (m >= 0 && coincident[m])
+      {
+        m = moved[m];
+      }
+    }
+  }
+}
+
 template <std::size_t N>
 std::array<Index, N> SmallestFirst(const std::array<Index, N>& cell)
 {
@@ -198,8 +309,18 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
   {
     return merged;
   }
-  const bool lonePiece = std::count_if(pieces.begin(), pieces.end(),
-                           HasCells) <= 1;
+  // Points of different pieces are joined by their global ids alone: equal coordinates cannot
+  // tell a point two pieces share from the two sides of a slit, which a lone piece keeps
+  // apart.
+  const bool lonePiece = std::count_if(pieces.begin(), pieces.end(), HasCells) <= 1;
+  if (!identities && !lonePiece)
+  {
+    merged.Error = "the pieces have no global point ids, which is how their shared points are "
+                   "found (equal coordinates could be one point the cut runs through or the two "
+                   "sides of a slit): give every point of the whole mesh its own global id "
+                   "before the mesh is cut into pieces";
+    return merged;
+  }
 
   // The used points, and the box the curve runs through.
   std::vector<PointEntry> entries;
@@ -240,9 +361,7 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
       const Vector3& x = piece.Points[i];
       low = low.cwiseMin(x);
       high = high.cwiseMax(x);
-      const std::int64_t key = identities ? piece.Identity[i]
-        : lonePiece                        ? static_cast<std::int64_t>(i)
-                                           : 0; // coordinates alone identify the point
+      const std::int64_t key = identities ? piece.Identity[i] : static_cast<std::int64_t>(i);
       entries.push_back({ 0, x, key, static_cast<Index>(p), static_cast<Index>(i) });
     }
   }
@@ -311,6 +430,7 @@ MergedMesh MergePieces(const std::vector<MeshPiece>& pieces)
     }
   }
   std::vector<PointEntry>().swap(entries);
+  OrderCoincidentPoints(pieces, merged);
 
   // The cells, each once.
   merged.Quads = MergeCells<4>(pieces, merged.PointOf,

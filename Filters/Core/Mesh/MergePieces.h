@@ -3,7 +3,7 @@
 // A distributed run gathers every rank's piece and smooths the whole mesh once (its ranks
 // sharing the sweeps of that one mesh, Solve/SweepPartition.h), so the result
 // must not depend on how the mesh was cut or numbered: points shared by several pieces (seams,
-// ghost layers) become one point, quads given by several pieces become one quad, and both are
+// ghost layers; told by their global ids) become one point, quads given by several pieces become one quad, and both are
 // numbered in an order that depends only on the geometry. A serial run goes through the same
 // merge with its single piece, which is what makes serial and distributed results equal bit
 // for bit, on any number of ranks and any partition, and a serial result independent of the
@@ -24,8 +24,9 @@ namespace ElasticQuad
 struct MeshPiece
 {
   std::vector<Vector3> Points;
-  /// What makes two points of different pieces the same point: a global id per point, or
-  /// empty to take equal coordinates (bit for bit) as the same point.
+  /// What makes two points of different pieces the same point: a global id per point (two
+  /// points are one when their ids and coordinates are equal), or empty: then this piece's
+  /// points are all distinct, which only a lone piece may be (MergePieces).
   std::vector<std::int64_t> Identity;
   /// Flags per point, the caller's (0: none; the VTK filter's are ElasticQuadPiece::PointFlag),
   /// merged by bitwise OR; empty: none.
@@ -55,10 +56,13 @@ struct MergedMesh
 };
 
 /// Merges the pieces. Points are ordered along a Morton (Z-order) curve through the bounding
-/// box of all used points, ties broken by the exact coordinates, then by identity: an order
-/// of the geometry alone, which keeps neighbours close in memory too. Without identities,
-/// coincident points of one piece stay distinct (a single piece has no seams to join);
-/// across pieces they are joined. All pieces must give sizes or none, and identities or none.
+/// box of all used points, ties broken by the exact coordinates, then, for distinct points at
+/// one place, by the cells that use them: an order of the geometry alone, which keeps
+/// neighbours close in memory too. Points of different pieces are joined by their global ids
+/// only, never by equal coordinates (which cannot tell a seam from a slit): when more than one
+/// piece has cells they must all give identities, else Error says so. A lone piece needs
+/// none: its points stay distinct, coincident ones too (a slit), as in a serial run. All pieces
+/// must give sizes or none, and identities or none.
 MergedMesh MergePieces(const std::vector<MeshPiece>& pieces);
 } // namespace ElasticQuad
 
