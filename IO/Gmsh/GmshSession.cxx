@@ -2,8 +2,15 @@
 
 #include <gmsh.h>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+
+#include <sys/stat.h>
 
 namespace ElasticQuadGmsh
 {
@@ -14,29 +21,38 @@ std::mutex& GmshMutex()
   static std::mutex mutex;
   return mutex;
 }
-} // namespace
 
-Session::Session()
-  : Lock(GmshMutex())
+// Initialised while it lives; its lock is taken first and released last.
+class Session
 {
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::option::setNumber("General.Verbosity", 1); // errors only, into gmsh's logger
-}
-
-Session::~Session()
-{
-  try
+public:
+  Session()
+    : Lock(GmshMutex())
   {
-    gmsh::finalize();
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 1); // errors only, into gmsh's logger
   }
-  catch (...)
+  ~Session()
   {
-    // finalize does not fail in practice; a destructor must not throw.
+    try
+    {
+      gmsh::finalize();
+    }
+    catch (...)
+    {
+      // finalize does not fail in practice; a destructor must not throw.
+    }
   }
-}
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
 
-std::string LastError(const std::string& fallback)
+private:
+  std::unique_lock<std::mutex> Lock;
+};
+
+// gmsh's last error message, or "" (only valid while a session is open).
+std::string LastError()
 {
   std::string error;
   try
@@ -46,7 +62,66 @@ std::string LastError(const std::string& fallback)
   catch (...)
   {
   }
-  return error.empty() ? fallback : error;
+  return error;
+}
+} // namespace
+
+std::string RunInSession(const std::function<void()>& calls, const std::string& fallback)
+{
+  try
+  {
+    Session session;
+    try
+    {
+      calls();
+      return {};
+    }
+    catch (const std::string& message) // what gmsh throws
+    {
+      return "gmsh: " + (message.empty() ? fallback : message);
+    }
+    catch (const std::exception& exception)
+    {
+      return exception.what();
+    }
+    catch (...)
+    {
+      const std::string error = LastError();
+      return error.empty() ? fallback : "gmsh: " + error;
+    }
+  }
+  catch (const std::string& message) // from initialize
+  {
+    return "gmsh: " + (message.empty() ? fallback : message);
+  }
+  catch (const std::exception& exception)
+  {
+    return exception.what();
+  }
+  catch (...)
+  {
+    return fallback;
+  }
+}
+
+std::string WhyUnreadable(const std::string& path)
+{
+  struct stat status;
+  if (::stat(path.c_str(), &status) != 0)
+  {
+    return std::strerror(errno);
+  }
+  if (S_ISDIR(status.st_mode))
+  {
+    return "it is a folder";
+  }
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file)
+  {
+    return std::strerror(errno);
+  }
+  std::fclose(file);
+  return {};
 }
 
 bool IsBinaryMsh(const std::string& path)

@@ -76,12 +76,16 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
     vtkErrorMacro(<< "no file name set");
     return 0;
   }
+  if (const std::string why = ElasticQuadGmsh::WhyUnreadable(this->FileName); !why.empty())
+  {
+    vtkErrorMacro(<< "cannot read '" << this->FileName << "': " << why);
+    return 0;
+  }
   if (!CanReadFile(this->FileName.c_str()))
   {
     vtkErrorMacro(<< "'" << this->FileName << "' is not a gmsh .msh file (no $MeshFormat at its start)");
     return 0;
   }
-  std::string error;
   vtkNew<vtkPoints> points;
   points->SetDataType(VTK_DOUBLE);
   vtkNew<vtkIdTypeArray> nodeTags;
@@ -91,9 +95,7 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
   vtkNew<vtkUnsignedCharArray> onPoint;
   onPoint->SetName("GmshGeometricPoint");
   CellsOfOneKind verts, lines, polys;
-  try
-  {
-    ElasticQuadGmsh::Session session;
+  const std::string error = ElasticQuadGmsh::RunInSession([&]() {
     gmsh::open(this->FileName);
     std::vector<std::size_t> tags;
     std::vector<double> coordinates, parametric;
@@ -175,23 +177,21 @@ int vtkGmshReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfor
         }
       }
     }
-  }
-  catch (const std::exception& exception)
-  {
-    error = exception.what();
-  }
-  catch (...)
-  {
-    error = ElasticQuadGmsh::LastError("gmsh could not read the file");
-  }
+  }, "gmsh could not read the file and gave no reason");
   if (!error.empty())
   {
-    vtkErrorMacro(<< "cannot read '" << this->FileName << "': " << error);
+    // gmsh's own words name what it could not parse; the file itself must be mended.
+    const bool fromGmsh = error.rfind("gmsh: ", 0) == 0;
+    vtkErrorMacro(<< "cannot read '" << this->FileName << "': " << error
+                  << (fromGmsh ? " (the file is damaged or not a mesh gmsh can read: 'gmsh -check "
+                          + this->FileName + "' says more; export the mesh from gmsh again)"
+                               : std::string()));
     return 0;
   }
 
   output->SetPoints(points);
-  output->GetPointData()->AddArray(nodeTags);
+  // The node tags are the points' global ids: a distributed run joins its pieces by them.
+  output->GetPointData()->SetGlobalIds(nodeTags);
   output->GetPointData()->AddArray(onPoint);
   output->SetVerts(verts.Cells);
   output->SetLines(lines.Cells);

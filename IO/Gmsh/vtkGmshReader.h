@@ -6,7 +6,8 @@
  * point (in gmsh's node order), point elements as vertex cells, 2-node lines as line cells,
  * 3-node triangles and 4-node quads as polygons. What a solver needs to find its way back is
  * kept as arrays:
- * - point array "GmshNodeTag": the node's tag;
+ * - point array "GmshNodeTag": the node's tag, also the point data's global ids (how a
+ *   distributed smoothing run joins the pieces a partition cut the mesh into);
  * - point array "GmshGeometricPoint": 1 for a node on a geometric point (an entity of
  *   dimension 0, where gmsh's curves end), else 0; the Fixed Points mask that keeps those
  *   nodes in place when the smoother's boundary points slide;

@@ -80,11 +80,13 @@ void vtkGmshWriter::WriteData()
   }
   const bool binary = this->Encoding == BINARY ||
     (this->Encoding == LIKE_TEMPLATE && ElasticQuadGmsh::IsBinaryMsh(templateFile));
-  const std::string temporary = TemporaryBeside(this->FileName);
-  std::string error;
-  try
+  if (const std::string why = ElasticQuadGmsh::WhyUnreadable(templateFile); !why.empty())
   {
-    ElasticQuadGmsh::Session session;
+    return fail("cannot read the template '" + templateFile + "': " + why +
+      " (the .msh the mesh was read from, whose structure is written back)");
+  }
+  const std::string temporary = TemporaryBeside(this->FileName);
+  std::string error = ElasticQuadGmsh::RunInSession([&]() {
     gmsh::open(templateFile);
     std::vector<std::size_t> fileTags;
     std::vector<double> coordinates, parametric;
@@ -113,15 +115,7 @@ void vtkGmshWriter::WriteData()
     // Every element of the template, also those in no physical group.
     gmsh::option::setNumber("Mesh.SaveAll", 1);
     gmsh::write(temporary);
-  }
-  catch (const std::exception& exception)
-  {
-    error = exception.what();
-  }
-  catch (...)
-  {
-    error = ElasticQuadGmsh::LastError("gmsh could not write the file");
-  }
+  }, "gmsh could not write the file and gave no reason");
   if (error.empty() && std::rename(temporary.c_str(), this->FileName.c_str()) != 0)
   {
     error = "cannot rename the finished file to '" + this->FileName + "'";

@@ -35,6 +35,12 @@ add_test(NAME gmsh.quadsmooth_msh_to_msh
     && \"$0\" '${out}/out.msh' '${out}/again.vtp' -q" "$<TARGET_FILE:quadsmooth>")
 add_test(NAME gmsh.quadsmooth_msh_needs_a_msh_input
   COMMAND sh -c "\"$0\" '${PROJECT_SOURCE_DIR}/Data/l_shape.vtp' '${out}/no.msh' 2>&1; test $? -eq 2" "$<TARGET_FILE:quadsmooth>")
+# A .msh gmsh cannot parse (a node line garbled): gmsh's own words, once, and what to do.
+add_test(NAME gmsh.quadsmooth_corrupt_msh
+  COMMAND sh -c "mkdir -p '${out}' && sed 's/^[$]Nodes$/$Nodes\\nnot a node line/' '${gmsh_dir}/l_shape-ascii.msh' > '${out}/garbled.msh' \
+    && \"$0\" '${out}/garbled.msh' '${out}/never.msh' 2>&1; test $? -eq 1 && test ! -e '${out}/never.msh' && echo 'exit 1, nothing written'" "$<TARGET_FILE:quadsmooth>")
+set_tests_properties(gmsh.quadsmooth_corrupt_msh PROPERTIES FIXTURES_REQUIRED gmsh_meshes LABELS gmsh
+  PASS_REGULAR_EXPRESSION "quadsmooth: error: cannot read input '[^']*garbled[.]msh': gmsh: Could not read nodes [(]the file is damaged or not a mesh gmsh can read: 'gmsh -check [^']*garbled[.]msh' says more. export the mesh from gmsh again[)]\nexit 1, nothing written")
 # --slide-boundary on a .msh: the reader's GmshGeometricPoint (the ends of gmsh's curves)
 # becomes the Fixed Points mask, as the metrics record.
 add_test(NAME gmsh.quadsmooth_slide_boundary

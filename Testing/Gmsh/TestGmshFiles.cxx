@@ -6,6 +6,7 @@
 #include "vtkGmshReader.h"
 #include "vtkGmshWriter.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -23,6 +24,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <iterator>
 #include <limits>
 #include <fstream>
 #include <map>
@@ -197,6 +200,8 @@ TEST_P(GmshFiles, ReaderGivesEveryNodeAndElementOfTheFile)
   // Each point is its node: the tag array and the coordinates agree with gmsh.
   vtkDataArray* tags = mesh->GetPointData()->GetArray("GmshNodeTag");
   ASSERT_NE(tags, nullptr);
+  // The node tags are the global point ids, which a distributed run joins its pieces by.
+  EXPECT_EQ(mesh->GetPointData()->GetGlobalIds(), tags);
   for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
   {
     const auto& expected = model.Nodes.at(static_cast<std::size_t>(tags->GetComponent(p, 0)));
@@ -384,6 +389,123 @@ TEST(GmshWriter, AFailedWriteLeavesAnExistingFileUntouched)
   std::getline(file, content);
   EXPECT_EQ(content, "the user's file");
   std::remove(target.c_str());
+}
+
+namespace
+{
+// The error messages `algorithm` reports while `run` runs.
+std::vector<std::string> ErrorsOf(vtkAlgorithm* algorithm, const std::function<void()>& run)
+{
+  std::vector<std::string> errors;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&errors);
+  observer->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    static_cast<std::vector<std::string>*>(clientData)->push_back(
+      callData ? static_cast<const char*>(callData) : "");
+  });
+  algorithm->AddObserver(vtkCommand::ErrorEvent, observer);
+  run();
+  algorithm->RemoveObserver(observer);
+  return errors;
+}
+
+// `from` cut off in the middle of its $Nodes section, written to `to`.
+void WriteTruncated(const std::string& from, const std::string& to)
+{
+  std::ifstream in(from, std::ios::binary);
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t nodes = all.find("$Nodes");
+  ASSERT_NE(nodes, std::string::npos) << from;
+  std::ofstream(to, std::ios::binary) << all.substr(0, nodes + 300);
+}
+
+// What gmsh itself says when it opens `path`: the message it throws ("" when it opens it).
+std::string WhatGmshSays(const std::string& path)
+{
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  std::string said;
+  try
+  {
+    gmsh::open(path);
+  }
+  catch (const std::string& message)
+  {
+    said = message;
+  }
+  gmsh::finalize();
+  return said;
+}
+} // namespace
+
+TEST(GmshReader, ACorruptFileGivesGmshsOwnMessage)
+{
+  for (const char* encoding : { "ascii", "binary" })
+  {
+    SCOPED_TRACE(encoding);
+    const std::string path = testing::TempDir() + "/truncated-" + encoding + ".msh";
+    WriteTruncated(MeshPath(std::string("l_shape-") + encoding), path);
+    const std::string said = WhatGmshSays(path);
+    ASSERT_FALSE(said.empty()) << "gmsh opened the truncated file without an error";
+    vtkNew<vtkGmshReader> reader;
+    reader->SetFileName(path.c_str());
+    const std::vector<std::string> errors = ErrorsOf(reader, [&]() { reader->Update(); });
+    ASSERT_EQ(errors.size(), 1u);
+    // gmsh's words, read before its session ends (after finalize its last error is gone and
+    // the reader said only "gmsh could not read the file"), and what to do.
+    EXPECT_NE(errors[0].find("cannot read '" + path + "': gmsh: " + said +
+                " (the file is damaged or not a mesh gmsh can read: 'gmsh -check " + path +
+                "' says more; export the mesh from gmsh again)"),
+      std::string::npos)
+      << errors[0];
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+    std::remove(path.c_str());
+  }
+}
+
+TEST(GmshReader, AMissingFileOrAFolderIsNamedSo)
+{
+  const std::string missing = testing::TempDir() + "/no-such-mesh.msh";
+  vtkNew<vtkGmshReader> reader;
+  reader->SetFileName(missing.c_str());
+  std::vector<std::string> errors = ErrorsOf(reader, [&]() { reader->Update(); });
+  ASSERT_EQ(errors.size(), 1u);
+  // It was "is not a gmsh .msh file (no $MeshFormat at its start)".
+  EXPECT_NE(errors[0].find("cannot read '" + missing + "': No such file or directory"),
+    std::string::npos)
+    << errors[0];
+  reader->SetFileName(testing::TempDir().c_str());
+  errors = ErrorsOf(reader, [&]() { reader->Update(); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("': it is a folder"), std::string::npos) << errors[0];
+}
+
+TEST(GmshWriter, AMissingOrCorruptTemplateIsNamedWithGmshsMessage)
+{
+  vtkSmartPointer<vtkPolyData> mesh = Read(MeshPath("l_shape-ascii"));
+  ASSERT_GT(mesh->GetNumberOfPoints(), 0);
+  const std::string target = testing::TempDir() + "/from-a-bad-template.msh";
+  const std::string missing = testing::TempDir() + "/no-such-template.msh";
+  vtkNew<vtkGmshWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(target.c_str());
+  writer->SetTemplateFileName(missing.c_str());
+  std::vector<std::string> errors = ErrorsOf(writer, [&]() { writer->Write(); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("cannot read the template '" + missing + "': No such file or directory"),
+    std::string::npos)
+    << errors[0];
+  const std::string corrupt = testing::TempDir() + "/truncated-template.msh";
+  WriteTruncated(MeshPath("l_shape-ascii"), corrupt);
+  writer->SetTemplateFileName(corrupt.c_str());
+  errors = ErrorsOf(writer, [&]() { writer->Write(); });
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("cannot write '" + target + "': gmsh: " + WhatGmshSays(corrupt)),
+    std::string::npos)
+    << errors[0];
+  std::ifstream written(target);
+  EXPECT_FALSE(written.good()) << "a file was written from a bad template";
+  std::remove(corrupt.c_str());
 }
 
 TEST(GmshReader, ANonGmshFileIsAClearError)

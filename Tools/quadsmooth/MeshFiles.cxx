@@ -97,8 +97,14 @@ vtkSmartPointer<OutputOf<Reader>> RunReader(Reader* reader, ErrorCapture* captur
   if (capture->HasError() || (unobserved && unobserved->HasError()) ||
     reader->GetErrorCode() != vtkErrorCode::NoError || !output)
   {
-    error = "cannot read input " + Quoted(path) + ": " +
-      Explain(capture, unobserved, "the reader failed without a message");
+    std::string why = Explain(capture, unobserved, "the reader failed without a message");
+    // A reader that names the file itself (vtkGmshReader) is not repeated.
+    const std::string named = "cannot read " + Quoted(path) + ": ";
+    if (why.rfind(named, 0) == 0)
+    {
+      why.erase(0, named.size());
+    }
+    error = "cannot read input " + Quoted(path) + ": " + why;
     return nullptr;
   }
   return output;
