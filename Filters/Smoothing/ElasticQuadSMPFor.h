@@ -1,6 +1,6 @@
 // Internal to the ElasticQuad::Smoothing module (not wrapped, not installed): the core's
 // ParallelFor on vtkSMPTools::For, as the filter hands it to the core. In a header of its
-// own so the tests can run it directly (Testing/Filter/TestSMPFor.cxx).
+// own so the tests can run it directly (SMPFor.* in Testing/Filter/TestExceptionBarrier.cxx).
 //
 // An exception must never leave a worker: inside an STDThread (or TBB, OpenMP) worker it
 // reaches the thread's entry point and std::terminate() ends the whole process (pvserver

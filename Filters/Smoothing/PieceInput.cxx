@@ -234,8 +234,12 @@ std::string ReadSizes(const SelectedArray& selected, const MeshPiece& mesh, std:
   const vtkIdType numberOfPoints = static_cast<vtkIdType>(mesh.Points.size());
   if (!array)
   {
+    // Only Size Source Point Array reads a missing array (Automatic then takes the mesh's own
+    // size): say which setting asked for it, in ParaView's words and VTK's.
     return "no point array named '" + name +
-      "' holds the desired sizes (choose one with SetInputArrayToProcess(0, ...))";
+      "' holds the desired sizes, which Size Source 'Point Array' (SetSizeSourceToPointArray) "
+      "requires: choose the array that does (Size Array; SetInputArrayToProcess(0, ...)), or "
+      "set Size Source to 'Automatic' or 'Mesh' to use the mesh's own size";
   }
   if (array->GetNumberOfComponents() != 1)
   {

@@ -133,8 +133,10 @@ TEST(BadInput, MissingSizeArrayIsRejected)
   // Required only when asked for: by default a mesh without one gets its own local size
   // (TestGmshInput.cxx).
   ExpectRejected(mesh,
-    "no point array named 'size' holds the desired sizes (choose one with "
-    "SetInputArrayToProcess(0, ...))",
+    "no point array named 'size' holds the desired sizes, which Size Source 'Point Array' "
+    "(SetSizeSourceToPointArray) requires: choose the array that does (Size Array; "
+    "SetInputArrayToProcess(0, ...)), or set Size Source to 'Automatic' or 'Mesh' to use the "
+    "mesh's own size",
     [](vtkElasticQuadSmoother* smoother) { smoother->SetSizeSourceToPointArray(); });
 }
 

@@ -20,6 +20,7 @@ include(GoogleTest)
 add_executable(QuadsmoothUnitTests
   TestCommandLine.cxx
   TestCompareReport.cxx
+  TestFilterErrors.cxx
   TestQualityReport.cxx)
 target_link_libraries(QuadsmoothUnitTests PRIVATE QuadsmoothCommon GTest::gtest_main)
 gtest_discover_tests(QuadsmoothUnitTests TEST_PREFIX "quadsmooth.unit." DISCOVERY_TIMEOUT 60)
@@ -417,6 +418,14 @@ add_test(NAME quadsmooth.interrupted_leaves_nothing
     "${PROJECT_SOURCE_DIR}/Data/rectangle_circle.vtp" "${quadsmooth_case_root}/interrupted")
 set_tests_properties(quadsmooth.interrupted_leaves_nothing PROPERTIES
   LABELS "quadsmooth" TIMEOUT 120)
+
+# --- out of memory for real (a 10^6-point grid under prlimit --as limits, scanned upwards):
+# "not enough memory: ... free memory or ...", exit 1, never "the smoother rejected the mesh"
+add_test(NAME quadsmooth.out_of_memory_is_not_a_rejected_mesh
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/OutOfMemoryCase.sh" $<TARGET_FILE:quadsmooth>
+    $<TARGET_FILE:QuadsmoothMakeFixtures> "${quadsmooth_case_root}/out_of_memory")
+set_tests_properties(quadsmooth.out_of_memory_is_not_a_rejected_mesh PROPERTIES
+  LABELS "quadsmooth" TIMEOUT 300)
 
 # --- results that cannot be put in place (an OUTPUT under a regular file, OUTPUT or the
 # metrics path turning into a folder mid-run): exit 1, and a previous OUTPUT and metrics file

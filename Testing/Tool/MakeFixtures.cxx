@@ -53,8 +53,10 @@ double Jitter(std::uint32_t& state)
   return (static_cast<double>(state >> 8) / static_cast<double>(1u << 24) - 0.5) * 0.5;
 }
 
-vtkSmartPointer<vtkPolyData> MakeGrid()
+// An n x n grid of jittered unit quads (default the fixtures' 6 x 6).
+vtkSmartPointer<vtkPolyData> MakeGrid(int n = N)
 {
+  const auto pointId = [n](int i, int j) { return static_cast<vtkIdType>(j) * (n + 1) + i; };
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkDoubleArray> size;
@@ -62,11 +64,11 @@ vtkSmartPointer<vtkPolyData> MakeGrid()
   vtkNew<vtkIntArray> fixed;
   fixed->SetName("fixed");
   std::uint32_t state = 12345u;
-  for (int j = 0; j <= N; ++j)
+  for (int j = 0; j <= n; ++j)
   {
-    for (int i = 0; i <= N; ++i)
+    for (int i = 0; i <= n; ++i)
     {
-      const bool interior = i > 0 && i < N && j > 0 && j < N;
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
       const double x = i + (interior ? Jitter(state) : 0.0);
       const double y = j + (interior ? Jitter(state) : 0.0);
       points->InsertNextPoint(x, y, 0.0);
@@ -77,14 +79,14 @@ vtkSmartPointer<vtkPolyData> MakeGrid()
   vtkNew<vtkCellArray> quads;
   vtkNew<vtkIntArray> cellId;
   cellId->SetName("cellid");
-  for (int j = 0; j < N; ++j)
+  for (int j = 0; j < n; ++j)
   {
-    for (int i = 0; i < N; ++i)
+    for (int i = 0; i < n; ++i)
     {
-      const vtkIdType q[4] = { PointId(i, j), PointId(i + 1, j), PointId(i + 1, j + 1),
-        PointId(i, j + 1) }; // counter-clockwise
+      const vtkIdType q[4] = { pointId(i, j), pointId(i + 1, j), pointId(i + 1, j + 1),
+        pointId(i, j + 1) }; // counter-clockwise
       quads->InsertNextCell(4, q);
-      cellId->InsertNextValue(j * N + i);
+      cellId->InsertNextValue(j * n + i);
     }
   }
   auto grid = vtkSmartPointer<vtkPolyData>::New();
@@ -212,9 +214,15 @@ void SetSize(vtkPolyData* mesh, vtkIdType point, double value)
 
 int main(int argc, char* argv[])
 {
+  // One large grid alone, for the out-of-memory case (OutOfMemoryCase.sh): too large to be
+  // written with every fixture run.
+  if (argc == 4 && std::string(argv[1]) == "--large-grid")
+  {
+    return WriteVtp(MakeGrid(std::stoi(argv[2])), argv[3]) ? 0 : 1;
+  }
   if (argc != 2)
   {
-    std::cerr << "usage: QuadsmoothMakeFixtures DIR\n";
+    std::cerr << "usage: QuadsmoothMakeFixtures DIR | --large-grid N FILE.vtp\n";
     return 2;
   }
   std::error_code ec;

@@ -23,12 +23,14 @@ else ()
   set(quadsmooth_version "0.1.0")
 endif ()
 
-# Command-line parsing and report formatting (no file, no pipeline). A separate library so the
-# unit tests in Testing/Tool can link it without the rest of the tool.
+# Command-line parsing, report formatting and the wording of the filter's errors (no file, no
+# pipeline). A separate library so the unit tests in Testing/Tool can link it without the rest
+# of the tool.
 add_library(QuadsmoothCommon STATIC
   CommandLine.cxx
   CompareReport.cxx
   ComparedMethods.cxx
+  FilterErrors.cxx
   QualityReport.cxx
 )
 target_include_directories(QuadsmoothCommon PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

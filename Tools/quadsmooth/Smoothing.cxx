@@ -1,6 +1,7 @@
 #include "Smoothing.h"
 
 #include "ErrorCapture.h"
+#include "FilterErrors.h"
 #include "ProgressLine.h"
 
 #include "vtkDataArray.h"
@@ -264,7 +265,7 @@ SmoothingOutcome Smooth(
   vtkPolyData* output = smoother->GetOutput();
   if (capture->HasError())
   {
-    outcome.Error = "the smoother rejected the mesh: " + capture->FirstError();
+    outcome.Error = DescribeFilterError(capture->FirstError());
     return outcome;
   }
   // Pipeline failures (e.g. RequestData returning 0) are reported by the executive, which
