@@ -419,6 +419,19 @@ add_test(NAME quadsmooth.interrupted_leaves_nothing
 set_tests_properties(quadsmooth.interrupted_leaves_nothing PROPERTIES
   LABELS "quadsmooth" TIMEOUT 120)
 
+# --- interrupted at every moment of putting OUTPUT and the metrics file in place (SIGINT just
+# before or after each of its link/rename/unlink/fsync calls, raised by an LD_PRELOAD shim):
+# both files as they were or both new, nothing left behind; and the durable order (fsync of
+# each temporary before its rename, of the folder after the renames)
+add_library(QuadsmoothInterruptAtCall MODULE InterruptAtCall.c)
+target_link_libraries(QuadsmoothInterruptAtCall PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME quadsmooth.interrupted_commit_keeps_both_or_neither
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/CommitInterruptCase.sh" $<TARGET_FILE:quadsmooth>
+    $<TARGET_FILE:QuadsmoothInterruptAtCall> "${quadsmooth_fixture_dir}/grid.vtp"
+    "${quadsmooth_case_root}/interrupted_commit")
+set_tests_properties(quadsmooth.interrupted_commit_keeps_both_or_neither PROPERTIES
+  FIXTURES_REQUIRED quadsmooth_inputs LABELS "quadsmooth" TIMEOUT 300)
+
 # --- out of memory for real (a 10^6-point grid under prlimit --as limits, scanned upwards):
 # "not enough memory: ... free memory or ...", exit 1, never "the smoother rejected the mesh"
 add_test(NAME quadsmooth.out_of_memory_is_not_a_rejected_mesh

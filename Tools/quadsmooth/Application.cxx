@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 #include <set>
+#include <vector>
 
 #ifndef QUADSMOOTH_VERSION
 #define QUADSMOOTH_VERSION "0.0.0"
@@ -142,22 +143,18 @@ int RunQuadsmooth(const Options& options)
       return Fail(progress, "--metrics: " + error, ExitInputError);
     }
   }
-  // Both files or neither: the output first, kept undoable until the metrics are in place.
-  // A failure leaves a previous OUTPUT and a previous metrics file exactly as they were.
-  if (!outputFile.CommitKeepingPrevious(error))
+  // Both files or neither, durably, also when interrupted: a failure leaves a previous
+  // OUTPUT and a previous metrics file exactly as they were.
+  std::vector<AtomicFile*> files = { &outputFile };
+  if (options.MetricsPath)
   {
-    return Fail(progress, error, ExitInputError);
+    files.push_back(&metricsFile);
   }
-  if (options.MetricsPath && !metricsFile.Commit(error))
+  std::size_t failed = 0;
+  if (!CommitAll(files, error, failed))
   {
-    std::string undoError;
-    if (!outputFile.RestorePrevious(undoError))
-    {
-      error += "; " + undoError;
-    }
-    return Fail(progress, "--metrics: " + error, ExitInputError);
+    return Fail(progress, (failed == 1 ? "--metrics: " : "") + error, ExitInputError);
   }
-  outputFile.ForgetPrevious();
 
   progress.Finish();
   if (!options.Quiet)
