@@ -8,7 +8,8 @@
         long_help="Reads a gmsh .msh file (any version and encoding gmsh reads) through gmsh's own API.">
         Reads the 2D mesh of a gmsh .msh file: every node as a point, point elements as
         vertex cells, 2-node lines as line cells, 3-node triangles and 4-node quadrangles as
-        polygons. The point array GmshNodeTag holds each node's tag; the cell arrays
+        polygons. The point array GmshNodeTag holds each node's tag (also the points' global ids,
+        by which a distributed smoothing run joins the pieces of a cut mesh); the cell arrays
         GmshElementTag, GmshEntityDimension, GmshEntityTag and GmshPhysicalTag say which
         element each cell is and which geometric entity and physical group it belongs to; the
         field array GmshFileName names the file read, which the gmsh mesh writer uses as its

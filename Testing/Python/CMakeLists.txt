@@ -62,8 +62,9 @@ endif ()
 elasticquad_python_test(Python.Plugin.gmsh
   "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
   "${CMAKE_CURRENT_SOURCE_DIR}/TestGmshInParaView.py")
+find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 set_tests_properties(Python.Plugin.gmsh PROPERTIES
-  ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh"
+  ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh;ELASTICQUAD_GMSH=${GMSH_EXECUTABLE}"
   FIXTURES_REQUIRED gmsh_meshes)
 
 # (e) distributed data (issue 15): the sample meshes cut over 2 and 3 ranks (3 oversubscribed)
