@@ -405,7 +405,16 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
     mesh.Pinned.resize(numberOfPoints, 0);
   }
   vtkDataArray* ids = options.GlobalIds ? input->GetPointData()->GetGlobalIds() : nullptr;
-  if (ids && ids->GetNumberOfComponents() == 1 && ids->GetNumberOfTuples() == numberOfPoints)
+  if (ids && (ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() != numberOfPoints))
+  {
+    // Taken as no ids, the pieces could not be joined, and the error would blame their absence.
+    const std::string name = ids->GetName() ? ids->GetName() : "";
+    return "the point data's global ids '" + name + "' have " +
+      std::to_string(ids->GetNumberOfComponents()) + " components and " +
+      std::to_string(ids->GetNumberOfTuples()) + " values for " + std::to_string(numberOfPoints) +
+      " points; a distributed run joins the pieces by one global id per point";
+  }
+  if (ids)
   {
     mesh.Identity.resize(numberOfPoints);
     for (vtkIdType v = 0; v < numberOfPoints; ++v)

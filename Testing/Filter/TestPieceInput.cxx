@@ -107,3 +107,20 @@ TEST(PieceInput, APieceWithoutQuadsOrTrianglesReadsNoArrays)
   EXPECT_TRUE(piece.Mesh.Size.empty());
   EXPECT_TRUE(piece.Mesh.Identity.empty());
 }
+
+TEST(PieceInput, GlobalIdsOfTheWrongShapeAreAnErrorNotAbsent)
+{
+  // Read as "no ids", the merge would report that the pieces have none.
+  vtkSmartPointer<vtkPolyData> mesh = TrianglesOnly();
+  vtkDataArray* ids = mesh->GetPointData()->GetGlobalIds();
+  ids->SetNumberOfTuples(mesh->GetNumberOfPoints() - 1);
+  ElasticQuadPiece::InputPiece piece;
+  EXPECT_EQ(ElasticQuadPiece::ReadInputPiece(mesh, DistributedOptions(mesh), piece),
+    "the point data's global ids 'GlobalIds' have 1 components and 8 values for 9 points; a "
+    "distributed run joins the pieces by one global id per point");
+  // A serial run reads no ids: their shape does not matter there.
+  ElasticQuadPiece::PieceOptions serial = DistributedOptions(mesh);
+  serial.GlobalIds = false;
+  ElasticQuadPiece::InputPiece alone;
+  EXPECT_EQ(ElasticQuadPiece::ReadInputPiece(mesh, serial, alone), "");
+}
