@@ -1,23 +1,30 @@
-// libFuzzer target: arbitrary bytes -> a vtkPolyData -> vtkElasticQuadSmoother::Update().
-// Where FuzzCore replays the filter's checks without VTK, this one runs the filter itself:
-// the VTK-side reading of cells, points and arrays, the array lookups, the exception
-// barrier and the output.
+// libFuzzer target: arbitrary bytes -> a vtkPolyData or a vtkUnstructuredGrid ->
+// vtkElasticQuadSmoother::Update(). Where FuzzCore replays the filter's checks without VTK,
+// this one runs the filter itself: the VTK-side reading of cells, points and arrays, the
+// array lookups, the exception barrier and the output.
 //
-// Input: byte 0 chooses the VTK-side oddities (below); the rest is a mesh in MeshBytes.h's
-// encoding (points, polys of 3-6 points with possibly bad ids, a size array possibly of the
-// wrong length, pins, method, sweep mode, sweep cap). Byte 0:
+// Input: bytes 0 and 1 choose the VTK-side oddities (below); the rest is a mesh in
+// MeshBytes.h's encoding (points, polys of 3-6 points with possibly bad ids, a size array
+// possibly of the wrong length, pins, method, sweep mode, sweep cap). Byte 0:
 //   bits 0-1  fixed-point mask: 0 none; 1 the pins as a point array of one value per point;
 //             2 the same but one value short (bit 2 clear) or one too many (bit 2 set);
 //             3 a cell array of one value per cell
 //   bit 3     one or two line cells as well        bit 4  float points (else double)
 //   bit 5     the sizes as a float array           bit 6  a vertex cell as well
 //   bit 7     a second component in the size array
+// Byte 1:
+//   bit 0     a vtkUnstructuredGrid (else a vtkPolyData): 4 ids a VTK_QUAD, 3 a VTK_TRIANGLE,
+//             more a VTK_POLYGON, the lines VTK_LINE (2 ids) and VTK_POLY_LINE (3 ids)
+//   bit 1     (grid) one cell, number byte 1 >> 3 modulo the cells, given a type whose point
+//             count its ids do not have: a quad's as VTK_TRIANGLE, any other's as VTK_QUAD
+//   bit 2     (grid, with lines) the 3-id line as a VTK_LINE, which has exactly 2
 //
 // A finding (abort) is a crash, a sanitizer report, an exception out of Update(), or a broken
 // promise: an error must leave the output empty; a run without one must give as many points
 // and cells as the input, boundary, pinned and unused points bit for bit as they came, finite
 // coordinates, no more inverted cells than the input (QualitySummary InvertedCells); an input
-// that is bad on the VTK side (wrong mask, lines, vertices, wrong sizes) must be an error.
+// that is bad on the VTK side (wrong mask, lines, vertices, wrong sizes, a cell whose point
+// count its type cannot have) must be an error.
 #include "MeshBytes.h"
 
 #include "vtkElasticQuadSmoother.h"
@@ -35,7 +42,9 @@
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkCellType.h"
 #include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +78,7 @@ public:
   int Errors = 0;
 };
 
-double SummaryInvertedCells(vtkPolyData* output, int row)
+double SummaryInvertedCells(vtkPointSet* output, int row)
 {
   vtkDataArray* summary = output->GetFieldData()->GetArray("QualitySummary");
   if (!summary || summary->GetNumberOfTuples() != 2)
@@ -107,12 +116,13 @@ extern "C" int LLVMFuzzerInitialize(int*, char***)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  if (size == 0)
+  if (size < 2)
   {
     return 0;
   }
   const std::uint8_t options = data[0];
-  const ElasticQuadFuzz::DecodedMesh decoded = ElasticQuadFuzz::DecodeMesh(data + 1, size - 1);
+  const std::uint8_t container = data[1];
+  const ElasticQuadFuzz::DecodedMesh decoded = ElasticQuadFuzz::DecodeMesh(data + 2, size - 2);
   const vtkIdType numberOfPoints = static_cast<vtkIdType>(decoded.Points.size());
   const int maskMode = options & 3;
   const bool maskTooLong = options & 4;
@@ -121,43 +131,90 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool floatSizes = options & 32;
   const bool withVertex = options & 64;
   const bool twoComponentSizes = options & 128;
+  const bool asGrid = container & 1;
+  const bool brokenCell = asGrid && (container & 2) && !decoded.Cells.empty();
+  const std::size_t brokenIndex = decoded.Cells.empty() ? 0 : (container >> 3) % decoded.Cells.size();
 
-  vtkNew<vtkPolyData> input;
   vtkNew<vtkPoints> points;
   points->SetDataType(floatPoints ? VTK_FLOAT : VTK_DOUBLE);
   for (const auto& p : decoded.Points)
   {
     points->InsertNextPoint(p.x(), p.y(), p.z());
   }
-  input->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
+  // The vertex and line cells: their ids, and whether the grid stores the 3-id line as a
+  // VTK_LINE (a broken cell).
+  std::vector<std::vector<vtkIdType>> vertexCells, lineCells;
+  if (withVertex)
+  {
+    vertexCells.push_back({ 0 });
+  }
+  if (withLines)
+  {
+    lineCells.push_back({ 0, numberOfPoints - 1 });
+    if (numberOfPoints > 2)
+    {
+      lineCells.push_back({ 0, 1, 2 });
+    }
+  }
+  const bool brokenLine = asGrid && (container & 4) && lineCells.size() == 2;
   bool quadsAndTriangles = true;
   for (const auto& cell : decoded.Cells)
   {
-    std::vector<vtkIdType> ids(cell.begin(), cell.end());
-    polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-    quadsAndTriangles = quadsAndTriangles && (ids.size() == 4 || ids.size() == 3);
+    quadsAndTriangles = quadsAndTriangles && (cell.size() == 4 || cell.size() == 3);
   }
-  input->SetPolys(polys);
-  const vtkIdType numberOfPolys = polys->GetNumberOfCells();
-  if (withLines)
+  vtkSmartPointer<vtkPointSet> input;
+  if (asGrid)
   {
-    vtkNew<vtkCellArray> lines;
-    const vtkIdType line[2] = { 0, numberOfPoints - 1 };
-    lines->InsertNextCell(2, line);
-    if (numberOfPoints > 2)
+    // The grid's cells in the order vtkPolyData would number them: verts, lines, polys.
+    auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    grid->SetPoints(points);
+    grid->Allocate(static_cast<vtkIdType>(decoded.Cells.size() + 3));
+    for (const auto& ids : vertexCells)
     {
-      const vtkIdType other[3] = { 0, 1, 2 };
-      lines->InsertNextCell(3, other);
+      grid->InsertNextCell(VTK_VERTEX, 1, ids.data());
     }
-    input->SetLines(lines);
+    for (const auto& ids : lineCells)
+    {
+      const int type = ids.size() == 2 || brokenLine ? VTK_LINE : VTK_POLY_LINE;
+      grid->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    for (std::size_t c = 0; c < decoded.Cells.size(); ++c)
+    {
+      const std::vector<vtkIdType> ids(decoded.Cells[c].begin(), decoded.Cells[c].end());
+      int type = ids.size() == 4 ? VTK_QUAD : ids.size() == 3 ? VTK_TRIANGLE : VTK_POLYGON;
+      if (brokenCell && c == brokenIndex)
+      {
+        type = ids.size() == 4 ? VTK_TRIANGLE : VTK_QUAD;
+      }
+      grid->InsertNextCell(type, static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    input = grid;
   }
-  if (withVertex)
+  else
   {
-    vtkNew<vtkCellArray> verts;
-    const vtkIdType vertex[1] = { 0 };
-    verts->InsertNextCell(1, vertex);
-    input->SetVerts(verts);
+    auto polyData = vtkSmartPointer<vtkPolyData>::New();
+    polyData->SetPoints(points);
+    vtkNew<vtkCellArray> polys;
+    for (const auto& cell : decoded.Cells)
+    {
+      std::vector<vtkIdType> ids(cell.begin(), cell.end());
+      polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    }
+    polyData->SetPolys(polys);
+    for (auto [cells, kind] : { std::make_pair(&lineCells, 1), std::make_pair(&vertexCells, 0) })
+    {
+      if (cells->empty())
+      {
+        continue;
+      }
+      vtkNew<vtkCellArray> array;
+      for (const auto& ids : *cells)
+      {
+        array->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      }
+      kind == 1 ? polyData->SetLines(array) : polyData->SetVerts(array);
+    }
+    input = polyData;
   }
   vtkSmartPointer<vtkDataArray> sizes;
   if (floatSizes)
@@ -227,7 +284,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     Finding("an exception left Update()");
   }
-  vtkPolyData* output = smoother->GetOutput();
+  vtkPointSet* output = vtkPointSet::SafeDownCast(smoother->GetOutputDataObject(0));
+  if (!output || std::strcmp(output->GetClassName(), input->GetClassName()) != 0)
+  {
+    Finding("the output is not of the input's type");
+  }
 
   const vtkIdType numberOfCells = input->GetNumberOfCells();
   if (errors->Errors > 0)
@@ -251,7 +312,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // triangles (smoothed with the quads).
     const bool badArrays = maskMode >= 2 || twoComponentSizes ||
       static_cast<vtkIdType>(decoded.Sizes.size()) != numberOfPoints;
-    const bool badOnTheVTKSide = (anyQuadOrTriangle && badArrays) || !quadsAndTriangles;
+    const bool badOnTheVTKSide =
+      (anyQuadOrTriangle && badArrays) || !quadsAndTriangles || brokenCell || brokenLine;
     if (badOnTheVTKSide)
     {
       Finding("a bad mask, size array or cell type was accepted without an error");
@@ -294,17 +356,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fixed[cell[i]] = 1;
     }
   }
-  for (vtkCellArray* cells : { input->GetVerts(), input->GetLines() })
+  for (const auto* cells : { &vertexCells, &lineCells })
   {
-    vtkIdType size;
-    const vtkIdType* ids;
-    for (cells->InitTraversal(); cells->GetNextCell(size, ids);)
+    for (const auto& ids : *cells)
     {
-      for (vtkIdType i = 0; i < size; ++i)
+      for (const vtkIdType id : ids)
       {
-        if (ids[i] >= 0 && ids[i] < numberOfPoints)
+        if (id >= 0 && id < numberOfPoints)
         {
-          fixed[ids[i]] = 1;
+          fixed[id] = 1;
         }
       }
     }

@@ -3,9 +3,11 @@
 meshes in MeshBytes.h's encoding, one per sweep mode, plain, tilted, pinned, clockwise and
 with an extreme scale, so the fuzzer starts from inputs that reach the smoother;
 corpus-filter/*.bin (ElasticQuadFuzzFilter) holds the same meshes behind FuzzFilter.cxx's
-option byte, plus a few with that byte's VTK-side oddities (a fixed-point mask of the right
-and of the wrong length, in cell data, line cells, float arrays). Rerun after changing
-MeshBytes or the option byte."""
+two option bytes, plus a few with their VTK-side oddities (a fixed-point mask of the right
+and of the wrong length, in cell data, line cells, float arrays, a vtkUnstructuredGrid, one
+with a cell whose point count its type cannot have). Rerun after changing MeshBytes or the
+option bytes; the findings kept in corpus-filter/ (no_quads*.bin, float_rounding_inverts.bin)
+are not written here."""
 import os
 import random
 
@@ -50,16 +52,22 @@ def main():
             f.write(data)
 
     # FuzzFilter.cxx: byte 0 = options (bits 0-1 mask mode, 2 long mask, 3 lines,
-    # 4 float points, 5 float sizes, 6 a vertex cell, 7 two-component sizes).
-    filter_cases = {name: bytes([0]) + data for name, data in cases.items()}
+    # 4 float points, 5 float sizes, 6 a vertex cell, 7 two-component sizes); byte 1 = the
+    # container (bit 0 a vtkUnstructuredGrid, 1 one cell of a type its point count does not
+    # fit, number byte 1 >> 3; 2 the 3-id line as a VTK_LINE).
+    filter_cases = {name: bytes([0, 0]) + data for name, data in cases.items()}
     filter_cases.update({
-        "mask": bytes([1]) + cases["pinned"],
-        "mask_short": bytes([2]) + cases["pinned"],
-        "mask_long": bytes([2 | 4]) + cases["pinned"],
-        "mask_cells": bytes([3]) + cases["colored"],
-        "lines": bytes([8]) + cases["jacobi"],
-        "float_arrays": bytes([16 | 32]) + cases["rough"],
-        "vertex": bytes([64]) + cases["gauss_seidel"],
+        "mask": bytes([1, 0]) + cases["pinned"],
+        "mask_short": bytes([2, 0]) + cases["pinned"],
+        "mask_long": bytes([2 | 4, 0]) + cases["pinned"],
+        "mask_cells": bytes([3, 0]) + cases["colored"],
+        "lines": bytes([8, 0]) + cases["jacobi"],
+        "float_arrays": bytes([16 | 32, 0]) + cases["rough"],
+        "vertex": bytes([64, 0]) + cases["gauss_seidel"],
+        "grid": bytes([0, 1]) + cases["colored"],
+        "grid_lines_vertex_mask": bytes([1 | 8 | 64, 1]) + cases["pinned"],
+        "grid_quad_as_triangle": bytes([0, 1 | 2 | (5 << 3)]) + cases["jacobi"],
+        "grid_line_of_3": bytes([8, 1 | 4]) + cases["gauss_seidel"],
     })
     folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus-filter")
     os.makedirs(folder, exist_ok=True)
