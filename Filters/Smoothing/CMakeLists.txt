@@ -12,6 +12,7 @@ set(private_sources
   RankAgreement.cxx
   SettingsCheck.cxx)
 set(private_headers
+  CellPointCount.h
   ControllerRankLink.h
   ElasticQuadSMPFor.h
   PieceExchange.h

@@ -1,5 +1,7 @@
 #include "PieceInput.h"
 
+#include "CellPointCount.h"
+
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Mesh/QuadMesh.h"
@@ -7,7 +9,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -25,21 +26,15 @@ namespace
 {
 using namespace ElasticQuad;
 
-std::string DescribeCellSize(vtkIdType size)
-{
-  switch (size)
-  {
-    case 3:
-      return "a triangle";
-    case 4:
-      return "a quad";
-    default:
-      return "a polygon with " + std::to_string(size) + " points";
-  }
-}
-
 const char* const OnlyQuads =
   "only quads and triangles are smoothed (vertex and line cells pass through)";
+
+// A polygon other than a triangle or a quad; `kind` is how the input calls it.
+std::string PolygonError(vtkIdType cellId, const std::string& kind, vtkIdType size)
+{
+  return "cell " + std::to_string(cellId) + " is " + kind + " with " + std::to_string(size) +
+    " points; only quads and triangles are accepted (split it into quads and triangles)";
+}
 
 // One cell's points: a quad or a triangle goes to the piece, the points of vertex and line
 // cells are pinned (a gmsh line element marks a boundary or an embedded curve, a point
@@ -129,8 +124,7 @@ std::string ReadPolyDataCells(vtkPolyData* input, CellReader& reader)
       iterator->GetCurrentCell(size, ids);
       if (polys && size != 4 && size != 3)
       {
-        return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads and triangles are accepted";
+        return PolygonError(cellId, "a polygon", size);
       }
       std::string error = !polys ? reader.Pin(cellId, size, ids, flag)
         : size == 4             ? reader.AddQuad(cellId, ids)
@@ -153,7 +147,12 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
     vtkIdType size;
     const vtkIdType* ids;
     input->GetCellPoints(cellId, size, ids, points);
-    std::string error;
+    // Before its ids are read as a quad's four or a triangle's three.
+    std::string error = ElasticQuadCells::CheckPointCount(cellId, type, size);
+    if (!error.empty())
+    {
+      return error;
+    }
     switch (type)
     {
       case VTK_QUAD:
@@ -171,11 +170,18 @@ std::string ReadUnstructuredGridCells(vtkUnstructuredGrid* input, CellReader& re
         error = reader.AddTriangle(cellId, ids);
         break;
       case VTK_POLYGON:
-        return "cell " + std::to_string(cellId) + " is " + DescribeCellSize(size) +
-          "; only quads and triangles are accepted";
+        // A grid's polygon is not read as a quad or a triangle even with 4 or 3 points: its
+        // type says it is neither.
+        if (size == 4 || size == 3)
+        {
+          return "cell " + std::to_string(cellId) + " is a vtkPolygon with " +
+            std::to_string(size) + " points; only vtkQuad and vtkTriangle cells are smoothed: " +
+            "give it the cell type " + (size == 4 ? "VTK_QUAD (9)" : "VTK_TRIANGLE (5)");
+        }
+        return PolygonError(cellId, "a vtkPolygon", size);
       default:
         return "cell " + std::to_string(cellId) + " is a " +
-          vtkCellTypes::GetClassNameFromTypeId(type) + "; " + OnlyQuads;
+          ElasticQuadCells::CellTypeName(type) + "; " + OnlyQuads;
     }
     if (!error.empty())
     {
@@ -228,8 +234,12 @@ std::string ReadSizes(const SelectedArray& selected, const MeshPiece& mesh, std:
   const vtkIdType numberOfPoints = static_cast<vtkIdType>(mesh.Points.size());
   if (!array)
   {
+    // Only Size Source Point Array reads a missing array (Automatic then takes the mesh's own
+    // size): say which setting asked for it, in ParaView's words and VTK's.
     return "no point array named '" + name +
-      "' holds the desired sizes (choose one with SetInputArrayToProcess(0, ...))";
+      "' holds the desired sizes, which Size Source 'Point Array' (SetSizeSourceToPointArray) "
+      "requires: choose the array that does (Size Array; SetInputArrayToProcess(0, ...)), or "
+      "set Size Source to 'Automatic' or 'Mesh' to use the mesh's own size";
   }
   if (array->GetNumberOfComponents() != 1)
   {
@@ -381,10 +391,12 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
   {
     return error;
   }
-  if (mesh.Quads.empty())
+  if (mesh.Quads.empty() && mesh.Triangles.empty())
   {
     return {}; // nothing here to smooth (a rank with an empty piece): its arrays do not matter
   }
+  // A piece of triangles alone is read whole: on one rank of a distributed run its sizes,
+  // pins and ids belong to the merged mesh like any piece's.
   if (options.SizeFromArray && !(error = ReadSizes(options.Size, mesh, mesh.Size)).empty())
   {
     return error;
@@ -399,7 +411,16 @@ std::string ReadInputPiece(vtkPointSet* input, const PieceOptions& options, Inpu
     mesh.Pinned.resize(numberOfPoints, 0);
   }
   vtkDataArray* ids = options.GlobalIds ? input->GetPointData()->GetGlobalIds() : nullptr;
-  if (ids && ids->GetNumberOfComponents() == 1 && ids->GetNumberOfTuples() == numberOfPoints)
+  if (ids && (ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() != numberOfPoints))
+  {
+    // Taken as no ids, the pieces could not be joined, and the error would blame their absence.
+    const std::string name = ids->GetName() ? ids->GetName() : "";
+    return "the point data's global ids '" + name + "' have " +
+      std::to_string(ids->GetNumberOfComponents()) + " components and " +
+      std::to_string(ids->GetNumberOfTuples()) + " values for " + std::to_string(numberOfPoints) +
+      " points; a distributed run joins the pieces by one global id per point";
+  }
+  if (ids)
   {
     mesh.Identity.resize(numberOfPoints);
     for (vtkIdType v = 0; v < numberOfPoints; ++v)

@@ -12,6 +12,7 @@ add_executable(ElasticQuadFilterTests
   TestOutputPorts.cxx
   TestGmshInput.cxx
   TestSettingRanges.cxx
+  TestPieceInput.cxx
   TestSMPBackend.cxx
   TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
@@ -19,9 +20,12 @@ target_link_libraries(ElasticQuadFilterTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::FiltersVerdict VTK::IOLegacy
   VTK::IOXML
   GTest::gtest_main)
-# ElasticQuadSMPFor.h, the module's internal SMP adapter, is tested directly.
+# ElasticQuadSMPFor.h, the module's internal SMP adapter, and PieceInput.h, its reading of a
+# rank's piece (exported by the library), are tested directly; PieceInput.h names the core's
+# MeshPiece (headers only: the core is linked into the module, not here).
 target_include_directories(ElasticQuadFilterTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Filters/Smoothing")
+  "${PROJECT_SOURCE_DIR}/Filters/Smoothing" "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(ElasticQuadFilterTests PRIVATE Eigen3::Eigen)
 # GoogleTest and the VTK headers most test files use, parsed once.
 target_precompile_headers(ElasticQuadFilterTests PRIVATE
   <gtest/gtest.h> <vtkCellArray.h> <vtkCellData.h> <vtkDataArray.h> <vtkNew.h> <vtkPointData.h>

@@ -72,26 +72,6 @@ vtkSmartPointer<vtkPolyData> Renumbered(vtkPolyData* mesh, const std::vector<vtk
   return out;
 }
 
-struct GridOutcome
-{
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-  vtkSmartPointer<vtkDataObject> Output;
-};
-
-GridOutcome SmoothGrid(vtkUnstructuredGrid* input)
-{
-  vtkNew<vtkElasticQuadSmoother> smoother;
-  vtkNew<MessageRecorder> recorder;
-  smoother->AddObserver(vtkCommand::ErrorEvent, recorder);
-  smoother->AddObserver(vtkCommand::WarningEvent, recorder);
-  smoother->SetInputData(input);
-  smoother->Update();
-  GridOutcome outcome{ recorder->Errors, recorder->Warnings, nullptr };
-  outcome.Output = vtk::TakeSmartPointer(smoother->GetOutputDataObject(0)->NewInstance());
-  outcome.Output->DeepCopy(smoother->GetOutputDataObject(0));
-  return outcome;
-}
 } // namespace
 
 TEST(InputOrder, RenumberedPointsAndCellsGiveTheSameResult)

@@ -62,8 +62,9 @@ endif ()
 elasticquad_python_test(Python.Plugin.gmsh
   "${PVPYTHON_EXECUTABLE}" --force-offscreen-rendering
   "${CMAKE_CURRENT_SOURCE_DIR}/TestGmshInParaView.py")
+find_program(GMSH_EXECUTABLE gmsh REQUIRED)
 set_tests_properties(Python.Plugin.gmsh PROPERTIES
-  ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh"
+  ENVIRONMENT "${test_env};ELASTICQUAD_GMSH_MESH=${CMAKE_BINARY_DIR}/Testing/Gmsh/meshes/channel_with_groups-binary.msh;ELASTICQUAD_GMSH=${GMSH_EXECUTABLE}"
   FIXTURES_REQUIRED gmsh_meshes)
 
 # (e) distributed data (issue 15): the sample meshes cut over 2 and 3 ranks (3 oversubscribed)
@@ -72,8 +73,10 @@ set_tests_properties(Python.Plugin.gmsh PROPERTIES
 # filter applied from a pvpython client.
 find_program(PVSERVER_EXECUTABLE pvserver)
 set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py")
+# "slit": a grid cut by a slit, made by the script (two points at each place along the slit,
+# told apart by their global ids only).
 set(sample_meshes holdout_channel.vtp l_shape.vtp plate_with_hole.vtp rectangle_circle.vtp
-  two_holes.vtp)
+  two_holes.vtp slit)
 foreach (ranks IN ITEMS 2 3)
   elasticquad_python_test(Python.Distributed.pvbatch.mpi${ranks}
     "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np ${ranks}

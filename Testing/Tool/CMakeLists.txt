@@ -20,6 +20,7 @@ include(GoogleTest)
 add_executable(QuadsmoothUnitTests
   TestCommandLine.cxx
   TestCompareReport.cxx
+  TestFilterErrors.cxx
   TestQualityReport.cxx)
 target_link_libraries(QuadsmoothUnitTests PRIVATE QuadsmoothCommon GTest::gtest_main)
 gtest_discover_tests(QuadsmoothUnitTests TEST_PREFIX "quadsmooth.unit." DISCOVERY_TIMEOUT 60)
@@ -430,6 +431,17 @@ quadsmooth_case(vtu_with_triangle EXPECT success
   ARGS @FIX@/triangle.vtu @CASE@/out.vtp --metrics @CASE@/m.json METRICS @CASE@/m.json
   STDOUT_MATCH "[(]49 points, 35 quads, 1 triangles[)]"
   JSON_CHECK "d['output']['InvertedCells'] == 0 and d['sweeps'] > 0 and d['output']['P99OddyDistortion'] < d['input']['P99OddyDistortion']")
+# A cell whose point count does not fit its type is a broken file, named as such (not "a
+# vtkQuad ...; only quads can be smoothed"); a 4-point polygon is not called a quad.
+quadsmooth_case(quad_of_3_points EXPECT failure
+  ARGS @FIX@/quad_of_3.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkQuad with 3 points, but a vtkQuad has exactly 4: the input's cell connectivity is broken [(]repair or re-export the file[)]")
+quadsmooth_case(triangle_of_4_points EXPECT failure
+  ARGS @FIX@/triangle_of_4.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkTriangle with 4 points, but a vtkTriangle has exactly 3: the input's cell connectivity is broken")
+quadsmooth_case(polygon_of_4_points EXPECT failure
+  ARGS @FIX@/polygon_of_4.vtu @CASE@/out.vtp OUTPUT @CASE@/out.vtp
+  ERROR_MATCH "cell 35 is a vtkPolygon [(]VTK cell type 7[)][^\n]*: give it the cell type VTK_QUAD [(]9[)]")
 # Without --size-array a mesh with no "size" array gets its own local size ...
 quadsmooth_case(no_size_array_uses_the_mesh_size EXPECT success
   ARGS @FIX@/nosize.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp STDOUT_MATCH "${table}")
@@ -536,6 +548,27 @@ add_test(NAME quadsmooth.interrupted_leaves_nothing
     "${PROJECT_SOURCE_DIR}/Data/rectangle_circle.vtp" "${quadsmooth_case_root}/interrupted")
 set_tests_properties(quadsmooth.interrupted_leaves_nothing PROPERTIES
   LABELS "quadsmooth" TIMEOUT 120)
+
+# --- interrupted at every moment of putting OUTPUT and the metrics file in place (SIGINT just
+# before or after each of its link/rename/unlink/fsync calls, raised by an LD_PRELOAD shim):
+# both files as they were or both new, nothing left behind; and the durable order (fsync of
+# each temporary before its rename, of the folder after the renames)
+add_library(QuadsmoothInterruptAtCall MODULE InterruptAtCall.c)
+target_link_libraries(QuadsmoothInterruptAtCall PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME quadsmooth.interrupted_commit_keeps_both_or_neither
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/CommitInterruptCase.sh" $<TARGET_FILE:quadsmooth>
+    $<TARGET_FILE:QuadsmoothInterruptAtCall> "${quadsmooth_fixture_dir}/grid.vtp"
+    "${quadsmooth_case_root}/interrupted_commit")
+set_tests_properties(quadsmooth.interrupted_commit_keeps_both_or_neither PROPERTIES
+  FIXTURES_REQUIRED quadsmooth_inputs LABELS "quadsmooth" TIMEOUT 300)
+
+# --- out of memory for real (a 10^6-point grid under prlimit --as limits, scanned upwards):
+# "not enough memory: ... free memory or ...", exit 1, never "the smoother rejected the mesh"
+add_test(NAME quadsmooth.out_of_memory_is_not_a_rejected_mesh
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/OutOfMemoryCase.sh" $<TARGET_FILE:quadsmooth>
+    $<TARGET_FILE:QuadsmoothMakeFixtures> "${quadsmooth_case_root}/out_of_memory")
+set_tests_properties(quadsmooth.out_of_memory_is_not_a_rejected_mesh PROPERTIES
+  LABELS "quadsmooth" TIMEOUT 300)
 
 # --- results that cannot be put in place (an OUTPUT under a regular file, OUTPUT or the
 # metrics path turning into a folder mid-run): exit 1, and a previous OUTPUT and metrics file
