@@ -198,21 +198,6 @@ Outcome Smooth(vtkPolyData* input, const std::function<void(vtkElasticQuadSmooth
   return outcome;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh)
-{
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(mesh->GetPoints());
-  grid->GetPointData()->ShallowCopy(mesh->GetPointData());
-  grid->Allocate(mesh->GetNumberOfCells());
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    mesh->GetCellPoints(c, ids);
-    grid->InsertNextCell(VTK_QUAD, ids);
-  }
-  return grid;
-}
-
 GridOutcome SmoothGrid(vtkUnstructuredGrid* input)
 {
   vtkNew<vtkElasticQuadSmoother> smoother;

@@ -44,10 +44,6 @@ struct Outcome
 /// Runs a fresh smoother on `input`, after `setup` if given.
 Outcome Smooth(vtkPolyData* input, const std::function<void(vtkElasticQuadSmoother*)>& setup = {});
 
-/// `mesh` (quads only) as a vtkUnstructuredGrid of VTK_QUAD cells, sharing its points and
-/// point data.
-vtkSmartPointer<vtkUnstructuredGrid> AsUnstructuredGrid(vtkPolyData* mesh);
-
 /// What one run of the smoother on a vtkUnstructuredGrid gave (its output is one too).
 struct GridOutcome
 {
