@@ -45,7 +45,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(ELASTICQUAD_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 
-# Sanitizer and fuzzing builds (scripts/sanitize.sh, scripts/fuzz.sh), in their own build
+# Sanitizer and fuzzing builds (scripts/checks/sanitize.sh, scripts/checks/fuzz.sh), in their own build
 # folder: ELASTICQUAD_SANITIZE=address,undefined instruments everything built here (ParaView
 # and VTK stay uninstrumented); ELASTICQUAD_FUZZ=ON adds the libFuzzer targets (clang only).
 set(ELASTICQUAD_SANITIZE "" CACHE STRING "-fsanitize= list for a sanitizer build, e.g. address,undefined")

@@ -1,6 +1,6 @@
 # The benchmark programs, on the graded meshes of Testing/Meshes (ElasticQuadGradedMesh), when
 # Google Benchmark (Debian's libbenchmark-dev) is found. Not registered with ctest:
-# scripts/benchmark.sh runs them and writes BENCHMARKS.md.
+# scripts/benchmarks/benchmark.sh runs them and writes BENCHMARKS.md.
 
 # The communication of shared sweeps for 2-64 ranks, counted from the partition (BENCHMARKS.md,
 # "Distributed"); core only.

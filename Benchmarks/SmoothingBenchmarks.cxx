@@ -9,7 +9,7 @@
 //
 // Environment: ELASTICQUAD_BENCH_REPETITIONS (default 3) for every timing but Converge, which
 // runs once; ELASTICQUAD_BENCH_BUDGET_SECONDS overrides the per-size convergence budget.
-// scripts/benchmark.sh runs one process per size and turns the JSON into BENCHMARKS.md.
+// scripts/benchmarks/benchmark.sh runs one process per size and turns the JSON into BENCHMARKS.md.
 #include "BenchmarkCases.h"
 #include "ConvergenceRun.h"
 

@@ -4,7 +4,7 @@
 // Distance field to the hole's curves fed into a Threshold field: 0.025 on the hole, growing
 // linearly to 0.09 at 0.9 from it (ratio 3.6). Blossom recombination and subdivision give
 // an all-quad mesh; physical groups name the boundaries and the surface for the solver.
-// scripts/gmsh-walkthrough.sh meshes it, smooths it with quadsmooth and reads it back.
+// scripts/figures/gmsh-walkthrough.sh meshes it, smooths it with quadsmooth and reads it back.
 SetFactory("Built-in");
 
 r = 0.3;          // hole radius

@@ -16,7 +16,7 @@ packages=(
   libeigen3-dev libgtest-dev
   # gmsh's .msh in and out (IO/Gmsh: its C++ API), and the gmsh CLI that makes the test meshes
   libgmsh-dev gmsh
-  # the benchmark (scripts/benchmark.sh): Google Benchmark and GNU time for peak memory
+  # the benchmark (scripts/benchmarks/benchmark.sh): Google Benchmark and GNU time for peak memory
   libbenchmark-dev time
   # the paraview GUI test and quadsmooth compare's figures run under a virtual X server
   xvfb xauth
@@ -25,7 +25,7 @@ packages=(
   # the plugin's GUI help pages (Plugin/CMakeLists.txt, XML_DOCUMENTATION): Qt's xmlpatterns,
   # Qt5Help's CMake files and qhelpgenerator; build tools only, the plugin links no Qt
   qtxmlpatterns5-dev-tools qttools5-dev qttools5-dev-tools
-  # the sanitizer and fuzzing build (scripts/sanitize.sh, scripts/fuzz.sh): clang and its
+  # the sanitizer and fuzzing build (scripts/checks/sanitize.sh, scripts/checks/fuzz.sh): clang and its
   # ASan/UBSan/libFuzzer runtimes
   clang libclang-rt-14-dev
   # compare's figures: Pillow + numpy (palette PNGs, colour ranges), matplotlib (trade-off plot)

@@ -15,7 +15,7 @@
 //   ELASTICQUAD_PROPERTY_MESHES=10000 ElasticQuadCoreTests --gtest_filter='Property.*'
 //   ELASTICQUAD_PROPERTY_SEED=1234    ElasticQuadCoreTests --gtest_filter='Property.*'
 //   ELASTICQUAD_PROPERTY_ONLY=slide   (only the lines whose name contains "slide")
-// (scripts/property-test.sh N does the first, split over the cores). Every failure prints
+// (scripts/checks/property-test.sh N does the first, split over the cores). Every failure prints
 // its seed, the mesh family and the configuration.
 #include "RandomMeshes.h"
 

@@ -1,4 +1,4 @@
-# libFuzzer targets (ELASTICQUAD_FUZZ=ON, clang), built by scripts/sanitize.sh. scripts/fuzz.sh
+# libFuzzer targets (ELASTICQUAD_FUZZ=ON, clang), built by scripts/sanitize.sh. scripts/checks/fuzz.sh
 # runs them for a bounded time from their seed corpora, corpus/ (ElasticQuadFuzzCore) and
 # corpus-filter/ (ElasticQuadFuzzFilter).
 #

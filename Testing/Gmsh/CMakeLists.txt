@@ -60,12 +60,12 @@ add_test(NAME gmsh.quadsmooth_save_all_vtk
 set_tests_properties(gmsh.quadsmooth_save_all_vtk PROPERTIES LABELS gmsh
   PASS_REGULAR_EXPRESSION "l_shape_save_all[.]vtk -> [^\n]*save_all[.]vtp [(]1627 points, 1546 quads[)]")
 
-# docs/gmsh.md's walkthrough without its figure (scripts/gmsh-walkthrough.sh --no-figure):
+# docs/gmsh.md's walkthrough without its figure (scripts/figures/gmsh-walkthrough.sh --no-figure):
 # Data/walkthrough_bracket.geo -> gmsh -> quadsmooth in.msh out.msh -> gmsh -check and -save
 # read it back; the physical groups kept, p99 Oddy improved, nothing inverted. The two tests
 # after it make the script's checks fail on purpose (no sweep; a .geo without physical
 # groups), so a check that cannot fail would show.
-set(walkthrough "${PROJECT_SOURCE_DIR}/scripts/gmsh-walkthrough.sh")
+set(walkthrough "${PROJECT_SOURCE_DIR}/scripts/figures/gmsh-walkthrough.sh")
 set(walkthrough_env "QUADSMOOTH=$<TARGET_FILE:quadsmooth>" "GMSH=${GMSH_EXECUTABLE}"
     "PYTHON=${Python3_EXECUTABLE}")
 add_test(NAME gmsh.walkthrough COMMAND bash "${walkthrough}" --no-figure)

@@ -75,12 +75,12 @@ include(GNUInstallDirs)
 # so an installed tool finds its installed copy), and pvpython's path as found now (passed
 # to the runner as QUADSMOOTH_PVPYTHON unless the user set that; the runner falls back to
 # PATH).
-set(quadsmooth_figure_runner "${PROJECT_SOURCE_DIR}/scripts/compare_figures.sh")
+set(quadsmooth_figure_runner "${PROJECT_SOURCE_DIR}/scripts/figures/compare_figures.sh")
 set(quadsmooth_figure_scripts
   "${quadsmooth_figure_runner}"
-  "${PROJECT_SOURCE_DIR}/scripts/compare_figures.py"
-  "${PROJECT_SOURCE_DIR}/scripts/render_figure.py"
-  "${PROJECT_SOURCE_DIR}/scripts/plot_tradeoff.py")
+  "${PROJECT_SOURCE_DIR}/scripts/figures/compare_figures.py"
+  "${PROJECT_SOURCE_DIR}/scripts/figures/render_figure.py"
+  "${PROJECT_SOURCE_DIR}/scripts/figures/plot_tradeoff.py")
 set(quadsmooth_script_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/quadsmooth")
 set(quadsmooth_script_copies)
 foreach (script IN LISTS quadsmooth_figure_scripts)

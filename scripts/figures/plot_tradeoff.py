@@ -1,6 +1,6 @@
 """Plot the trade-offs of `quadsmooth compare`: side size error against distortion.
 
-    python3 scripts/plot_tradeoff.py --output tradeoff.png DIR [DIR ...]
+    python3 scripts/figures/plot_tradeoff.py --output tradeoff.png DIR [DIR ...]
 
 Each DIR is a folder written by `quadsmooth compare` (its metrics.json). One
 panel per folder, in the plane of the 99th-percentile Oddy distortion (x, log

@@ -7,7 +7,7 @@
 # threads on one core). Prints every run and the medians; BENCHMARKS.md "Distributed" quotes
 # them.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 build=${BUILD_DIR:-build}
 sweeps=${SWEEPS:-0}
 repeat=${REPEAT:-3}
@@ -22,7 +22,7 @@ for size in ${*:-1e5 1e6}; do
     for run in $runs; do
       ranks=${run%:*} threads=${run#*:}
       mpiexec --allow-run-as-root --oversubscribe --bind-to none -np "$ranks" pvbatch --force-offscreen-rendering \
-        scripts/distributed_benchmark.py "$plugin" "$mesh" "$sweeps" "$threads" 2>/dev/null |
+        scripts/benchmarks/distributed_benchmark.py "$plugin" "$mesh" "$sweeps" "$threads" 2>/dev/null |
         grep '^ranks=' | sed "s/^/size=$size /" | tee -a "$work/runs.txt"
     done
   done

@@ -1,5 +1,5 @@
 """One timing of the filter under pvbatch on however many ranks mpiexec gave it (run by
-scripts/distributed-benchmark.sh): MESH.vtp given global point ids by GenerateGlobalIds (how
+scripts/benchmarks/distributed-benchmark.sh): MESH.vtp given global point ids by GenerateGlobalIds (how
 the distributed merge joins the pieces) and cut over the ranks by RedistributeDataSet, then
 the smoother with THREADS threads per rank and either a fixed number of sweeps SWEEPS (no
 quality stop) or, with SWEEPS 0, the default run. Prints one line: ranks, threads, points,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets from their seed corpora, in the build that scripts/sanitize.sh
+# Runs the libFuzzer targets from their seed corpora, in the build that scripts/checks/sanitize.sh
 # made (run that first), FUZZ_SECONDS (default 60) in all, split evenly between them:
 #   ElasticQuadFuzzCore    the core alone (Testing/Fuzz/corpus/)
 #   ElasticQuadFuzzFilter  vtkElasticQuadSmoother through VTK (Testing/Fuzz/corpus-filter/)
@@ -7,11 +7,11 @@
 # non-zero exit; replay it with the target that found it, e.g.
 #   build-sanitize/bin/ElasticQuadFuzzFilter build-sanitize/fuzz-findings/crash-...
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 root=$PWD
 build_dir=${SANITIZE_BUILD_DIR:-build-sanitize}
 seconds=${FUZZ_SECONDS:-60}
-source scripts/sanitizer-options.sh
+source scripts/checks/sanitizer-options.sh
 findings="$build_dir/fuzz-findings"
 mkdir -p "$findings"
 targets=(ElasticQuadFuzzCore:corpus ElasticQuadFuzzFilter:corpus-filter)
@@ -21,7 +21,7 @@ for entry in "${targets[@]}"; do
   target=${entry%%:*}
   corpus=Testing/Fuzz/${entry#*:}
   binary="$build_dir/bin/$target"
-  [[ -x "$binary" ]] || { echo "fuzz: $binary is missing: run scripts/sanitize.sh first" >&2; exit 1; }
+  [[ -x "$binary" ]] || { echo "fuzz: $binary is missing: run scripts/checks/sanitize.sh first" >&2; exit 1; }
   # A scratch copy of the corpus: what the run discovers does not land in the source tree.
   work=$(mktemp -d "/tmp/$target.XXXXXX")
   cp "$corpus"/* "$work/"

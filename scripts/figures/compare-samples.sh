@@ -7,7 +7,7 @@
 #                             table and figure, the trade-off figure and the shape-goal table
 #   README.md                 the block between the results-summary markers: one table, the
 #                             raw mesh, the elastic method and the best baseline per mesh
-# (both written by scripts/compare_readme.py from the same folders), and print the tables.
+# (both written by scripts/figures/compare_readme.py from the same folders), and print the tables.
 # Full results (meshes, per-method figures, JSON, CSV) stay in $COMPARE_DIR (default
 # build-compare-samples/). Takes about 5 minutes per mesh on 2 busy cores.
 # MESHES="Data/a.vtp Data/b.vtp" limits it to some meshes (both blocks then hold only those).
@@ -19,7 +19,7 @@
 # TRADEOFF_MAX_SWEEPS (default 1000) caps the trade-off runs only: m_d >= 2 settles very
 # slowly; capped points are drawn hollow and marked in the CSV/JSON (converged false).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bash scripts/install-deps.sh
 bash scripts/build.sh >/dev/null
 build_dir=${BUILD_DIR:-build}
@@ -51,9 +51,9 @@ for mesh in $meshes; do
     --sheet-width 1000 --no-edges >/dev/null
   folders+=("$folder")
 done
-/usr/bin/python3 scripts/plot_tradeoff.py --output "$figure_dir/tradeoff.png" "${folders[@]}" >/dev/null
+/usr/bin/python3 scripts/figures/plot_tradeoff.py --output "$figure_dir/tradeoff.png" "${folders[@]}" >/dev/null
 
-/usr/bin/python3 scripts/compare_readme.py --readme "$readme" --results docs/results.md \
+/usr/bin/python3 scripts/figures/compare_readme.py --readme "$readme" --results docs/results.md \
   --block "$block" --figures "$figure_dir" "${folders[@]}"
 echo "compare-samples: $figure_dir/*.png, docs/results.md${readme:+ and $readme} updated; full results in $out_root/" >&2
 du -ch "$figure_dir"/*.png | tail -1 >&2

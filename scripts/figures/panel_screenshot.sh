@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Screenshot of the plugin's Properties panel for the README: docs/plugin_panel.png.
 #
-# usage: scripts/panel_screenshot.sh [OUTPUT.png]      (default docs/plugin_panel.png)
+# usage: scripts/figures/panel_screenshot.sh [OUTPUT.png]      (default docs/plugin_panel.png)
 #
 # Under a virtual X server (xvfb-run -a) it starts the real paraview GUI with the built
 # plugin, opens Data/plate_with_hole.vtp, applies the Elastic Quad Smoother so its Properties
@@ -29,7 +29,7 @@
 # output is printed, and a warning or error in it (e.g. about the XML's decorators or
 # domains) fails the script. KEEP_SCREEN=FILE.png also keeps the whole screen.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 output=$(realpath -m "${1:-$root/docs/plugin_panel.png}")
 cd "$root"
 build_dir=$(realpath -m "${BUILD_DIR:-build}")
@@ -39,7 +39,7 @@ screen=${SCREEN:-1600x1200}
 dock_width=${DOCK_WIDTH:-470}
 advanced=${ADVANCED:-1}
 settle=${SETTLE:-5}
-helper="$root/scripts/panel_screenshot.py"
+helper="$root/scripts/figures/panel_screenshot.py"
 
 fail() { echo "panel_screenshot: $*" >&2; exit 1; }
 [[ -f "$plugin" ]] || fail "no plugin at $plugin: build first (scripts/build.sh)"

@@ -4,4 +4,4 @@
 # over, and the core keeps no pointers to locals beyond a call.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-export LSAN_OPTIONS=suppressions=$root/scripts/sanitizers.supp:print_suppressions=0
+export LSAN_OPTIONS=suppressions=$root/scripts/checks/sanitizers.supp:print_suppressions=0

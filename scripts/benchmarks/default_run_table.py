@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The table of scripts/default-run.sh: per mesh, the default run's sweeps, seconds and
+"""The table of scripts/benchmarks/default-run.sh: per mesh, the default run's sweeps, seconds and
 quality beside the 500-sweep reference's, and each quality figure as a ratio to it
 (<= 1.02 is "equal quality", issue 14). Usage: default_run_table.py OUT_DIR."""
 import json

@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # The benchmark: one command for every figure of BENCHMARKS.md.
-#   bash scripts/benchmark.sh            # build (Release), run all sizes, rewrite the tables
+#   bash scripts/benchmarks/benchmark.sh            # build (Release), run all sizes, rewrite the tables
 # For each mesh size (1e4 1e5 1e6 4e6 vertices) it runs, in one process per size,
 # ElasticQuadBenchmarks (Google Benchmark: sweeps, VTK smoothers, time to equilibrium) and then
 # ElasticQuadPeakMemory under /usr/bin/time -v, and keeps the raw results in $BENCH_OUT
 # (default Benchmarks/results/, committed). Resumable: a size whose results exist is skipped, so an
 # interrupted run continues where it stopped (FORCE=1 reruns everything). At the end
-# scripts/benchmark_tables.py regenerates the tables of BENCHMARKS.md from those files.
+# scripts/benchmarks/benchmark_tables.py regenerates the tables of BENCHMARKS.md from those files.
 # Settings: BENCH_SIZES="1e4 1e5", BENCH_REPETITIONS=N (every size), BENCH_BUDGET_SECONDS=S
 # (time budget of each convergence run), BENCH_FILTER=REGEX (a subset of one size's
 # benchmarks, e.g. '(Sweep/ColoredGaussSeidel|VtkSmoothPolyData)/4e6'), BENCH_NO_BUILD=1,
 # BUILD_DIR, BENCH_OUT.
 # Takes about 36 minutes on 2 cores (all four sizes). Not part of ctest.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 build_dir=${BUILD_DIR:-build}
 out=${BENCH_OUT:-Benchmarks/results}
 sizes=${BENCH_SIZES:-"1e4 1e5 1e6 4e6"}
@@ -35,7 +35,7 @@ if [[ ! -s $out/machine.txt ]]; then
   { echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"; echo "nproc: $(nproc)";
     # The results folder itself does not count: FORCE=1 has just deleted its committed files.
     echo "commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet -- . ":(exclude)$out" 2>/dev/null || echo ' (with uncommitted changes)')";
-    echo "command: bash scripts/benchmark.sh"; lscpu; free -m; } > "$out/machine.txt"
+    echo "command: bash scripts/benchmarks/benchmark.sh"; lscpu; free -m; } > "$out/machine.txt"
 fi
 
 repetitions_for() {
@@ -65,5 +65,5 @@ for size in $sizes; do
   fi
 done
 
-/usr/bin/python3 scripts/benchmark_tables.py "$out" BENCHMARKS.md
+/usr/bin/python3 scripts/benchmarks/benchmark_tables.py "$out" BENCHMARKS.md
 echo "benchmark: tables of BENCHMARKS.md rewritten from $out/"

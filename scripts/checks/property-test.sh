@@ -5,7 +5,7 @@
 # total wall time; exits non-zero on any failure, whose seed the output names
 # (replay: ELASTICQUAD_PROPERTY_SEED=<seed> build/bin/ElasticQuadCoreTests --gtest_filter='Property.*').
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 count=${1:-10000}
 jobs=${JOBS:-2}
 build_dir=${BUILD_DIR:-build}

@@ -1,6 +1,6 @@
 """Write the comparison of the sample meshes from `quadsmooth compare` folders, and print it.
 
-    python3 scripts/compare_readme.py [--readme README.md] [--results docs/results.md]
+    python3 scripts/figures/compare_readme.py [--readme README.md] [--results docs/results.md]
                                       [--figures docs/compare] DIR [DIR ...]
 
 Two blocks are rewritten, each between its own pair of comment lines:
@@ -20,7 +20,7 @@ Two blocks are rewritten, each between its own pair of comment lines:
 
 Both files are checked for their markers before either is written; --readme '' skips the
 README (the held-out set has no summary there).
-scripts/compare-samples.sh makes the figures first.
+scripts/figures/compare-samples.sh makes the figures first.
 """
 
 import argparse

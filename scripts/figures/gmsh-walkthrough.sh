@@ -2,8 +2,8 @@
 # What a gmsh user does, end to end (docs/gmsh.md): a .geo -> gmsh -> quadsmooth -> gmsh reads
 # the smoothed .msh back, then before/after .vtp files with the quality arrays and the figure.
 #
-#   bash scripts/gmsh-walkthrough.sh              # everything, figure into docs/gmsh_walkthrough.png
-#   bash scripts/gmsh-walkthrough.sh --no-figure  # the checks only (the ctest gmsh.walkthrough)
+#   bash scripts/figures/gmsh-walkthrough.sh              # everything, figure into docs/gmsh_walkthrough.png
+#   bash scripts/figures/gmsh-walkthrough.sh --no-figure  # the checks only (the ctest gmsh.walkthrough)
 #
 # Options: --no-figure; --geo FILE (default Data/walkthrough_bracket.geo); --figure PNG;
 # --keep DIR (work in DIR and keep the files there; default a temporary folder, removed).
@@ -19,7 +19,7 @@
 #   empty; the mesh gmsh wrote back has the p99 Oddy distortion quadsmooth reported for its
 #   output; no output cell is inverted; the p99 Oddy distortion improves.
 set -euo pipefail
-repo=$(cd "$(dirname "$0")/.." && pwd)
+repo=$(cd "$(dirname "$0")/../.." && pwd)
 
 figure=1
 geo="$repo/Data/walkthrough_bracket.geo"
@@ -141,7 +141,7 @@ EOF
 # 7. Before/after .vtp files with the quality arrays, and the figure.
 step before.log "$quadsmooth" --max-sweeps 0 in.msh before.vtp
 step after.log "$quadsmooth" in.msh after.vtp "${extra[@]}"
-render=(xvfb-run -a "$pvpython" "$repo/scripts/render_figure.py"
+render=(xvfb-run -a "$pvpython" "$repo/scripts/figures/render_figure.py"
         --input before.vtp --smoothed after.vtp --output "$png")
 # pvpython sometimes loses its display to another xvfb-run -a (SIGABRT): try three times.
 for attempt in 1 2 3; do

@@ -1,4 +1,4 @@
-"""Helper of scripts/panel_screenshot.sh (the screenshot of the plugin's Properties panel).
+"""Helper of scripts/figures/panel_screenshot.sh (the screenshot of the plugin's Properties panel).
 
 Three stages:
   /usr/bin/python3 panel_screenshot.py settings CONFIG_DIR WIDTH HEIGHT DOCK_WIDTH ADVANCED

@@ -6,12 +6,12 @@
 # keeps each run's --metrics JSON in OUT (a mesh and run whose JSON exists is skipped; FORCE=1
 # runs it again), then prints the table of scripts/default_run_table.py.
 #
-#   bash scripts/default-run.sh Data/*.vtp 1e4 1e5 1e6
+#   bash scripts/benchmarks/default-run.sh Data/*.vtp 1e4 1e5 1e6
 #
 # Knobs: BUILD_DIR (build), OUT ($BUILD_DIR/default-run), RUNS ("default reference"),
 # DEFAULT_ARGS (extra quadsmooth options of the default run, e.g. "--quality-patience 20").
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
+root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD_DIR:-build}
 [[ $build = /* ]] || build=$root/$build
 quadsmooth=${QUADSMOOTH:-$build/bin/quadsmooth}
@@ -46,4 +46,4 @@ for mesh in "$@"; do
     rm -f "$out/$name.$run.vtp"
   done
 done
-/usr/bin/python3 "$root/scripts/default_run_table.py" "$out"
+/usr/bin/python3 "$root/scripts/benchmarks/default_run_table.py" "$out"

@@ -1,4 +1,4 @@
-"""The GUI stage of scripts/result_screenshots.sh (runs in `paraview --script`): the filter
+"""The GUI stage of scripts/figures/result_screenshots.sh (runs in `paraview --script`): the filter
 from the Filters menu and Apply on $RESULT_MESH, then the render view and the quality table
 (output port 1) in a spreadsheet view saved to $RESULT_DIR as small palette PNGs (the render
 view with SaveScreenshot, the spreadsheet's widget grabbed through PyQt5); "OK" and

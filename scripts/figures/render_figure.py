@@ -2,7 +2,7 @@
 
 Run with ParaView's pvpython (offscreen rendering needs an X server, e.g. Xvfb):
 
-    xvfb-run -a pvpython scripts/render_figure.py \\
+    xvfb-run -a pvpython scripts/figures/render_figure.py \\
         --input rc0.vtp --smoothed rc1.vtp --output docs/rectangle_circle.png
 
 Both .vtp files must already carry the cell arrays written by quadsmooth

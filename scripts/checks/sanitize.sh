@@ -3,9 +3,9 @@
 # build of the core, the filter and quadsmooth, then their tests: the core, filter and tool
 # suites of ctest, everything but the Python/ParaView ones (pvpython and paraview cannot load
 # an instrumented library). Built with clang into its own folder, $SANITIZE_BUILD_DIR
-# (default build-sanitize), together with the libFuzzer targets that scripts/fuzz.sh runs.
+# (default build-sanitize), together with the libFuzzer targets that scripts/checks/fuzz.sh runs.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 root=$PWD
 build_dir=${SANITIZE_BUILD_DIR:-build-sanitize}
 # RelWithDebInfo's optimisation without its full -g: CMakeLists.txt adds line tables.
@@ -18,7 +18,7 @@ cmake --build "$build_dir" -j"${JOBS:-2}" --target \
   quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh ElasticQuadFuzzCore \
   ElasticQuadFuzzFilter
 
-source scripts/sanitizer-options.sh
+source scripts/checks/sanitizer-options.sh
 # Instrumented code runs many times slower (over 20x for the numeric loops), so this run
 # leaves out what only repeats, at length, code paths that the tests kept here already run:
 # - the Python/ParaView tests (pvpython and paraview cannot load an instrumented library);

@@ -1,6 +1,6 @@
 """Render the figures of a `quadsmooth compare` folder (run with pvpython).
 
-    xvfb-run -a pvpython scripts/compare_figures.py DIR
+    xvfb-run -a pvpython scripts/figures/compare_figures.py DIR
 
 `quadsmooth compare` runs this itself through compare_figures.sh beside it (in
 share/quadsmooth), which picks pvpython and the display (xvfb-run without
