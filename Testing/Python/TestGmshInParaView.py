@@ -12,8 +12,9 @@ line). The round trip is checked twice over:
   every node on a curve or a geometric point (entity dimension < 2, which includes the
   GmshGeometricPoint nodes) exactly where it was, most surface nodes moved, and the written
   nodes exactly the smoother's output points.
-The smoother's quality arrays: one value per cell, NaN on the line and vertex cells, finite
-on the polygons, and the QualitySummary's mean and 99th percentile of the Oddy distortion
+The smoother's quality arrays: one value per cell, finite on the polygons, and on the line and
+vertex cells a value one of the polygons has (each takes the largest of the cells it touches,
+so the outline is drawn in the mesh's colours), and the QualitySummary's mean and 99th percentile of the Oddy distortion
 those of the OddyDistortion array.
 """
 import math
@@ -98,9 +99,9 @@ def points_by_tag(mesh):
 
 
 def check_quality_arrays(smoothed):
-    """One value per cell, NaN exactly on the vertex and line cells, finite on the polygons
-    (GrowthError may be NaN there: no structured neighbourhood), and QualitySummary's Oddy
-    figures those of the OddyDistortion array."""
+    """One value per cell, finite on the polygons (GrowthError may be NaN there: no structured
+    neighbourhood), on each vertex and line cell a value of the polygons (that of the cells it
+    touches), and QualitySummary's Oddy figures those of the OddyDistortion array."""
     polys_from = smoothed.GetNumberOfVerts() + smoothed.GetNumberOfLines()
     n = smoothed.GetNumberOfCells()
     for name in ("OddyDistortion", "SideSizeError", "GrowthError"):
@@ -109,8 +110,11 @@ def check_quality_arrays(smoothed):
                             array is not None and array.GetNumberOfTuples() == n):
             continue
         values = [array.GetValue(c) for c in range(n)]
-        checks.check("%s: NaN on the %d vertex and line cells" % (name, polys_from),
-                     all(math.isnan(v) for v in values[:polys_from]))
+        on_polygons = set(v for v in values[polys_from:] if not math.isnan(v))
+        checks.check("%s: the %d vertex and line cells take values of the polygons" %
+                     (name, polys_from),
+                     polys_from > 0 and all((math.isnan(v) and name == "GrowthError") or
+                                            v in on_polygons for v in values[:polys_from]))
         if name != "GrowthError":
             checks.check("%s: finite on every polygon" % name,
                          all(math.isfinite(v) for v in values[polys_from:]))
