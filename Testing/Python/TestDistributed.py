@@ -119,8 +119,9 @@ def refused_without_global_ids(label, path):
     surface = ExtractSurface(Input=RedistributeDataSet(Input=XMLPolyDataReader(FileName=[path])))
     smoother = ElasticQuadSmoother(Input=surface)  # noqa: F821 - from LoadPlugin
     # Under pvbatch the client-side object is rank 0's filter itself, which reports the error;
-    # under pvserver it is a copy that never runs.
-    smoother.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    # under pvserver there is none on the client.
+    if not server:
+        smoother.GetClientSideObject().AddObserver("ErrorEvent", on_error)
     smoother.UpdatePipeline()
     points = smoother.GetDataInformation().GetNumberOfPoints()
     checks.check("%s without global ids: refused, the output is empty" % label, points == 0,
