@@ -1,7 +1,7 @@
 """Driving the running paraview GUI as a user does, from its Python (`paraview --script`):
 ParaView's Python has no Qt bindings, so PyQt5 (Debian's python3-pyqt5, built against the
 same Qt 5 libraries) reaches the application's widgets through QApplication.instance().
-Used by TestPanelInGUI.py and scripts/result_screenshots.py."""
+Used by TestPanelInGUI.py and scripts/figures/result_screenshots.py."""
 import time
 
 
