@@ -21,8 +21,6 @@ runs vtkElasticQuadSmoother on it with one piece per rank:
 """
 import sys
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import (vtkDoubleArray, vtkIdList, vtkIdTypeArray, vtkIntArray,
                                       vtkPoints)
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
@@ -132,24 +130,11 @@ def same_points_by_id(label, output, serial):
 
 def run(mesh, alone=False, fixed=None):
     """The filter on this rank's piece, one piece per rank (alone: a plain Update(), this
-    rank by itself); (output, error messages)."""
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(_obj, _event, message):
-        errors.append(message)
-
+    rank by itself; `fixed`: the Fixed Points Array); (output, error messages)."""
     smoother = elasticquad.vtkElasticQuadSmoother()
-    smoother.AddObserver("ErrorEvent", on_error)
-    smoother.GetExecutive().AddObserver("ErrorEvent", on_error)
-    smoother.SetInputData(mesh)
     if fixed:
         smoother.SetInputArrayToProcess(1, 0, 0, 0, fixed)  # 0: point data
-    if alone:
-        smoother.Update()
-    else:
-        smoother.UpdatePiece(rank, ranks, 0)
-    return smoother.GetOutput(), errors
+    return eqtest.smooth_piece(smoother, mesh, rank, ranks, alone)
 
 
 good, errors = run(piece(with_pentagon=False))

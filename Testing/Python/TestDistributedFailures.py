@@ -18,8 +18,6 @@ import os
 import sys
 import time
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdTypeArray, vtkPoints, vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
@@ -68,18 +66,7 @@ def piece():
 
 def run():
     """The filter on this rank's piece, one piece per rank: (output, error messages)."""
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(_obj, _event, message):
-        errors.append(message)
-
-    smoother = elasticquad.vtkElasticQuadSmoother()
-    smoother.AddObserver("ErrorEvent", on_error)
-    smoother.GetExecutive().AddObserver("ErrorEvent", on_error)
-    smoother.SetInputData(piece())
-    smoother.UpdatePiece(rank, ranks, 0)
-    return smoother.GetOutput(), errors
+    return eqtest.smooth_piece(elasticquad.vtkElasticQuadSmoother(), piece(), rank, ranks)
 
 
 def other_ranks_text(text):
@@ -128,28 +115,17 @@ os.environ.pop("ELASTICQUAD_TEST_FAIL", None)
 
 
 def multiblock_run(blocks, alone=False):
-    """The filter on a multiblock of `blocks` (None: an empty slot); (output, errors)."""
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(_obj, _event, message):
-        errors.append(message)
-
+    """The filter on a multiblock of `blocks` (None: an empty slot), by this rank alone
+    without a controller if `alone`; (output, errors)."""
     data = vtkMultiBlockDataSet()
     data.SetNumberOfBlocks(len(blocks))
     for b, block in enumerate(blocks):
         if block is not None:
             data.SetBlock(b, block)
     smoother = elasticquad.vtkElasticQuadSmoother()
-    smoother.AddObserver("ErrorEvent", on_error)
-    smoother.GetExecutive().AddObserver("ErrorEvent", on_error)
-    smoother.SetInputData(data)
     if alone:
         smoother.SetController(None)
-        smoother.Update()
-    else:
-        smoother.UpdatePiece(rank, ranks, 0)
-    return smoother.GetOutputDataObject(0), errors
+    return eqtest.smooth_piece(smoother, data, rank, ranks, alone)
 
 
 def points_of(mesh):

@@ -170,6 +170,29 @@ def write_mesh(directory=None, active_scalars=None):
     return path
 
 
+def smooth_piece(smoother, mesh, rank, ranks, alone=False):
+    """Runs `smoother` (a fresh vtkElasticQuadSmoother) on this rank's `mesh`: one piece per
+    rank, or (alone) a plain Update() on this rank by itself. Returns (the output data
+    object, the error messages of the filter and its executive)."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+
+    errors = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(_obj, _event, message):
+        errors.append(message)
+
+    smoother.AddObserver("ErrorEvent", on_error)
+    smoother.GetExecutive().AddObserver("ErrorEvent", on_error)
+    smoother.SetInputData(mesh)
+    if alone:
+        smoother.Update()
+    else:
+        smoother.UpdatePiece(rank, ranks, 0)
+    return smoother.GetOutputDataObject(0), errors
+
+
 def plugin_path():
     path = os.environ.get("ELASTICQUAD_PLUGIN", "")
     if not os.path.isfile(path):
