@@ -73,6 +73,7 @@ MeshPiece PieceOf(const PlanarMesh& mesh, const std::vector<Index>& quads,
   {
     piece.Points.push_back(InSpace(mesh.Positions[v]));
     piece.Size.push_back(mesh.Size[v]);
+    piece.Identity.push_back(v); // the global id: how the pieces' shared points are found
   }
   for (Index q : quads)
   {
@@ -236,8 +237,8 @@ TEST(PieceSmoothing, WarnsWhenTheSweepCapEndsTheRun)
   EXPECT_TRUE(still.Warnings.empty()) << still.Warnings.front();
 }
 
-// The progress observer sees a share that never falls and stays below 1; returning false
-// aborts the run after that sweep, with a warning.
+// The progress observer sees a share that never falls and stays below 1, after every sweep
+// and inside the stages; returning false aborts the run at once, with a warning.
 TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
 {
   std::vector<double> seen;
@@ -250,18 +251,29 @@ TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
     SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
   ASSERT_EQ(full.Error, "");
   ASSERT_GT(seen.size(), 1u);
-  EXPECT_EQ(static_cast<double>(seen.size()), full.Report.Summary[NumberOfSummaryFigures + 7])
-    << "one report per sweep";
+  EXPECT_GT(static_cast<double>(seen.size()), full.Report.Summary[NumberOfSummaryFigures + 7])
+    << "a report after every sweep and more inside the stages";
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_GE(seen.front(), 0.0);
   EXPECT_LE(seen.back(), 0.99);
 
+  // Stopped at the first report (after the merge): no result, no output to write.
   callbacks.Progress = [](double) { return false; };
   const SmoothedPieces aborted =
     SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
   ASSERT_EQ(aborted.Error, "");
-  EXPECT_EQ(aborted.Warnings, std::vector<std::string>{ "smoothing aborted after 1 sweeps" });
-  EXPECT_EQ(aborted.Report.Summary[NumberOfSummaryFigures + 7], 1.0) << "Sweeps";
+  EXPECT_TRUE(aborted.Aborted);
+  EXPECT_TRUE(aborted.Report.Summary.empty());
+
+  // Stopped at the first report of the sweeps: "aborted after 0 sweeps".
+  int reports = 0;
+  callbacks.Progress = [&](double) { return ++reports < 3; }; // merging, preparing, then stop
+  const SmoothedPieces inSweeps =
+    SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
+  ASSERT_EQ(inSweeps.Error, "");
+  EXPECT_TRUE(inSweeps.Aborted);
+  EXPECT_EQ(inSweeps.Warnings, std::vector<std::string>{ "smoothing aborted after 0 sweeps" });
+  EXPECT_TRUE(inSweeps.Report.Summary.empty());
 }
 
 // The hook is called once, before the sweeps, with what they are given; the ranks it returns
