@@ -227,11 +227,12 @@ void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad:
   BroadcastVector(controller, mask);
 }
 
-bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job)
+bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool& announced)
 {
   long header[4];
   controller->Broadcast(header, 4, 0);
-  if (header[0] == 0)
+  announced = header[0] != 0;
+  if (!announced)
   {
     return false;
   }

@@ -43,7 +43,9 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
 void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad::QuadMesh* mesh,
   const std::vector<ElasticQuad::Vector2>& positions, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings);
-bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job);
+/// `announced` is set as soon as rank 0's header says whether a job comes, so a caller that
+/// catches an exception from the rest still knows it (the ranks then vote on the job).
+bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool& announced);
 
 /// Rank 0: sends rank r its results[r] and the run's report, or to every rank the error that
 /// stopped the run.

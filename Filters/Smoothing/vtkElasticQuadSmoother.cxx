@@ -237,7 +237,7 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
     SweepJob job;
     bool shared = false;
     std::string error = Attempt([&]() {
-      shared = ReceiveSweepJob(controller, job);
+      ReceiveSweepJob(controller, job, shared); // `shared` even if the job does not build
       InjectTestFailure(me, "receiving the sweep job");
     });
     if (shared)
