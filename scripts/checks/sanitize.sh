@@ -14,7 +14,8 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DELASTICQUAD_SANITIZE=address,undefined -DELASTICQUAD_FUZZ=ON
 cmake --build "$build_dir" -j"${JOBS:-2}" --target \
-  ElasticQuadCoreTests ElasticQuadFilterTests QuadsmoothUnitTests ElasticQuadGmshTests \
+  ElasticQuadCoreTests ElasticQuadGradedMeshTests ElasticQuadFilterTests QuadsmoothUnitTests \
+  ElasticQuadGmshTests \
   quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh ElasticQuadFuzzCore \
   ElasticQuadFuzzFilter
 
