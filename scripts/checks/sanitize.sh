@@ -16,7 +16,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build "$build_dir" -j"${JOBS:-2}" --target \
   ElasticQuadCoreTests ElasticQuadGradedMeshTests ElasticQuadFilterTests QuadsmoothUnitTests \
   ElasticQuadGmshTests \
-  quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh ElasticQuadFuzzCore \
+  quadsmooth QuadsmoothMakeFixtures QuadsmoothCheckMesh QuadsmoothInterruptAtCall ElasticQuadFuzzCore \
   ElasticQuadFuzzFilter
 
 source scripts/checks/sanitizer-options.sh
@@ -33,12 +33,21 @@ source scripts/checks/sanitizer-options.sh
 # - SharedSweeps.SharedObjectiveBlocksGiveTheSerialBits: a 14,641-vertex grid smoothed once
 #   serially and on 2, 3 and 4 linked ranks; the small meshes of the other SharedSweeps tests
 #   run the same exchange, reduction and gather code under the sanitizers.
+# - OscillationDamping.EndsTheLimitCycleAtATrueEquilibrium, QualityStop.BeatsTheEquilibrium...
+#   and the Baseline.SmoothsASampleMesh... instances: each runs a method to convergence on a
+#   sample mesh (about 100 s, 30 s and 110 s instrumented); the small-mesh OscillationDamping,
+#   StoppingRule (the quality rule) and BaselineSweeps tests run the same code instrumented.
+# - quadsmooth.out_of_memory_is_not_a_rejected_mesh: it scans prlimit --as address-space
+#   limits, and ASan cannot start under any of them (it reserves terabytes of shadow address
+#   space: "ReserveShadowMemoryRange failed ... Perhaps you're using ulimit -v").
 # The property test runs a smaller random subset (the full one runs in scripts/test.sh).
-export ELASTICQUAD_PROPERTY_MESHES=${ELASTICQUAD_PROPERTY_MESHES:-20}
+export ELASTICQUAD_PROPERTY_MESHES=${ELASTICQUAD_PROPERTY_MESHES:-8}
 slow='^Python[.]|^IdealDiagonal[.]MatchesBruteForceScan'
 slow+='|DefaultSettingsImproveAndKeepTheMeshValid|RelaxedJacobiSettlesOnAGradedUnstructuredMesh'
 slow+='|ParallelSweepsAreIndependentOfThreadCount|GaussSeidelImprovesAndKeepsTheMeshValid'
 slow+='|FullStepJacobiStillNeverInverts|ProgressNeverGoesBackAndReachesOne'
 slow+='|^SweepReference[.]|SharedObjectiveBlocksGiveTheSerialBits'
+slow+='|EndsTheLimitCycleAtATrueEquilibrium|BeatsTheEquilibriumOnAStronglyGradedMesh'
+slow+='|SmoothsASampleMeshWithTheSharedGuarantees|out_of_memory_is_not_a_rejected_mesh'
 cd "$build_dir"
 ctest -E "$slow" --output-on-failure -j"${CTEST_PARALLEL_LEVEL:-2}"
