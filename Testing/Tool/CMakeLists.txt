@@ -586,5 +586,7 @@ add_test(NAME quadsmooth.compare.end_to_end
   COMMAND "${quadsmooth_test_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCompare.py"
     "$<TARGET_FILE:quadsmooth>" "${PROJECT_SOURCE_DIR}/Data/holdout_channel.vtp"
     "${quadsmooth_case_root}/compare" "${quadsmooth_compare_methods}")
+# COST: the longest test of the tool's; ctest -j starts it first instead of last (in a fresh
+# build there is no timing history to order by), so it runs beside the others.
 set_tests_properties(quadsmooth.compare.end_to_end PROPERTIES
-  LABELS "quadsmooth;quadsmooth-filter-validation" TIMEOUT 600)
+  LABELS "quadsmooth;quadsmooth-filter-validation" TIMEOUT 600 COST 1000)

@@ -33,10 +33,11 @@ source scripts/checks/sanitizer-options.sh
 # - SharedSweeps.SharedObjectiveBlocksGiveTheSerialBits: a 14,641-vertex grid smoothed once
 #   serially and on 2, 3 and 4 linked ranks; the small meshes of the other SharedSweeps tests
 #   run the same exchange, reduction and gather code under the sanitizers.
-# - OscillationDamping.EndsTheLimitCycleAtATrueEquilibrium, QualityStop.BeatsTheEquilibrium...
-#   and the Baseline.SmoothsASampleMesh... instances: each runs a method to convergence on a
-#   sample mesh (about 100 s, 30 s and 110 s instrumented); the small-mesh OscillationDamping,
-#   StoppingRule (the quality rule) and BaselineSweeps tests run the same code instrumented.
+# - OscillationDamping.EndsTheLimitCycleAtATrueEquilibrium, QualityStop.BeatsTheEquilibrium...,
+#   the Baseline.SmoothsASampleMesh... and the PlateauStop/EqualQuality.DefaultRunIsClose...
+#   instances: each runs a method to convergence (or 500 sweeps) on a sample mesh, together
+#   over 500 s instrumented; the small-mesh OscillationDamping, StoppingRule (the quality and
+#   plateau rules) and BaselineSweeps tests run the same code instrumented.
 # - quadsmooth.out_of_memory_is_not_a_rejected_mesh: it scans prlimit --as address-space
 #   limits, and ASan cannot start under any of them (it reserves terabytes of shadow address
 #   space: "ReserveShadowMemoryRange failed ... Perhaps you're using ulimit -v").
@@ -48,6 +49,7 @@ slow+='|ParallelSweepsAreIndependentOfThreadCount|GaussSeidelImprovesAndKeepsThe
 slow+='|FullStepJacobiStillNeverInverts|ProgressNeverGoesBackAndReachesOne'
 slow+='|^SweepReference[.]|SharedObjectiveBlocksGiveTheSerialBits'
 slow+='|EndsTheLimitCycleAtATrueEquilibrium|BeatsTheEquilibriumOnAStronglyGradedMesh'
-slow+='|SmoothsASampleMeshWithTheSharedGuarantees|out_of_memory_is_not_a_rejected_mesh'
+slow+='|SmoothsASampleMeshWithTheSharedGuarantees|DefaultRunIsCloseToFiveHundredSweeps'
+slow+='|out_of_memory_is_not_a_rejected_mesh'
 cd "$build_dir"
 ctest -E "$slow" --output-on-failure -j"${CTEST_PARALLEL_LEVEL:-2}"
