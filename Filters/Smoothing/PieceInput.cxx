@@ -5,6 +5,7 @@
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Mesh/QuadMesh.h"
+#include "Mesh/SurfaceFeatures.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -330,6 +331,12 @@ std::string CheckTopologyAndPlane(const MeshPiece& piece)
   }
   const PlanarFrameOrError frame =
     FitPlanarFrame(piece.Points, built.Mesh.Quads, built.Mesh.Triangles);
+  if (frame.NotPlanar)
+  {
+    // A surface mesh (Pipeline/SurfaceSmoothing.h): orientable, no degenerate cell.
+    const std::string orientation = OrientSurfaceCells(built.Mesh).Error;
+    return orientation.empty() ? DegenerateCellError(piece.Points, built.Mesh) : orientation;
+  }
   if (!frame.Error.empty())
   {
     return frame.Error;

@@ -28,6 +28,9 @@ add_executable(ElasticQuadCoreTests
   StageProgressTest.cxx
   SpringsTest.cxx
   StoppingRuleTest.cxx
+  SurfaceGeometryTest.cxx
+  SurfaceMeshes.cxx
+  SurfaceSweepsTest.cxx
   SweepsTest.cxx
   SweepReferenceTest.cxx
   TriangleTest.cxx

@@ -385,9 +385,12 @@ TEST(PieceSmoothing, ErrorsAndMeshesWithoutQuads)
   EXPECT_TRUE(merged.Pieces.empty());
 
   MeshPiece bent = WholePiece(grid);
-  bent.Points[5].z() = 0.5; // an interior point out of the plane
-  const SmoothedPieces alone = SmoothPieces(One(std::move(bent)), DefaultOptions());
-  EXPECT_NE(alone.Error, "");
+  bent.Points[5].z() = 0.5; // an interior point out of the plane: smoothed as a surface
+  MeshPiece collapsed = bent;
+  EXPECT_EQ(SmoothPieces(One(std::move(bent)), DefaultOptions()).Error, "");
+  collapsed.Points[1] = collapsed.Points[0]; // and with a cell of no area, refused
+  const SmoothedPieces alone = SmoothPieces(One(std::move(collapsed)), DefaultOptions());
+  EXPECT_TRUE(ContainsText(alone.Error, "is degenerate"));
   EXPECT_EQ(alone.Error.find("merged"), std::string::npos) << alone.Error;
 
   MeshPiece points;

@@ -16,8 +16,8 @@ struct SideSums
   double Desired = 0.0;
   double Actual = 0.0;
 };
-template <std::size_t N>
-SideSums SumSides(const std::array<Index, N>& cell, const std::vector<Vector2>& positions,
+template <std::size_t N, typename PositionOf>
+SideSums SumSides(const std::array<Index, N>& cell, const PositionOf& positions,
   const std::vector<double>& size)
 {
   SideSums sums;
@@ -26,11 +26,63 @@ SideSums SumSides(const std::array<Index, N>& cell, const std::vector<Vector2>& 
     const Index a = cell[i];
     const Index b = cell[(i + 1) % N];
     sums.Desired += 0.5 * (size[a] + size[b]);
-    sums.Actual += (positions[a] - positions[b]).norm();
+    sums.Actual += (positions(a) - positions(b)).norm();
   }
   return sums;
 }
+
+// GatherVertexSprings for the positions `positions(i)` gives: the plane's own, or a surface
+// vertex's chart (TangentChart).
+template <typename PositionOf>
+void GatherSprings(const QuadMesh& mesh, const PositionOf& positions,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs)
+{
+  springs.Position = positions(v);
+  springs.Size = size[v];
+  springs.SideEnds.clear();
+  springs.SideRestLengths.clear();
+  springs.Diagonals.clear();
+  springs.Triangles.clear();
+  for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
+  {
+    const Index other = mesh.Neighbours[n];
+    springs.SideEnds.push_back(positions(other));
+    springs.SideRestLengths.push_back(0.5 * (size[other] + size[v])); // section 3.1
+  }
+  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
+    const int corner = mesh.VertexQuadCorners[n];
+    const Index j = quad[(corner + 1) % 4];
+    const Index pi = quad[(corner + 2) % 4];
+    const Index k = quad[(corner + 3) % 4];
+    const SideSums sides = SumSides(quad, positions, size);
+    const DiagonalSpringInput diagonal = MakeDiagonalSpring(positions(v), positions(j),
+      positions(pi), positions(k), sides.Desired, sides.Actual, parameters);
+    springs.Diagonals.push_back(diagonal);
+  }
+  for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+  {
+    const Triangle& triangle = mesh.Triangles[mesh.VertexTriangles[n]];
+    const int corner = mesh.VertexTriangleCorners[n];
+    const Index b = triangle[(corner + 1) % 3];
+    const Index c = triangle[(corner + 2) % 3];
+    const SideSums sides = SumSides(triangle, positions, size);
+    springs.Triangles.push_back(MakeTriangleSpring(
+      positions(v), positions(b), positions(c), sides.Desired, sides.Actual, parameters));
+  }
+}
 } // namespace
+
+Vector2 TangentChart::operator()(Index i) const
+{
+  const Vector3 relative = (*this->Points)[i] - this->Origin;
+  const Vector2 projected(relative.dot(this->U), relative.dot(this->V));
+  const double length = projected.norm();
+  // Unfolded: the projected direction, the distance in space (see the header).
+  return length > 0.0 ? Vector2(projected * (relative.norm() / length)) : projected;
+}
 
 DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const Vector2& pi,
   const Vector2& k, double desiredSides, double actualSides, const SpringParameters& parameters)
@@ -85,40 +137,14 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
   const std::vector<double>& size, const SpringParameters& parameters, Index v,
   VertexSprings& springs)
 {
-  springs.Position = positions[v];
-  springs.Size = size[v];
-  springs.SideEnds.clear();
-  springs.SideRestLengths.clear();
-  springs.Diagonals.clear();
-  springs.Triangles.clear();
-  for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
-  {
-    const Index other = mesh.Neighbours[n];
-    springs.SideEnds.push_back(positions[other]);
-    springs.SideRestLengths.push_back(0.5 * (size[other] + size[v])); // section 3.1
-  }
-  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
-  {
-    const Quad& quad = mesh.Quads[mesh.VertexQuads[n]];
-    const int corner = mesh.VertexQuadCorners[n];
-    const Index j = quad[(corner + 1) % 4];
-    const Index pi = quad[(corner + 2) % 4];
-    const Index k = quad[(corner + 3) % 4];
-    const SideSums sides = SumSides(quad, positions, size);
-    const DiagonalSpringInput diagonal = MakeDiagonalSpring(positions[v], positions[j],
-      positions[pi], positions[k], sides.Desired, sides.Actual, parameters);
-    springs.Diagonals.push_back(diagonal);
-  }
-  for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
-  {
-    const Triangle& triangle = mesh.Triangles[mesh.VertexTriangles[n]];
-    const int corner = mesh.VertexTriangleCorners[n];
-    const Index b = triangle[(corner + 1) % 3];
-    const Index c = triangle[(corner + 2) % 3];
-    const SideSums sides = SumSides(triangle, positions, size);
-    springs.Triangles.push_back(MakeTriangleSpring(
-      positions[v], positions[b], positions[c], sides.Desired, sides.Actual, parameters));
-  }
+  GatherSprings(mesh, [&](Index i) -> const Vector2& { return positions[i]; }, size, parameters,
+    v, springs);
 }
 
+void GatherVertexSprings(const QuadMesh& mesh, const TangentChart& chart,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs)
+{
+  GatherSprings(mesh, chart, size, parameters, v, springs);
+}
 } // namespace ElasticQuad

@@ -46,6 +46,29 @@ void GatherVertexSprings(const QuadMesh& mesh, const std::vector<Vector2>& posit
   const std::vector<double>& size, const SpringParameters& parameters, Index v,
   VertexSprings& springs);
 
+/// The chart a vertex of a surface mesh is solved in: its tangent plane, spanned by the
+/// orthonormal U, V at Origin (the vertex), normal to the input surface there. A point maps
+/// to the direction of its projection onto the plane, at its distance in space from the
+/// vertex: an unfolding like the exponential map's (with the chord for the geodesic), so the
+/// vertex's sides and diagonals keep their lengths in space and the springs at the vertex see
+/// the sizes they would see on the surface; an orthogonal projection would shorten every
+/// spring by the cosine of its slope and make the vertex pull its neighbours in on a curved
+/// surface. A point right above the vertex (on its normal) maps to the vertex.
+struct TangentChart
+{
+  const std::vector<Vector3>* Points = nullptr;
+  Vector3 Origin = Vector3::Zero();
+  Vector3 U = Vector3::UnitX();
+  Vector3 V = Vector3::UnitY();
+  Vector2 operator()(Index i) const;
+};
+
+/// The springs at vertex v as GatherVertexSprings finds them, in v's chart: v's position is
+/// chart(v), (0, 0) when the chart's origin is v's point.
+void GatherVertexSprings(const QuadMesh& mesh, const TangentChart& chart,
+  const std::vector<double>& size, const SpringParameters& parameters, Index v,
+  VertexSprings& springs);
+
 /// The diagonal spring P-Pi of quad {P, J, Pi, K} (counter-clockwise) with its rest length:
 /// the ideal length of Proposition 3.1, times desiredSides / actualSides (the sums of the
 /// quad's desired and actual side lengths) when DiagonalRescaling is on; when no slide along

@@ -2,8 +2,10 @@
 
 namespace ElasticQuad
 {
-std::vector<double> MeanIncidentSideLength(
-  const QuadMesh& mesh, const std::vector<Vector2>& positions)
+namespace
+{
+template <typename Point>
+std::vector<double> MeanSideLengthOf(const QuadMesh& mesh, const std::vector<Point>& positions)
 {
   std::vector<double> length(mesh.NumberOfPoints, 0.0);
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
@@ -17,6 +19,19 @@ std::vector<double> MeanIncidentSideLength(
     length[v] = count > 0 ? sum / static_cast<double>(count) : 0.0;
   }
   return length;
+}
+} // namespace
+
+std::vector<double> MeanIncidentSideLength(
+  const QuadMesh& mesh, const std::vector<Vector2>& positions)
+{
+  return MeanSideLengthOf(mesh, positions);
+}
+
+std::vector<double> MeanIncidentSideLength(
+  const QuadMesh& mesh, const std::vector<Vector3>& points)
+{
+  return MeanSideLengthOf(mesh, points);
 }
 
 std::vector<double> SmoothOverRings(const QuadMesh& mesh, std::vector<double> values, int rings)
@@ -46,5 +61,11 @@ std::vector<double> MeshLocalSize(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, int rings)
 {
   return SmoothOverRings(mesh, MeanIncidentSideLength(mesh, positions), rings);
+}
+
+std::vector<double> MeshLocalSize(
+  const QuadMesh& mesh, const std::vector<Vector3>& points, int rings)
+{
+  return SmoothOverRings(mesh, MeanIncidentSideLength(mesh, points), rings);
 }
 } // namespace ElasticQuad

@@ -17,6 +17,9 @@ namespace ElasticQuad
 /// Per vertex, the mean length of its sides (0 for a vertex no quad uses).
 std::vector<double> MeanIncidentSideLength(
   const QuadMesh& mesh, const std::vector<Vector2>& positions);
+/// The same for a mesh on a surface, with the side lengths in space.
+std::vector<double> MeanIncidentSideLength(
+  const QuadMesh& mesh, const std::vector<Vector3>& points);
 
 /// `rings` passes of: each used vertex takes the mean of its own value and its side
 /// neighbours' values (all from the previous pass). A constant field stays constant; unused
@@ -26,6 +29,8 @@ std::vector<double> SmoothOverRings(const QuadMesh& mesh, std::vector<double> va
 /// MeanIncidentSideLength smoothed over `rings` rings: the default size field of a bare mesh.
 std::vector<double> MeshLocalSize(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, int rings);
+std::vector<double> MeshLocalSize(
+  const QuadMesh& mesh, const std::vector<Vector3>& points, int rings);
 } // namespace ElasticQuad
 
 #endif

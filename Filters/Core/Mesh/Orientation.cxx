@@ -100,8 +100,9 @@ int WalkAcross(const QuadMesh& mesh, Index t, Index a, Index b,
 
 // Orients the triangles after the quads: each like an oriented neighbour across a side
 // (breadth-first from the ones beside quads), and a piece of triangles that touches no quad
-// by its first triangle's own area. Returns the number flipped, or sets `error`.
-Index OrientTriangles(QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& error)
+// by its first triangle's own area (on a surface, `positions` null: as the input has it).
+// Returns the number flipped, or sets `error`.
+Index OrientTriangles(QuadMesh& mesh, const std::vector<Vector2>* positions, std::string& error)
 {
   const Index numberOfTriangles = static_cast<Index>(mesh.Triangles.size());
   std::vector<std::uint8_t> oriented(numberOfTriangles, 0);
@@ -161,11 +162,14 @@ Index OrientTriangles(QuadMesh& mesh, const std::vector<Vector2>& positions, std
     {
       break;
     }
-    const std::array<Vector2, 3> corners = TriangleCorners(positions, mesh.Triangles[seed]);
-    if (Cross(corners[1] - corners[0], corners[2] - corners[0]) < 0.0)
+    if (positions)
     {
-      FlipTriangle(mesh, seed);
-      ++flipped;
+      const std::array<Vector2, 3> corners = TriangleCorners(*positions, mesh.Triangles[seed]);
+      if (Cross(corners[1] - corners[0], corners[2] - corners[0]) < 0.0)
+      {
+        FlipTriangle(mesh, seed);
+        ++flipped;
+      }
     }
     oriented[seed] = 1;
     queue.push_back(seed);
@@ -187,9 +191,10 @@ Index OrientTriangles(QuadMesh& mesh, const std::vector<Vector2>& positions, std
   }
   return flipped;
 }
-} // namespace
 
-OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<Vector2>& positions)
+// Both forms of OrientQuadsCounterClockwise: with `positions`, each piece ends with a
+// positive total area; without (a surface), with the orientation most of its quads had.
+OrientationResult OrientCells(QuadMesh& mesh, const std::vector<Vector2>* positions)
 {
   OrientationResult result;
   const Index numberOfQuads = static_cast<Index>(mesh.Quads.size());
@@ -237,12 +242,26 @@ OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<
         }
       }
     }
-    double area = 0.0;
-    for (const Index q : piece)
+    bool turnPiece = false;
+    if (positions)
     {
-      area += SignedDoubleArea(QuadCorners(positions, mesh.Quads[q]));
+      double area = 0.0;
+      for (const Index q : piece)
+      {
+        area += SignedDoubleArea(QuadCorners(*positions, mesh.Quads[q]));
+      }
+      turnPiece = area < 0.0;
     }
-    if (area < 0.0)
+    else
+    {
+      std::size_t turned = 0;
+      for (const Index q : piece)
+      {
+        turned += flipped[q];
+      }
+      turnPiece = 2 * turned > piece.size();
+    }
+    if (turnPiece)
     {
       for (const Index q : piece)
       {
@@ -257,5 +276,16 @@ OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<
   }
   result.FlippedTriangles = OrientTriangles(mesh, positions, result.Error);
   return result;
+}
+} // namespace
+
+OrientationResult OrientQuadsCounterClockwise(QuadMesh& mesh, const std::vector<Vector2>& positions)
+{
+  return OrientCells(mesh, &positions);
+}
+
+OrientationResult OrientSurfaceCells(QuadMesh& mesh)
+{
+  return OrientCells(mesh, nullptr);
 }
 } // namespace ElasticQuad

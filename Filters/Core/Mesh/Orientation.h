@@ -34,6 +34,11 @@ struct OrientationResult
 /// On error the mesh is left partly reoriented; callers discard it.
 OrientationResult OrientQuadsCounterClockwise(
   QuadMesh& mesh, const std::vector<Vector2>& positions);
+/// The same for a mesh on a curved surface, which has no plane to be counter-clockwise in:
+/// the cells are oriented consistently through their shared edges as above, and each
+/// connected piece keeps the orientation most of its input quads had (a piece of triangles
+/// alone: its first triangle's). A non-orientable surface (a Moebius strip) is an error.
+OrientationResult OrientSurfaceCells(QuadMesh& mesh);
 } // namespace ElasticQuad
 
 #endif

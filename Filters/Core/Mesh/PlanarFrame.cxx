@@ -116,6 +116,7 @@ PlanarFrameOrError FitPlanarFrame(const std::vector<Vector3>& points,
             << " off the best plane (more than " << PlanarityTolerance
             << " times the bounding-box diagonal " << diagonal << ")";
     result.Error = message.str();
+    result.NotPlanar = true;
     return result;
   }
   PlanarFrame& frame = result.Frame;

@@ -36,6 +36,9 @@ struct PlanarFrameOrError
 {
   PlanarFrame Frame;
   std::string Error;
+  /// With Error: the points have area but do not lie in one plane (a surface mesh, which the
+  /// surface run smooths: Pipeline/SurfaceSmoothing.h).
+  bool NotPlanar = false;
 };
 
 /// The frame of the points used by the quads and triangles; an error when they do not lie in

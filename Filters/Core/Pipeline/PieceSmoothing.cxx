@@ -4,7 +4,9 @@
 #include "Mesh/Orientation.h"
 #include "Mesh/PlanarFrame.h"
 #include "Mesh/VertexColoring.h"
+#include "Pipeline/RunSteps.h"
 #include "Pipeline/SummaryRow.h"
+#include "Pipeline/SurfaceSmoothing.h"
 #include "Quality/QualityMeasures.h"
 #include "Solve/BoundarySliding.h"
 #include "Solve/Sweeps.h"
@@ -39,57 +41,6 @@ std::vector<std::uint8_t> MovablePoints(const PieceSmoothingOptions& options,
   return movable;
 }
 
-// The desired sizes of the merged mesh: the pieces' own if they gave any (moved out of
-// `merged`), else the constant or the mesh's own local size. Sets `description` for the
-// run's report; `given` says whether the pieces gave them.
-std::vector<double> DesiredSizes(const PieceSmoothingOptions& options, MergedMesh& merged,
-  const QuadMesh& mesh, const std::vector<Vector2>& positions, std::string& description,
-  bool& given)
-{
-  given = !merged.Size.empty();
-  if (given)
-  {
-    const std::string& name = options.SizeArrayName;
-    description = "point array '" + (name.empty() ? std::string("size") : name) + "'";
-    return std::move(merged.Size);
-  }
-  if (options.Size == SizeSource::Constant)
-  {
-    description = "constant " + std::to_string(options.ConstantSize);
-    return std::vector<double>(merged.Points.size(), options.ConstantSize);
-  }
-  const int rings = options.SizeSmoothingRings;
-  description = "the mesh's own local size (mean side length at each point, averaged over " +
-    std::to_string(rings) + " rings)";
-  return MeshLocalSize(mesh, positions, rings);
-}
-
-std::string FlippedWarning(Index flipped, std::size_t cells, const char* kind)
-{
-  std::ostringstream text;
-  text << flipped << " of " << cells << " " << kind
-       << " were clockwise and have been re-oriented counter-clockwise";
-  return text.str();
-}
-
-// The warning a finished run deserves, or "".
-std::string RunWarning(const SmoothingResult& run, const SmoothingSettings& settings,
-  const std::vector<std::uint8_t>& movable)
-{
-  std::ostringstream text;
-  if (run.Aborted)
-  {
-    text << "smoothing aborted after " << run.Sweeps << " sweeps";
-  }
-  else if (!run.Converged && !run.StoppedOnQuality && settings.MaximumSweeps > 0 &&
-    std::find(movable.begin(), movable.end(), 1) != movable.end())
-  {
-    text << "not converged after " << run.Sweeps << " sweeps: the largest move is "
-         << run.LargestRelativeMove << " of the local size (tolerance " << settings.Tolerance
-         << ")";
-  }
-  return text.str();
-}
 } // namespace
 
 SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingOptions& options,
@@ -139,6 +90,12 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   }
   QuadMesh& mesh = built.Mesh;
   const PlanarFrameOrError frame = FitPlanarFrame(merged.Points, mesh.Quads, mesh.Triangles);
+  if (frame.NotPlanar)
+  {
+    // A mesh on a curved surface: smoothed on it (everything after this point is planar).
+    SmoothSurfacePieces(merged, mesh, options, callbacks, where, smoothed);
+    return smoothed;
+  }
   if (!frame.Error.empty())
   {
     smoothed.Error = where + frame.Error;
@@ -155,35 +112,15 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
     smoothed.Error = where + orientation.Error;
     return smoothed;
   }
-  if (orientation.FlippedQuads > 0)
-  {
-    smoothed.Warnings.push_back(
-      FlippedWarning(orientation.FlippedQuads, mesh.Quads.size(), "quads"));
-  }
-  if (orientation.FlippedTriangles > 0)
-  {
-    smoothed.Warnings.push_back(
-      FlippedWarning(orientation.FlippedTriangles, mesh.Triangles.size(), "triangles"));
-  }
-  // OrientQuadsCounterClockwise turns {a, b, c, d} into {a, d, c, b} and {a, b, c} into
-  // {a, c, b}; the merged cells are not needed beyond this. Cells: quads, then triangles.
+  const std::vector<std::uint8_t> flipped =
+    NoteReorientation(orientation, mesh, merged, smoothed.Warnings);
   const std::size_t numberOfQuads = mesh.Quads.size();
   const std::size_t numberOfCells = numberOfQuads + mesh.Triangles.size();
-  std::vector<std::uint8_t> flipped(numberOfCells);
-  for (std::size_t k = 0; k < numberOfQuads; ++k)
-  {
-    flipped[k] = mesh.Quads[k][1] != merged.Quads[k][1] ? 1 : 0;
-  }
-  for (std::size_t k = 0; k < mesh.Triangles.size(); ++k)
-  {
-    flipped[numberOfQuads + k] = mesh.Triangles[k][1] != merged.Triangles[k][1] ? 1 : 0;
-  }
-  std::vector<Quad>().swap(merged.Quads);
-  std::vector<Triangle>().swap(merged.Triangles);
   RunReport& report = smoothed.Report;
   bool sizeGiven = false;
-  const std::vector<double> size =
-    DesiredSizes(options, merged, mesh, positions, report.SizeDescription, sizeGiven);
+  const std::vector<double> size = DesiredSizes(options, merged,
+    [&](int rings) { return MeshLocalSize(mesh, positions, rings); }, report.SizeDescription,
+    sizeGiven);
   if (!goOn(RunStage::Preparing, 1.0))
   {
     return smoothed;
@@ -255,54 +192,11 @@ SmoothedPieces SmoothPieces(std::vector<MeshPiece> pieces, const PieceSmoothingO
   mesh = QuadMesh();
   std::vector<Vector2>().swap(stored.Positions);
 
-  const auto smoothedPoint = [&](Index v) {
-    return frame.Frame.FromPlane(positions[v], merged.Points[v]);
-  };
-  for (std::size_t p = 0; p < results.size(); ++p)
-  {
-    PieceResult& result = results[p];
-    const std::vector<Index>& pointOf = merged.PointOf[p];
-    result.Points.assign(3 * pointOf.size(), 0.0);
-    if (!sizeGiven)
-    {
-      // The points no cell uses have no size: NaN, but the constant where it is one.
-      result.DesiredSize.assign(pointOf.size(),
-        options.Size == SizeSource::Constant ? options.ConstantSize : std::nan(""));
-    }
-    for (std::size_t i = 0; i < pointOf.size(); ++i)
-    {
-      const Index m = pointOf[i];
-      if (m < 0)
-      {
-        continue;
-      }
-      result.Moved[i] = stored.Written[m] ? 1 : 0; // free or sliding, and kept
-      if (stored.Written[m])
-      {
-        std::copy_n(smoothedPoint(m).data(), 3, &result.Points[3 * i]);
-      }
-      if (!result.DesiredSize.empty())
-      {
-        result.DesiredSize[i] = size[m];
-      }
-    }
-    const std::vector<Index>& quadOf = merged.QuadOf[p];
-    const std::vector<Index>& triangleOf = merged.TriangleOf[p];
-    const std::size_t pieceCells = quadOf.size() + triangleOf.size();
-    result.CellValues.resize(3 * pieceCells);
-    result.Flipped.resize(pieceCells);
-    for (std::size_t c = 0; c < pieceCells; ++c)
-    {
-      // The piece's quads, then its triangles, as the merged cells they became.
-      const std::size_t k = c < quadOf.size()
-        ? static_cast<std::size_t>(quadOf[c])
-        : numberOfQuads + static_cast<std::size_t>(triangleOf[c - quadOf.size()]);
-      result.CellValues[3 * c] = oddy[k];
-      result.CellValues[3 * c + 1] = sideSize[k];
-      result.CellValues[3 * c + 2] = growth[k];
-      result.Flipped[c] = flipped[k];
-    }
-  }
+  FillPieceResults(merged, options,
+    { size, sizeGiven, stored.Written,
+      [&](Index v) { return frame.Frame.FromPlane(positions[v], merged.Points[v]); }, oddy,
+      sideSize, growth, flipped, numberOfQuads },
+    results);
   return smoothed;
 }
 } // namespace ElasticQuad

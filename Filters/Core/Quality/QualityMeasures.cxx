@@ -1,6 +1,7 @@
 #include "Quality/QualityMeasures.h"
 
 #include "Quality/OddyDistortion.h"
+#include "Quality/SurfaceCells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,20 +18,63 @@ double Slope(double first, double second)
 {
   return (second - first) / (0.5 * (first + second));
 }
-} // namespace
 
-double SideSizeError(const Vector2& a, const Vector2& b, double sizeA, double sizeB)
+template <typename Point>
+double SideSizeErrorOf(const Point& a, const Point& b, double sizeA, double sizeB)
 {
   const double desired = 0.5 * (sizeA + sizeB);
   return std::abs((a - b).norm() - desired) / desired;
 }
 
-double GrowthSlopeError(const Vector2& before, const Vector2& center, const Vector2& after,
+template <typename Point>
+double GrowthSlopeErrorOf(const Point& before, const Point& center, const Point& after,
   double sizeBefore, double sizeCenter, double sizeAfter)
 {
   const double actual = Slope((center - before).norm(), (after - center).norm());
   const double desired = Slope(0.5 * (sizeBefore + sizeCenter), 0.5 * (sizeCenter + sizeAfter));
   return (std::atan(actual) - std::atan(desired)) * DegreesPerRadian;
+}
+
+// The Oddy distortion of a cell: in the plane, or in the cell's own plane on a surface
+// (SurfaceCells.h).
+double CellDistortion(const std::vector<Vector2>& positions, const Quad& quad)
+{
+  return QuadDistortion(QuadCorners(positions, quad));
+}
+double CellDistortion(const std::vector<Vector2>& positions, const Triangle& triangle)
+{
+  return TriangleDistortion(TriangleCorners(positions, triangle));
+}
+double CellDistortion(const std::vector<Vector3>& points, const Quad& quad)
+{
+  return SurfaceQuadDistortion(CornerPoints(points, quad));
+}
+double CellDistortion(const std::vector<Vector3>& points, const Triangle& triangle)
+{
+  return SurfaceTriangleDistortion(CornerPoints(points, triangle));
+}
+} // namespace
+
+double SideSizeError(const Vector2& a, const Vector2& b, double sizeA, double sizeB)
+{
+  return SideSizeErrorOf(a, b, sizeA, sizeB);
+}
+
+double SideSizeError(const Vector3& a, const Vector3& b, double sizeA, double sizeB)
+{
+  return SideSizeErrorOf(a, b, sizeA, sizeB);
+}
+
+double GrowthSlopeError(const Vector2& before, const Vector2& center, const Vector2& after,
+  double sizeBefore, double sizeCenter, double sizeAfter)
+{
+  return GrowthSlopeErrorOf(before, center, after, sizeBefore, sizeCenter, sizeAfter);
+}
+
+double GrowthSlopeError(const Vector3& before, const Vector3& center, const Vector3& after,
+  double sizeBefore, double sizeCenter, double sizeAfter)
+{
+  return GrowthSlopeErrorOf(before, center, after, sizeBefore, sizeCenter, sizeAfter);
 }
 
 double Percentile(std::vector<double> values, double p)
@@ -118,7 +162,10 @@ CellQuality MeasureCells(
   return quality;
 }
 
-void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+namespace
+{
+template <typename Point>
+void MeasureCellsOf(const QuadMesh& mesh, const std::vector<Point>& positions,
   const std::vector<double>& size, const CellQualityArrays& quality)
 {
   const std::size_t numberOfQuads = mesh.Quads.size();
@@ -139,14 +186,13 @@ void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& position
   for (std::size_t q = 0; q < numberOfQuads; ++q)
   {
     const Quad& quad = mesh.Quads[q];
-    quality.OddyDistortion[q] = QuadDistortion(QuadCorners(positions, quad));
+    quality.OddyDistortion[q] = CellDistortion(positions, quad);
     quality.SideSizeError[q] = worstSide(quad);
   }
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
     const Triangle& triangle = mesh.Triangles[t];
-    quality.OddyDistortion[numberOfQuads + t] =
-      TriangleDistortion(TriangleCorners(positions, triangle));
+    quality.OddyDistortion[numberOfQuads + t] = CellDistortion(positions, triangle);
     quality.SideSizeError[numberOfQuads + t] = worstSide(triangle);
   }
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
@@ -169,24 +215,13 @@ void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& position
   }
 }
 
-QualitySummary SummarizeQuality(
-  const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size)
+// SummarizeQuality with the cells' distortions given (quads, then triangles).
+template <typename Point>
+QualitySummary SummarizeQualityOf(const QuadMesh& mesh, const std::vector<Point>& positions,
+  const std::vector<double>& size, std::vector<double> distortions, Index invertedCells)
 {
   QualitySummary summary;
-  std::vector<double> distortions;
-  distortions.reserve(mesh.Quads.size() + mesh.Triangles.size());
-  for (const Quad& quad : mesh.Quads)
-  {
-    const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
-    distortions.push_back(QuadDistortion(corners));
-    summary.InvertedCells += IsInvertedQuad(corners) ? 1 : 0;
-  }
-  for (const Triangle& triangle : mesh.Triangles)
-  {
-    const std::array<Vector2, 3> corners = TriangleCorners(positions, triangle);
-    distortions.push_back(TriangleDistortion(corners));
-    summary.InvertedCells += IsInvertedTriangle(corners) ? 1 : 0;
-  }
+  summary.InvertedCells = invertedCells;
   if (!distortions.empty())
   {
     double total = 0.0;
@@ -255,5 +290,55 @@ QualitySummary SummarizeQuality(
       totalStructuredGrowth / static_cast<double>(summary.StructuredGrowthPairs);
   }
   return summary;
+}
+} // namespace
+
+void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& positions,
+  const std::vector<double>& size, const CellQualityArrays& quality)
+{
+  MeasureCellsOf(mesh, positions, size, quality);
+}
+
+void MeasureSurfaceCellsInto(const QuadMesh& mesh, const std::vector<Vector3>& points,
+  const std::vector<double>& size, const CellQualityArrays& quality)
+{
+  MeasureCellsOf(mesh, points, size, quality);
+}
+
+QualitySummary SummarizeQuality(
+  const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size)
+{
+  std::vector<double> distortions;
+  distortions.reserve(mesh.Quads.size() + mesh.Triangles.size());
+  Index inverted = 0;
+  for (const Quad& quad : mesh.Quads)
+  {
+    const std::array<Vector2, 4> corners = QuadCorners(positions, quad);
+    distortions.push_back(QuadDistortion(corners));
+    inverted += IsInvertedQuad(corners) ? 1 : 0;
+  }
+  for (const Triangle& triangle : mesh.Triangles)
+  {
+    const std::array<Vector2, 3> corners = TriangleCorners(positions, triangle);
+    distortions.push_back(TriangleDistortion(corners));
+    inverted += IsInvertedTriangle(corners) ? 1 : 0;
+  }
+  return SummarizeQualityOf(mesh, positions, size, std::move(distortions), inverted);
+}
+
+QualitySummary SummarizeSurfaceQuality(const QuadMesh& mesh, const std::vector<Vector3>& points,
+  const std::vector<double>& size, Index invertedCells)
+{
+  std::vector<double> distortions;
+  distortions.reserve(mesh.Quads.size() + mesh.Triangles.size());
+  for (const Quad& quad : mesh.Quads)
+  {
+    distortions.push_back(CellDistortion(points, quad));
+  }
+  for (const Triangle& triangle : mesh.Triangles)
+  {
+    distortions.push_back(CellDistortion(points, triangle));
+  }
+  return SummarizeQualityOf(mesh, points, size, std::move(distortions), invertedCells);
 }
 } // namespace ElasticQuad

@@ -54,11 +54,14 @@ struct QualitySummary
   Index StructuredGrowthPairs = 0;
 };
 
-/// Relative side size error of an edge.
+/// Relative side size error of an edge (in the plane, or on a surface in space).
 double SideSizeError(const Vector2& a, const Vector2& b, double sizeA, double sizeB);
+double SideSizeError(const Vector3& a, const Vector3& b, double sizeA, double sizeB);
 
 /// Growth slope error (degrees) of the opposite edges before -> center -> after.
 double GrowthSlopeError(const Vector2& before, const Vector2& center, const Vector2& after,
+  double sizeBefore, double sizeCenter, double sizeAfter);
+double GrowthSlopeError(const Vector3& before, const Vector3& center, const Vector3& after,
   double sizeBefore, double sizeCenter, double sizeAfter);
 
 /// The p-th percentile (0-100) by linear interpolation between order statistics (numpy's
@@ -83,6 +86,15 @@ void MeasureCellsInto(const QuadMesh& mesh, const std::vector<Vector2>& position
 
 QualitySummary SummarizeQuality(
   const QuadMesh& mesh, const std::vector<Vector2>& positions, const std::vector<double>& size);
+
+/// The same measures for a mesh on a curved surface, with the points in space: lengths in
+/// space, each cell's Oddy distortion in its own plane (Quality/SurfaceCells.h). Inversion on
+/// a surface is measured against the surface's normals, which the mesh alone does not know:
+/// the caller counts the inverted cells.
+void MeasureSurfaceCellsInto(const QuadMesh& mesh, const std::vector<Vector3>& points,
+  const std::vector<double>& size, const CellQualityArrays& quality);
+QualitySummary SummarizeSurfaceQuality(const QuadMesh& mesh, const std::vector<Vector3>& points,
+  const std::vector<double>& size, Index invertedCells);
 
 /// For an interior vertex with exactly four edges, its neighbours in two opposite pairs
 /// {a0, c0}, {a1, c1}; empty otherwise.
