@@ -14,6 +14,7 @@ add_executable(ElasticQuadFilterTests
   TestSettingRanges.cxx
   TestPieceInput.cxx
   TestSMPBackend.cxx
+  TestSurfaceInput.cxx
   TestUntangling.cxx)
 target_link_libraries(ElasticQuadFilterTests PRIVATE
   ElasticQuad::Smoothing
