@@ -9,6 +9,7 @@
 #include "Mesh/VertexColoring.h"
 #include "Pipeline/PieceSmoothing.h"
 #include "Quality/QualityMeasures.h"
+#include "Quality/StoppingRule.h"
 #include "Solve/SurfaceSweeps.h"
 
 #include "SurfaceMeshes.h"
@@ -276,6 +277,46 @@ TEST(SurfaceSweeps, ChartKeepsDistancesAndItsJacobianMatchesFiniteDifferences)
   }
 }
 
+TEST(SurfaceSweeps, QualityRuleReturnsTheBestSweepOnTheSurface)
+{
+  const SurfaceTestMesh input = WarpedSheet(14, 0.7, 0.3, 77);
+  auto run = std::make_unique<SurfaceRun>();
+  run->Input = input;
+  run->Mesh = BuildSurfaceOrFail(input);
+  ASSERT_EQ(OrientSurfaceCells(run->Mesh).Error, "");
+  run->Size = MeshLocalSize(run->Mesh, input.Points, 2);
+  run->Movable = MovableVertices(run->Mesh, {});
+  run->Surface = std::make_unique<ReferenceSurface>(input.Points, run->Mesh, 30.0);
+  run->Start = StartOnSurface(run->View());
+  run->Result = run->Start;
+  SmoothingSettings settings = SurfaceSettings(500);
+  settings.Tolerance = 0.0; // only the quality rule stops it
+  settings.QualityPatience = 5;
+  const QualityObjective objective(run->Mesh, run->Size);
+  bool inverted = false;
+  std::vector<double> seen{ objective.Evaluate(input.Points, inverted) };
+  run->Run = SmoothSurface(run->View(), run->Size, settings, SerialFor,
+    [&](int, double, double) {
+      seen.push_back(objective.Evaluate(run->Result.Points, inverted));
+      return true;
+    },
+    run->Result);
+  EXPECT_TRUE(run->Run.StoppedOnQuality);
+  EXPECT_LT(run->Run.Sweeps, 500);
+  ASSERT_EQ(seen.size(), static_cast<std::size_t>(run->Run.Sweeps + 1));
+  const double best = *std::min_element(seen.begin(), seen.end());
+  EXPECT_EQ(objective.Evaluate(run->Result.Points, inverted), best);
+  EXPECT_EQ(seen[run->Run.BestSweep], best);
+  ExpectOnSurfaceAndFixedKept(*run);
+  // The triangles found again for the best points are the ones under them.
+  for (Index v = 0; v < run->Mesh.NumberOfPoints; ++v)
+  {
+    EXPECT_EQ(run->Result.Triangles[v],
+      run->Surface->ClosestPointByScan(run->Result.Points[v]).Triangle * run->Movable[v] +
+        run->Start.Triangles[v] * (1 - run->Movable[v]));
+  }
+}
+
 // --- The surface run of SmoothPieces ----------------------------------------------------
 
 namespace
@@ -408,7 +449,6 @@ TEST(SurfacePieces, BadSurfacesAndUnsupportedSettingsSaySo)
   const SmoothedPieces run = SmoothPieces(One(PieceOf(sheet)), others);
   EXPECT_EQ(run.Error, "");
   EXPECT_TRUE(HasWarning(run, "Jacobi sweeps are not supported on surfaces yet"));
-  EXPECT_TRUE(HasWarning(run, "quality stopping rule is not supported on surfaces yet"));
   EXPECT_TRUE(HasWarning(run, "shape phase is not supported on surfaces yet"));
   // Jacobi on a surface is the coloured run, bit for bit.
   PieceSmoothingOptions colored = others;

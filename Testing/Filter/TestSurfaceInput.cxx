@@ -214,11 +214,10 @@ TEST(SurfaceInput, CurvedSheetIsSmoothedOnItsSurface)
   EXPECT_EQ(Summary(run.Output, 1, "InvertedCells"), 0.0);
   EXPECT_LT(Summary(run.Output, 1, "P99OddyDistortion"), 0.2 * Summary(run.Output, 0, "P99OddyDistortion"));
   EXPECT_LT(Summary(run.Output, 1, "MeanSideSizeError"), 0.5 * Summary(run.Output, 0, "MeanSideSizeError"));
-  EXPECT_EQ(Summary(run.Output, 1, "Converged"), 1.0);
+  EXPECT_EQ(Summary(run.Output, 1, "Converged"), 1.0); // the quality rule's stop (the default)
   // The size from the mesh by default, written out.
   EXPECT_NE(run.Output->GetPointData()->GetArray("DesiredSize"), nullptr);
-  // The quality rule is off on surfaces, and the filter says so.
-  EXPECT_TRUE(Mentions(run.Warnings, "not supported on surfaces yet"));
+  EXPECT_TRUE(run.Warnings.empty()) << run.Warnings.front();
 }
 
 TEST(SurfaceInput, UnstructuredGridAndOpenTubeAreSmoothedToo)

@@ -116,11 +116,6 @@ std::string UnsupportedOnSurfaces(
     warnings.push_back("Jacobi sweeps are not supported on surfaces yet: the surface was "
                        "smoothed with coloured Gauss-Seidel sweeps");
   }
-  if (settings.QualityPatience > 0 && settings.MaximumSweeps > 0)
-  {
-    warnings.push_back("the quality stopping rule is not supported on surfaces yet: the "
-                       "sweeps ran until the convergence tolerance or the sweep cap");
-  }
   if (settings.ShapePhase.Sweeps > 0)
   {
     warnings.push_back("the shape phase is not supported on surfaces yet and was skipped");

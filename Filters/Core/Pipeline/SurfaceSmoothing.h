@@ -9,7 +9,7 @@
 //
 // What the surface run does not do yet says so: another method than the elastic one, and
 // boundary sliding, are errors; Jacobi sweeps run as coloured Gauss-Seidel sweeps, and the
-// quality stopping rule, the shape phase and untangling are left out, each with a warning.
+// shape phase and untangling are left out, each with a warning.
 // A distributed run smooths the whole surface on rank 0 (no sweeps are shared).
 #ifndef ElasticQuad_SurfaceSmoothing_h
 #define ElasticQuad_SurfaceSmoothing_h

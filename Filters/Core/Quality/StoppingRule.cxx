@@ -2,6 +2,7 @@
 
 #include "Quality/OddyDistortion.h"
 #include "Quality/QualityMeasures.h"
+#include "Quality/SurfaceCells.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,43 @@ namespace ElasticQuad
 namespace
 {
 constexpr double RadiansPerDegree = 0.017453292519943295769236907684886;
+
+// A cell's Oddy distortion and whether it is inverted: in the plane, or (a surface run) in
+// the cell's own plane (Quality/SurfaceCells.h), which is where the surface sweeps' guard
+// keeps it; the surface run checks inversion against the surface itself.
+struct CellShapeValue
+{
+  double Distortion;
+  bool Inverted;
+};
+template <std::size_t N>
+CellShapeValue PlaneCellShape(const std::array<Vector2, N>& corners)
+{
+  if constexpr (N == 4)
+  {
+    return { QuadDistortion(corners), IsInvertedQuad(corners) };
+  }
+  else
+  {
+    return { TriangleDistortion(corners), IsInvertedTriangle(corners) };
+  }
+}
+CellShapeValue CellShape(const std::vector<Vector2>& positions, const Quad& quad)
+{
+  return PlaneCellShape(QuadCorners(positions, quad));
+}
+CellShapeValue CellShape(const std::vector<Vector2>& positions, const Triangle& triangle)
+{
+  return PlaneCellShape(TriangleCorners(positions, triangle));
+}
+CellShapeValue CellShape(const std::vector<Vector3>& points, const Quad& quad)
+{
+  return PlaneCellShape(QuadInOwnPlane(CornerPoints(points, quad)));
+}
+CellShapeValue CellShape(const std::vector<Vector3>& points, const Triangle& triangle)
+{
+  return PlaneCellShape(TriangleInOwnPlane(CornerPoints(points, triangle)));
+}
 
 Index NumberOfBlocks(std::size_t items)
 {
@@ -93,6 +131,19 @@ double QualityObjective::operator()(const std::vector<Vector2>& positions) const
 double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
   const ParallelFor& parallelFor, RankLink* ranks) const
 {
+  return this->EvaluateAt(positions, anyInverted, parallelFor, ranks);
+}
+
+double QualityObjective::Evaluate(const std::vector<Vector3>& points, bool& anyInverted,
+  const ParallelFor& parallelFor, RankLink* ranks) const
+{
+  return this->EvaluateAt(points, anyInverted, parallelFor, ranks);
+}
+
+template <typename Point>
+double QualityObjective::EvaluateAt(const std::vector<Point>& positions, bool& anyInverted,
+  const ParallelFor& parallelFor, RankLink* ranks) const
+{
   const QuadMesh& mesh = this->Mesh;
   const std::vector<double>& size = this->Size;
   // Per block of vertices: the edges from each vertex to its higher neighbours (so every
@@ -160,20 +211,11 @@ double QualityObjective::Evaluate(const std::vector<Vector2>& positions, bool& a
       bool inverted = false;
       for (std::size_t c = begin; c < end; ++c)
       {
-        double distortion;
-        if (c < numberOfQuads)
-        {
-          const std::array<Vector2, 4> corners = QuadCorners(positions, mesh.Quads[c]);
-          distortion = QuadDistortion(corners);
-          inverted = inverted || IsInvertedQuad(corners);
-        }
-        else
-        {
-          const std::array<Vector2, 3> corners =
-            TriangleCorners(positions, mesh.Triangles[c - numberOfQuads]);
-          distortion = TriangleDistortion(corners);
-          inverted = inverted || IsInvertedTriangle(corners);
-        }
+        const CellShapeValue shape = c < numberOfQuads
+          ? CellShape(positions, mesh.Quads[c])
+          : CellShape(positions, mesh.Triangles[c - numberOfQuads]);
+        const double distortion = shape.Distortion;
+        inverted = inverted || shape.Inverted;
         // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
         shapeError += std::sqrt(std::max(0.0, 0.5 * distortion));
       }
@@ -212,9 +254,10 @@ bool OnPlateau(double windowFall, double totalFall, double plateau)
   return windowFall <= plateau * totalFall;
 }
 
-BestIterateKeeper::BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size,
-  int window, double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor,
-  RankLink* ranks)
+template <typename Point>
+BestIterateKeeperOf<Point>::BestIterateKeeperOf(const QuadMesh& mesh,
+  const std::vector<double>& size, int window, double plateau, const std::vector<Point>& start,
+  ParallelFor parallelFor, RankLink* ranks)
   : Objective(mesh, size)
   , Window(std::max(1, window))
   , Plateau(plateau)
@@ -231,7 +274,8 @@ BestIterateKeeper::BestIterateKeeper(const QuadMesh& mesh, const std::vector<dou
   }
 }
 
-bool BestIterateKeeper::Record(int sweep, const std::vector<Vector2>& positions)
+template <typename Point>
+bool BestIterateKeeperOf<Point>::Record(int sweep, const std::vector<Point>& positions)
 {
   bool inverted = false;
   const double value = this->Objective.Evaluate(positions, inverted, this->For, this->Ranks);
@@ -269,4 +313,7 @@ bool BestIterateKeeper::Record(int sweep, const std::vector<Vector2>& positions)
   }
   return OnPlateau(windowFall, totalFall, this->Plateau);
 }
+
+template class BestIterateKeeperOf<Vector2>;
+template class BestIterateKeeperOf<Vector3>;
 } // namespace ElasticQuad

@@ -64,8 +64,16 @@ public:
   /// the same value on every rank, and the same bits as on one.
   double Evaluate(const std::vector<Vector2>& positions, bool& anyInverted,
     const ParallelFor& parallelFor = SerialFor, RankLink* ranks = nullptr) const;
+  /// The same for a mesh on a surface, its points in space: lengths in space, each cell's
+  /// distortion and inversion in its own plane (Quality/SurfaceCells.h).
+  double Evaluate(const std::vector<Vector3>& points, bool& anyInverted,
+    const ParallelFor& parallelFor = SerialFor, RankLink* ranks = nullptr) const;
 
 private:
+  template <typename Point>
+  double EvaluateAt(const std::vector<Point>& positions, bool& anyInverted,
+    const ParallelFor& parallelFor, RankLink* ranks) const;
+
   const QuadMesh& Mesh;
   const std::vector<double>& Size;
   /// Per vertex, which of its four neighbours (1-3, in Neighbours order) is opposite the
@@ -80,25 +88,28 @@ private:
 /// `plateau` (so also when nothing has improved at all).
 bool OnPlateau(double windowFall, double totalFall, double plateau);
 
-/// Keeps the best iterate by QualityObjective and says when to stop.
-class BestIterateKeeper
+/// Keeps the best iterate by QualityObjective and says when to stop: of a planar run
+/// (BestIterateKeeper, positions in the plane) or of a surface run (SurfaceIterateKeeper,
+/// points in space).
+template <typename Point>
+class BestIterateKeeperOf
 {
 public:
   /// `start` is the input (sweep 0); it is a candidate like any sweep. `window` >= 1 sweeps,
   /// `plateau` >= 0 (see OnPlateau). The objective is evaluated through `parallelFor`, and
   /// with `ranks` shared by the ranks of a distributed run (QualityObjective::Evaluate).
-  BestIterateKeeper(const QuadMesh& mesh, const std::vector<double>& size, int window,
-    double plateau, const std::vector<Vector2>& start, ParallelFor parallelFor = SerialFor,
+  BestIterateKeeperOf(const QuadMesh& mesh, const std::vector<double>& size, int window,
+    double plateau, const std::vector<Point>& start, ParallelFor parallelFor = SerialFor,
     RankLink* ranks = nullptr);
   /// Records the positions after `sweep` (1, 2, ... in order); true when the best objective
   /// is on a plateau (OnPlateau over the last `window` sweeps). Never true while the best
   /// iterate has an inverted cell, nor within `window` sweeps of the first untangled best:
   /// untangling can take more sweeps than the window, a tangled mesh is no answer, and the
   /// fall of the tangled sweeps (an inverted cell scores ~700) says nothing about the rest.
-  bool Record(int sweep, const std::vector<Vector2>& positions);
+  bool Record(int sweep, const std::vector<Point>& positions);
   int BestSweep() const { return this->Best; }
   double BestObjective() const { return this->BestValue; }
-  const std::vector<Vector2>& BestPositions() const { return this->Positions; }
+  const std::vector<Point>& BestPositions() const { return this->Positions; }
   /// How far the run has come towards the plateau, in [0, 1), never falling: 0 until a whole
   /// window has passed untangled, then the window's share of the fall on a log scale from
   /// 1 (all of the fall in the window) down to `plateau` (the stop). For a progress bar.
@@ -119,8 +130,12 @@ private:
   /// The best objective after each sweep so far (index = sweep).
   std::vector<double> BestHistory;
   double Progress = 0.0;
-  std::vector<Vector2> Positions;
+  std::vector<Point> Positions;
 };
+extern template class BestIterateKeeperOf<Vector2>;
+extern template class BestIterateKeeperOf<Vector3>;
+using BestIterateKeeper = BestIterateKeeperOf<Vector2>;
+using SurfaceIterateKeeper = BestIterateKeeperOf<Vector3>;
 } // namespace ElasticQuad
 
 #endif

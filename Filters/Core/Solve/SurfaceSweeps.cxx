@@ -1,10 +1,12 @@
 #include "Solve/SurfaceSweeps.h"
 
 #include "Mesh/VertexColoring.h"
+#include "Quality/StoppingRule.h"
 #include "Quality/SurfaceCells.h"
 
 #include <algorithm>
 #include <atomic>
+#include <optional>
 #include <stdexcept>
 
 namespace ElasticQuad
@@ -250,6 +252,12 @@ SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<doub
   }
   const bool sequential = settings.Mode == SweepMode::GaussSeidel;
   const int maximumSweeps = std::max(1, settings.MaximumSweeps);
+  std::optional<SurfaceIterateKeeper> keeper;
+  if (settings.QualityPatience > 0)
+  {
+    keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau,
+      positions.Points, parallelFor);
+  }
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {
     std::atomic<double> largest{ 0.0 };
@@ -292,7 +300,9 @@ SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<doub
       break;
     }
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
-    if (observer && !observer(sweep, result.LargestRelativeMove, 0.0))
+    const bool qualityStalled = keeper && keeper->Record(sweep, positions.Points);
+    if (observer &&
+      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0))
     {
       result.Aborted = true;
       break;
@@ -301,6 +311,27 @@ SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<doub
     {
       break;
     }
+    if (qualityStalled)
+    {
+      result.StoppedOnQuality = true;
+      break;
+    }
+  }
+  if (keeper && keeper->BestSweep() != result.Sweeps)
+  {
+    // The best sweep's points, each on the surface: their triangles found again.
+    result.BestSweep = keeper->BestSweep();
+    positions.Points = keeper->BestPositions();
+    parallelFor(mesh.NumberOfPoints, [&](Index begin, Index end) {
+      for (Index v = begin; v < end; ++v)
+      {
+        if (surface.Movable[v])
+        {
+          positions.Triangles[v] =
+            surface.Surface.ClosestPoint(positions.Points[v], positions.Triangles[v]).Triangle;
+        }
+      }
+    });
   }
   return result;
 }

@@ -73,8 +73,9 @@ double WorstSurfaceCellAt(const SurfaceMesh& surface, const SurfacePositions& po
 /// The elastic sweeps on the surface, until every vertex's move is below Tolerance times its
 /// size or MaximumSweeps. Honours Method (Elastic only, else std::invalid_argument), Mode
 /// (Jacobi is run as ColoredGaussSeidel: the caller says so), Tolerance, MaximumSweeps,
-/// Springs, Newton; the observer and `progress` as SmoothMesh has them (an abort keeps the
-/// moves made so far, each guarded).
+/// QualityPatience and QualityPlateau (the quality rule of Quality/StoppingRule.h on the
+/// points in space: the best sweep's points are returned), Springs, Newton; the observer and
+/// `progress` as SmoothMesh has them (an abort keeps the moves made so far, each guarded).
 SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<double>& size,
   const SmoothingSettings& settings, const ParallelFor& parallelFor,
   const SweepObserver& observer, SurfacePositions& positions, const StageProgress& progress = {});
