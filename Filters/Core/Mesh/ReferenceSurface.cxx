@@ -306,14 +306,8 @@ SurfacePoint ReferenceSurface::ClosestPoint(const Vector3& query, Index hint) co
   {
     hint = 0;
   }
-  // The walk: the triangles around the hint's corners bound the distance.
-  for (const Index v : this->Triangles[hint])
-  {
-    for (Index n = this->PointTriangleOffsets[v]; n < this->PointTriangleOffsets[v + 1]; ++n)
-    {
-      this->Consider(query, this->PointTriangles[n], best);
-    }
-  }
+  // The hint bounds the distance: a point moved a little from where it lay is close to it.
+  this->Consider(query, hint, best);
   // Every triangle within that distance meets a grid cell of the box around the query (its
   // closest point lies in the box and in its bounding box); a little more for rounding.
   const double radius = std::sqrt(best.SquaredDistance) * (1.0 + 1e-12) + 1e-12 * this->CellSize;

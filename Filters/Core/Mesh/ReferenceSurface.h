@@ -14,9 +14,11 @@
 // every facet edge, and a vertex beside one would swing between the two planes for ever; the
 // blend stays within each smooth side of a feature edge (the split at the feature angle).
 //
-// ClosestPoint answers from a uniform grid over the triangles' bounding boxes: the triangles
-// around the one the point lay on before (the walk) give a first distance, and the grid
-// cells within that distance hold every triangle that can be closer. Ties go to the lowest
+// ClosestPoint answers from a uniform grid over the triangles' bounding boxes: the triangle
+// the point lay on before (the vertex's cached triangle, the hint) gives a first distance,
+// and the grid cells within that distance hold every triangle that can be closer. A vertex
+// moves a fraction of a cell per step, so that distance is small and the box few cells;
+// checking the hint's neighbours first as well (a walk) cost more than it saved. Ties go to the lowest
 // triangle number, so the answer is the same triangle and the same bits as the scan over all
 // triangles (ClosestPointByScan), whatever the hint.
 #ifndef ElasticQuad_ReferenceSurface_h

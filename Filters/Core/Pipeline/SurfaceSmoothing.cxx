@@ -79,6 +79,7 @@ std::vector<std::uint8_t> StoreSurfacePoints(const SurfaceMesh& surface,
             written[v] = 0;
             positions.Points[v] = input.Points[v];
             positions.Triangles[v] = input.Triangles[v];
+            positions.Normals[v] = input.Normals[v];
             changed = true;
           }
         }

@@ -45,16 +45,15 @@ bool ValidCorner(const std::array<Vector3, N>& corners, std::size_t i, const Vec
   return IsValidSurfaceCorner(corners[i], corners[(i + 1) % N], corners[(i + N - 1) % N], normal);
 }
 
-// The reference normal of corner i of `cell`, v's taken at `vAt` on `vTriangle`.
+// The reference normal of corner i of `cell`, v's taken as `vNormal`.
 template <std::size_t N>
 Vector3 NormalAt(const SurfaceMesh& surface, const SurfacePositions& positions,
-  const std::array<Index, N>& cell, std::size_t i, Index v, Index vTriangle, const Vector3& vAt)
+  const std::array<Index, N>& cell, std::size_t i, Index v, const Vector3& vNormal)
 {
   const Index c = cell[i];
   if (surface.Movable[c])
   {
-    return c == v ? surface.Surface.SmoothNormal(vTriangle, vAt)
-                  : surface.Surface.SmoothNormal(positions.Triangles[c], positions.Points[c]);
+    return c == v ? vNormal : positions.Normals[c];
   }
   const std::vector<Vector3>& input = surface.InputPoints;
   return CornerNormal(input[c], input[cell[(i + 1) % N]], input[cell[(i + N - 1) % N]]);
@@ -63,16 +62,16 @@ Vector3 NormalAt(const SurfaceMesh& surface, const SurfacePositions& positions,
 // AcceptsSurfaceMove for one cell.
 template <std::size_t N>
 bool AcceptsCell(const SurfaceMesh& surface, const SurfacePositions& positions,
-  const std::array<Index, N>& cell, Index v, const Vector3& to, Index toTriangle, double allowed)
+  const std::array<Index, N>& cell, Index v, const Vector3& to, const Vector3& toNormal,
+  double allowed)
 {
   const std::array<Vector3, N> before = CornersWith(cell, positions, v, positions.Points[v]);
   const std::array<Vector3, N> after = CornersWith(cell, positions, v, to);
   for (std::size_t i = 0; i < N; ++i)
   {
-    const bool wasValid = ValidCorner(before, i,
-      NormalAt(surface, positions, cell, i, v, positions.Triangles[v], positions.Points[v]));
-    if (wasValid &&
-      !ValidCorner(after, i, NormalAt(surface, positions, cell, i, v, toTriangle, to)))
+    const bool wasValid =
+      ValidCorner(before, i, NormalAt(surface, positions, cell, i, v, positions.Normals[v]));
+    if (wasValid && !ValidCorner(after, i, NormalAt(surface, positions, cell, i, v, toNormal)))
     {
       return false;
     }
@@ -86,7 +85,7 @@ double SurfaceStep(const SurfaceMesh& surface, const std::vector<double>& size,
 {
   const Vector3 from = positions.Points[v];
   const Index triangle = positions.Triangles[v];
-  const PlaneAxes axes = AxesNormalTo(surface.Surface.SmoothNormal(triangle, from));
+  const PlaneAxes axes = AxesNormalTo(positions.Normals[v]);
   const TangentChart chart{ &positions.Points, from, axes.U, axes.V };
   GatherVertexSprings(surface.Mesh, chart, size, settings.Springs, v, springs);
   Vector2 step = SolveVertex(springs, settings.Springs, settings.Newton).Displacement;
@@ -100,10 +99,12 @@ double SurfaceStep(const SurfaceMesh& surface, const std::vector<double>& size,
   {
     const Vector3 lifted = from + step.x() * axes.U + step.y() * axes.V;
     const SurfacePoint on = surface.Surface.ClosestPoint(lifted, triangle);
-    if (AcceptsSurfaceMove(surface, positions, v, on.Point, on.Triangle, allowed))
+    const Vector3 normal = surface.Surface.SmoothNormal(on.Triangle, on.Point);
+    if (AcceptsSurfaceMove(surface, positions, v, on.Point, normal, allowed))
     {
       positions.Points[v] = on.Point;
       positions.Triangles[v] = on.Triangle;
+      positions.Normals[v] = normal;
       return (on.Point - from).norm() / size[v];
     }
   }
@@ -124,9 +125,15 @@ SurfacePositions StartOnSurface(const SurfaceMesh& surface)
   SurfacePositions positions;
   positions.Points = surface.InputPoints;
   positions.Triangles.resize(surface.InputPoints.size());
+  positions.Normals.assign(surface.InputPoints.size(), Vector3::Zero());
   for (std::size_t v = 0; v < positions.Triangles.size(); ++v)
   {
-    positions.Triangles[v] = surface.Surface.TriangleAtVertex(static_cast<Index>(v));
+    const Index triangle = surface.Surface.TriangleAtVertex(static_cast<Index>(v));
+    positions.Triangles[v] = triangle;
+    if (triangle >= 0)
+    {
+      positions.Normals[v] = surface.Surface.SmoothNormal(triangle, positions.Points[v]);
+    }
   }
   return positions;
 }
@@ -137,10 +144,10 @@ Vector3 ReferenceNormal(
   const std::size_t quads = surface.Mesh.Quads.size();
   if (cell < quads)
   {
-    return NormalAt(surface, positions, surface.Mesh.Quads[cell], corner, -1, -1, Vector3::Zero());
+    return NormalAt(surface, positions, surface.Mesh.Quads[cell], corner, -1, Vector3::Zero());
   }
   return NormalAt(
-    surface, positions, surface.Mesh.Triangles[cell - quads], corner, -1, -1, Vector3::Zero());
+    surface, positions, surface.Mesh.Triangles[cell - quads], corner, -1, Vector3::Zero());
 }
 
 bool IsInvertedSurfaceCell(
@@ -151,7 +158,7 @@ bool IsInvertedSurfaceCell(
     for (std::size_t i = 0; i < vertices.size(); ++i)
     {
       if (!ValidCorner(
-            corners, i, NormalAt(surface, positions, vertices, i, -1, -1, Vector3::Zero())))
+            corners, i, NormalAt(surface, positions, vertices, i, -1, Vector3::Zero())))
       {
         return true;
       }
@@ -175,21 +182,21 @@ Index CountInvertedSurfaceCells(const SurfaceMesh& surface, const SurfacePositio
 }
 
 bool AcceptsSurfaceMove(const SurfaceMesh& surface, const SurfacePositions& positions, Index v,
-  const Vector3& to, Index toTriangle, double allowed)
+  const Vector3& to, const Vector3& toNormal, double allowed)
 {
   const QuadMesh& mesh = surface.Mesh;
   for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
   {
-    if (!AcceptsCell(surface, positions, mesh.Quads[mesh.VertexQuads[n]], v, to, toTriangle,
-          allowed))
+    if (!AcceptsCell(
+          surface, positions, mesh.Quads[mesh.VertexQuads[n]], v, to, toNormal, allowed))
     {
       return false;
     }
   }
   for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
   {
-    if (!AcceptsCell(surface, positions, mesh.Triangles[mesh.VertexTriangles[n]], v, to,
-          toTriangle, allowed))
+    if (!AcceptsCell(
+          surface, positions, mesh.Triangles[mesh.VertexTriangles[n]], v, to, toNormal, allowed))
     {
       return false;
     }
@@ -329,6 +336,8 @@ SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<doub
         {
           positions.Triangles[v] =
             surface.Surface.ClosestPoint(positions.Points[v], positions.Triangles[v]).Triangle;
+          positions.Normals[v] =
+            surface.Surface.SmoothNormal(positions.Triangles[v], positions.Points[v]);
         }
       }
     });

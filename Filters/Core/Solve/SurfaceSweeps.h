@@ -41,11 +41,14 @@ struct SurfaceMesh
   const std::vector<std::uint8_t>& Movable;
 };
 
-/// Where every vertex lies: its point, and the reference triangle under it.
+/// Where every vertex lies: its point, the reference triangle under it, and the surface's
+/// normal there (ReferenceSurface::SmoothNormal, kept with the point: the guard asks for it
+/// at every corner of every trial).
 struct SurfacePositions
 {
   std::vector<Vector3> Points;
   std::vector<Index> Triangles;
+  std::vector<Vector3> Normals;
 };
 
 /// The input: every vertex at its input point, on a triangle of its first cell.
@@ -62,10 +65,10 @@ bool IsInvertedSurfaceCell(
   const SurfaceMesh& surface, const SurfacePositions& positions, std::size_t cell);
 Index CountInvertedSurfaceCells(const SurfaceMesh& surface, const SurfacePositions& positions);
 
-/// The guard in space: moving vertex v to `to` (on reference triangle `toTriangle`) keeps
-/// every valid corner of v's cells valid and every cell's distortion at most `allowed`.
+/// The guard in space: moving vertex v to `to` (where the surface's normal is `toNormal`)
+/// keeps every valid corner of v's cells valid and every cell's distortion at most `allowed`.
 bool AcceptsSurfaceMove(const SurfaceMesh& surface, const SurfacePositions& positions, Index v,
-  const Vector3& to, Index toTriangle, double allowed);
+  const Vector3& to, const Vector3& toNormal, double allowed);
 
 /// The largest distortion of v's cells (in their own planes) as they are.
 double WorstSurfaceCellAt(const SurfaceMesh& surface, const SurfacePositions& positions, Index v);
