@@ -1,6 +1,7 @@
 /**
  * @class   vtkElasticQuadSmoother
- * @brief   smooth a planar quadrilateral mesh with Blecua & Falco's elastic springs
+ * @brief   smooth a quadrilateral mesh, planar or on a curved surface, with Blecua & Falco's
+ * elastic springs
  *
  * vtkElasticQuadSmoother moves the interior vertices of a planar quad mesh to the
  * equilibrium of nonlinear springs (C. Blecua, A. Falco, "An elasticity-based smoothing
@@ -68,10 +69,20 @@
  * Clockwise cells (or a wholly clockwise mesh) are re-oriented with a warning. Bad input
  * (polygons of 5 or more points, triangle strips, other cell types, a missing size array
  * where one is required, non-positive or non-finite sizes, non-finite coordinates, points
- * neither float nor double, a non-planar mesh, an edge shared by more than two quads) is an
+ * neither float nor double, an edge shared by more than two quads) is an
  * error and both outputs are empty; so is running out of memory (or any other exception)
  * while smoothing: nothing is thrown out of Update(), not from a vtkSMPTools worker either.
  * An empty input gives an empty output (and a summary table without rows).
+ *
+ * A mesh that does not lie in one plane (a shell, a CFD surface grid, a gmsh mesh of CAD
+ * faces; open or closed) is smoothed on its own input surface (docs/surfaces.md): each
+ * vertex solves the springs in its tangent plane and is put back on the input's faces; the
+ * points of edges whose cells meet at more than FeatureAngle degrees stay fixed like the
+ * boundary; no cell is folded or turned over against the surface; the quality arrays are
+ * measured in space (each cell's distortion in its own plane). A non-orientable surface (a
+ * Moebius strip) and a degenerate cell are errors, and so are, on a surface, the baseline
+ * methods and BoundarySliding (not supported there yet); Jacobi sweeps run as coloured
+ * Gauss-Seidel sweeps, and the shape phase and untangling are skipped, each with a warning.
  *
  * A composite input (vtkMultiBlockDataSet, ...) is smoothed block by block, each block as a
  * mesh of its own, in a run of one process; in a distributed run (a Controller with more

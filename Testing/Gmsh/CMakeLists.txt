@@ -19,7 +19,8 @@ target_link_libraries(ElasticQuadGmshTests PRIVATE
   GTest::gtest_main)
 target_include_directories(ElasticQuadGmshTests PRIVATE "${GMSH_INCLUDE_DIR}")
 target_link_libraries(ElasticQuadGmshTests PRIVATE "${GMSH_LIBRARY}")
-target_compile_definitions(ElasticQuadGmshTests PRIVATE ELASTICQUAD_GMSH_DIR="${gmsh_dir}")
+target_compile_definitions(ElasticQuadGmshTests PRIVATE ELASTICQUAD_GMSH_DIR="${gmsh_dir}"
+  ELASTICQUAD_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 vtk_module_autoinit(TARGETS ElasticQuadGmshTests
   MODULES ElasticQuad::IOGmsh ElasticQuad::Smoothing VTK::CommonCore)
 include(GoogleTest)

@@ -309,6 +309,47 @@ TEST(GmshQuadDominant, TrianglesAndQuadsAreSmoothedTogether)
   std::remove(written.c_str());
 }
 
+// The sample surfaces of Data/surfaces (gmsh 4.8, OpenCASCADE): a mesh that is not planar is
+// smoothed on its surface, every element and group is kept, nothing is inverted, and the
+// pipe's rims and the block's curves (its sharp edges and the hole's seam, saved as line
+// elements) keep their bits. The pipe's file has a physical surface only, so its seam (a
+// curve of the CAD model but smooth on the surface) is no line element and its nodes move.
+TEST(GmshSurfaces, SampleSurfacesAreSmoothedOnTheirSurfaceWithTheirCurvesKept)
+{
+  for (const char* name : { "open_pipe", "drilled_block" })
+  {
+    SCOPED_TRACE(name);
+    const std::string path = std::string(ELASTICQUAD_DATA_DIR) + "/surfaces/" + name + ".msh";
+    const std::string written = testing::TempDir() + "/smoothed-" + name + ".msh";
+    vtkSmartPointer<vtkDoubleArray> summary = SmoothIntoMsh(path, written);
+    ASSERT_NE(summary, nullptr);
+    EXPECT_LT(summary->GetComponent(1, 1), 0.8 * summary->GetComponent(0, 1)) << "p99 Oddy";
+    EXPECT_EQ(summary->GetComponent(1, 6), 0.0) << "inverted cells";
+    const GmshModel before = OpenWithGmsh(path);
+    const GmshModel after = OpenWithGmsh(written);
+    EXPECT_EQ(after.Elements, before.Elements);
+    EXPECT_EQ(after.Physicals, before.Physicals);
+    const bool pipe = std::string(name) == "open_pipe";
+    for (const std::size_t tag : before.BoundaryNodes)
+    {
+      const double z = before.Nodes.at(tag)[2];
+      if (!pipe || z == 0.0 || z == 2.0)
+      {
+        EXPECT_EQ(after.Nodes.at(tag), before.Nodes.at(tag)) << "curve node " << tag;
+      }
+    }
+    std::size_t moved = 0, offPlane = 0;
+    for (const auto& [tag, x] : before.Nodes)
+    {
+      moved += after.Nodes.at(tag) != x;
+      offPlane += x[2] != before.Nodes.begin()->second[2];
+    }
+    EXPECT_GT(moved, before.Nodes.size() / 2);
+    EXPECT_GT(offPlane, before.Nodes.size() / 2) << "a surface in space, not a plane";
+    std::remove(written.c_str());
+  }
+}
+
 // Boundary sliding on the channel (straight walls, a spline bump, physical curves, no point
 // elements): the nodes on gmsh's curves move along the input's boundary polyline, the nodes
 // on its geometric points (the curves' ends, GmshGeometricPoint) stay bit for bit, the file

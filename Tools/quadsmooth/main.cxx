@@ -1,4 +1,4 @@
-// quadsmooth: smooth a planar quad mesh with vtkElasticQuadSmoother from the command line.
+// quadsmooth: smooth a quad mesh (planar or on a surface) with vtkElasticQuadSmoother from the command line.
 // main only dispatches; parsing, I/O, smoothing and reporting each live in their own file.
 #include "Application.h"
 #include "CommandLine.h"
