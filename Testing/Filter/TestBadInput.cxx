@@ -203,13 +203,21 @@ TEST(BadInput, PointsOtherThanFloatOrDoubleAreRejected)
   ExpectRejected(mesh, "the points are of type int; only float and double points can be smoothed");
 }
 
-TEST(BadInput, NonPlanarMeshIsRejected)
+// A mesh out of its plane was refused before surfaces were supported; now it is smoothed on
+// its surface (TestSurfaceInput.cxx), and its bad forms are refused there.
+TEST(BadInput, NonPlanarMeshIsSmoothedOnItsSurfaceNotRejected)
 {
   auto mesh = MakeGrid(3, 3, 0.1);
   double p[3];
   mesh->GetPoint(5, p);
   mesh->GetPoints()->SetPoint(5, p[0], p[1], 0.3);
-  ExpectRejected(mesh, "the mesh is not planar: a point lies ");
+  const Outcome run = Smooth(mesh);
+  EXPECT_TRUE(run.Errors.empty()) << run.Errors.front();
+  ASSERT_EQ(run.Output->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  double q[3];
+  run.Output->GetPoint(6, q);
+  mesh->GetPoint(6, p);
+  EXPECT_TRUE(p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) << "an interior point moved";
 }
 
 TEST(BadInput, EdgeSharedByThreeQuadsIsRejected)

@@ -90,6 +90,13 @@ elasticquad_python_test(Python.Distributed.pvbatch.mpi4
   "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
   "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp plate_with_hole.vtp)
 set_tests_properties(Python.Distributed.pvbatch.mpi4 PROPERTIES PROCESSORS 2)
+# A surface mesh (the open pipe with its size field) on 2 ranks: rank 0 smooths it alone (the
+# surface sweeps are not shared), still the serial result bit for bit.
+elasticquad_python_test(Python.Distributed.pvbatch.mpi2.surface
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" surfaces/open_pipe.vtp)
+set_tests_properties(Python.Distributed.pvbatch.mpi2.surface PROPERTIES PROCESSORS 2)
 # Boundary sliding on 2 ranks: the boundary moves too, still the serial result bit for bit
 # (two_holes: closed loops without a corner, whose fixed vertex must not depend on the cut).
 elasticquad_python_test(Python.Distributed.pvbatch.mpi2.sliding

@@ -187,9 +187,12 @@ def compare(label, original, serial, distributed):
     checks.check("%s: QualitySummary is the serial one" % label,
                  summary_rows(distributed) == summary_rows(serial),
                  "%s vs %s" % (summary_rows(distributed), summary_rows(serial)))
-    # Coloured Gauss-Seidel sweeps are shared by the ranks; sliding ones run on rank 0 alone.
+    # Coloured Gauss-Seidel sweeps are shared by the ranks; sliding ones, and those of a mesh
+    # on a curved surface (the planar frame's z-range tells), run on rank 0 alone.
     shared = distributed.GetFieldData().GetArray("SweepRanks")
-    expected = 1 if sliding else ranks
+    bounds = original.GetBounds()
+    surface = bounds[4] != bounds[5]
+    expected = 1 if sliding or surface else ranks
     checks.check("%s: the sweeps were shared by %d rank(s)" % (label, expected),
                  shared is not None and shared.GetValue(0) == expected,
                  shared.GetValue(0) if shared is not None else None)

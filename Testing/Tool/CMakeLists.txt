@@ -486,9 +486,10 @@ quadsmooth_case(nan_size EXPECT failure FILTER_VALIDATION
 quadsmooth_case(nan_coordinates EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/nancoords.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "the smoother rejected the mesh: point 24 has a non-finite coordinate")
-quadsmooth_case(non_planar EXPECT failure FILTER_VALIDATION
-  ARGS @FIX@/nonplanar.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
-  ERROR_MATCH "the smoother rejected the mesh: the mesh is not planar: a point lies [0-9.e+-]+ off the best plane")
+# A mesh out of its plane is smoothed on its surface (docs/surfaces.md), no longer refused.
+quadsmooth_case(non_planar EXPECT success
+  REFERENCE @FIX@/nonplanar.vtp
+  ARGS @FIX@/nonplanar.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp MOVED)
 quadsmooth_case(edge_three_quads EXPECT failure FILTER_VALIDATION
   ARGS @FIX@/threequads.vtp @CASE@/out.vtp OUTPUT @CASE@/out.vtp
   ERROR_MATCH "the smoother rejected the mesh: the edge between points 23 and 24 is shared by 3 quads")

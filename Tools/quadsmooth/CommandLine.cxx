@@ -745,9 +745,9 @@ Options (before or after the paths; '--name=value' also works):
                           30 degrees), fixed points, gmsh's geometric points (the ends of
                           its curves) and one node of each closed loop without a corner
                           stay (default: boundary fixed; not in the paper)
-  --feature-angle DEG     with --slide-boundary: the boundary turn that makes a corner;
-                          on a surface mesh: the angle between two cells above which
-                          their edge is a feature edge, whose points stay; 0..180
+  --feature-angle DEG     0..180: with --slide-boundary, the boundary turn that makes a
+                          corner; on a surface mesh, the angle between two cells above
+                          which their edge is a feature edge, whose points stay
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
                           m_d D + 1 + m_s D^p, 0..1e6 (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)

@@ -167,65 +167,68 @@ ReferenceSurface::ReferenceSurface(
   }
   if (numberOfTriangles == 0)
   {
-    this->GridOffsets.assign(2, 0);
     return;
   }
-  // Cells about the size of a triangle, but no more than about two per triangle: a closed
-  // surface fills little of its bounding box.
+  // Cells about the size of a triangle, only the occupied ones stored (a surface fills little
+  // of its bounding box: a dense grid of such cells would be mostly empty).
   const Vector3 extent = (upper - lower).cwiseMax(Vector3::Constant(1e-300));
   double cell = std::max(extentSum / numberOfTriangles, 1e-300);
-  const double volume = extent.x() * extent.y() * extent.z();
-  cell = std::max(cell, std::cbrt(volume / (2.0 * numberOfTriangles)));
   for (;;)
   {
+    // The cell keys must fit 62 bits (and an int per axis).
+    std::array<double, 3> cells;
     for (int d = 0; d < 3; ++d)
     {
-      this->Cells[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / cell)));
+      cells[d] = std::max(1.0, std::ceil(extent[d] / cell));
     }
-    const double total = static_cast<double>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
-    if (total <= 8.0 * numberOfTriangles + 8.0)
+    if (cells[0] * cells[1] * cells[2] <= 4e18 && std::max({ cells[0], cells[1], cells[2] }) < 2e9)
     {
+      for (int d = 0; d < 3; ++d)
+      {
+        this->Cells[d] = static_cast<std::int64_t>(cells[d]);
+      }
       break;
     }
     cell *= 1.25;
   }
   this->Lower = lower;
   this->CellSize = cell;
-  const std::size_t numberOfCells =
-    static_cast<std::size_t>(this->Cells[0]) * this->Cells[1] * this->Cells[2];
-  std::vector<Index> counts(numberOfCells + 1, 0);
-  const auto forEachCell = [&](Index t, auto&& visit) {
+  std::vector<std::pair<std::uint64_t, Index>> entries;
+  entries.reserve(4 * static_cast<std::size_t>(numberOfTriangles));
+  for (Index t = 0; t < numberOfTriangles; ++t)
+  {
     const std::array<Vector3, 3> c = this->TriangleCorners(t);
-    const std::array<int, 3> low = this->CellOf(c[0].cwiseMin(c[1]).cwiseMin(c[2]));
-    const std::array<int, 3> high = this->CellOf(c[0].cwiseMax(c[1]).cwiseMax(c[2]));
-    for (int k = low[2]; k <= high[2]; ++k)
+    const std::array<std::int64_t, 3> low = this->CellOf(c[0].cwiseMin(c[1]).cwiseMin(c[2]));
+    const std::array<std::int64_t, 3> high = this->CellOf(c[0].cwiseMax(c[1]).cwiseMax(c[2]));
+    for (std::int64_t k = low[2]; k <= high[2]; ++k)
     {
-      for (int j = low[1]; j <= high[1]; ++j)
+      for (std::int64_t j = low[1]; j <= high[1]; ++j)
       {
-        for (int i = low[0]; i <= high[0]; ++i)
+        for (std::int64_t i = low[0]; i <= high[0]; ++i)
         {
-          visit(static_cast<std::size_t>(i) +
-            static_cast<std::size_t>(this->Cells[0]) *
-              (static_cast<std::size_t>(j) + static_cast<std::size_t>(this->Cells[1]) * k));
+          entries.emplace_back(this->KeyOf({ i, j, k }), t);
         }
       }
     }
-  };
-  for (Index t = 0; t < numberOfTriangles; ++t)
-  {
-    forEachCell(t, [&](std::size_t c) { ++counts[c + 1]; });
   }
-  for (std::size_t c = 0; c < numberOfCells; ++c)
+  std::sort(entries.begin(), entries.end());
+  this->GridTriangles.resize(entries.size());
+  for (std::size_t n = 0; n < entries.size(); ++n)
   {
-    counts[c + 1] += counts[c];
+    if (n == 0 || entries[n].first != entries[n - 1].first)
+    {
+      this->GridKeys.push_back(entries[n].first);
+      this->GridOffsets.push_back(static_cast<Index>(n));
+    }
+    this->GridTriangles[n] = entries[n].second;
   }
-  this->GridTriangles.resize(counts.back());
-  std::vector<Index> fill(counts.begin(), counts.end() - 1);
-  for (Index t = 0; t < numberOfTriangles; ++t)
-  {
-    forEachCell(t, [&](std::size_t c) { this->GridTriangles[fill[c]++] = t; });
-  }
-  this->GridOffsets = std::move(counts);
+  this->GridOffsets.push_back(static_cast<Index>(entries.size()));
+}
+
+std::uint64_t ReferenceSurface::KeyOf(const std::array<std::int64_t, 3>& cell) const
+{
+  return static_cast<std::uint64_t>(
+    cell[0] + this->Cells[0] * (cell[1] + this->Cells[1] * cell[2]));
 }
 
 std::array<Vector3, 3> ReferenceSurface::TriangleCorners(Index t) const
@@ -254,13 +257,14 @@ Vector3 ReferenceSurface::SmoothNormal(Index t, const Vector3& point) const
   return length > 0.0 ? Vector3(blend / length) : this->Normals[t];
 }
 
-std::array<int, 3> ReferenceSurface::CellOf(const Vector3& point) const
+std::array<std::int64_t, 3> ReferenceSurface::CellOf(const Vector3& point) const
 {
-  std::array<int, 3> cell;
+  std::array<std::int64_t, 3> cell;
   for (int d = 0; d < 3; ++d)
   {
     const double at = std::floor((point[d] - this->Lower[d]) / this->CellSize);
-    cell[d] = static_cast<int>(std::clamp(at, 0.0, static_cast<double>(this->Cells[d] - 1)));
+    cell[d] = static_cast<std::int64_t>(
+      std::clamp(at, 0.0, static_cast<double>(this->Cells[d] - 1)));
   }
   return cell;
 }
@@ -311,20 +315,44 @@ SurfacePoint ReferenceSurface::ClosestPoint(const Vector3& query, Index hint) co
   // Every triangle within that distance meets a grid cell of the box around the query (its
   // closest point lies in the box and in its bounding box); a little more for rounding.
   const double radius = std::sqrt(best.SquaredDistance) * (1.0 + 1e-12) + 1e-12 * this->CellSize;
-  const std::array<int, 3> low = this->CellOf(query - Vector3::Constant(radius));
-  const std::array<int, 3> high = this->CellOf(query + Vector3::Constant(radius));
-  for (int k = low[2]; k <= high[2]; ++k)
-  {
-    for (int j = low[1]; j <= high[1]; ++j)
+  const std::array<std::int64_t, 3> low = this->CellOf(query - Vector3::Constant(radius));
+  const std::array<std::int64_t, 3> high = this->CellOf(query + Vector3::Constant(radius));
+  const auto visit = [&](std::size_t occupied) {
+    for (Index n = this->GridOffsets[occupied]; n < this->GridOffsets[occupied + 1]; ++n)
     {
-      for (int i = low[0]; i <= high[0]; ++i)
+      this->Consider(query, this->GridTriangles[n], best);
+    }
+  };
+  const double boxCells = static_cast<double>(high[0] - low[0] + 1) *
+    static_cast<double>(high[1] - low[1] + 1) * static_cast<double>(high[2] - low[2] + 1);
+  if (boxCells > static_cast<double>(this->GridKeys.size()))
+  {
+    // A box larger than the occupied cells (a query far from the surface): walk those.
+    for (std::size_t occupied = 0; occupied < this->GridKeys.size(); ++occupied)
+    {
+      std::uint64_t key = this->GridKeys[occupied];
+      const std::int64_t i = static_cast<std::int64_t>(key % this->Cells[0]);
+      key /= this->Cells[0];
+      const std::int64_t j = static_cast<std::int64_t>(key % this->Cells[1]);
+      const std::int64_t k = static_cast<std::int64_t>(key / this->Cells[1]);
+      if (i >= low[0] && i <= high[0] && j >= low[1] && j <= high[1] && k >= low[2] && k <= high[2])
       {
-        const std::size_t c = static_cast<std::size_t>(i) +
-          static_cast<std::size_t>(this->Cells[0]) *
-            (static_cast<std::size_t>(j) + static_cast<std::size_t>(this->Cells[1]) * k);
-        for (Index n = this->GridOffsets[c]; n < this->GridOffsets[c + 1]; ++n)
+        visit(occupied);
+      }
+    }
+    return best;
+  }
+  for (std::int64_t k = low[2]; k <= high[2]; ++k)
+  {
+    for (std::int64_t j = low[1]; j <= high[1]; ++j)
+    {
+      for (std::int64_t i = low[0]; i <= high[0]; ++i)
+      {
+        const std::uint64_t key = this->KeyOf({ i, j, k });
+        const auto found = std::lower_bound(this->GridKeys.begin(), this->GridKeys.end(), key);
+        if (found != this->GridKeys.end() && *found == key)
         {
-          this->Consider(query, this->GridTriangles[n], best);
+          visit(static_cast<std::size_t>(found - this->GridKeys.begin()));
         }
       }
     }

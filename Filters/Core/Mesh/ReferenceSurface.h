@@ -14,7 +14,8 @@
 // every facet edge, and a vertex beside one would swing between the two planes for ever; the
 // blend stays within each smooth side of a feature edge (the split at the feature angle).
 //
-// ClosestPoint answers from a uniform grid over the triangles' bounding boxes: the triangle
+// ClosestPoint answers from a uniform grid over the triangles' bounding boxes (cells about
+// a triangle's size, only the occupied ones stored): the triangle
 // the point lay on before (the vertex's cached triangle, the hint) gives a first distance,
 // and the grid cells within that distance hold every triangle that can be closer. A vertex
 // moves a fraction of a cell per step, so that distance is small and the box few cells;
@@ -27,6 +28,7 @@
 #include "Mesh/QuadMesh.h"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace ElasticQuad
@@ -79,7 +81,8 @@ private:
   double SquaredDistanceTo(const Vector3& query, Index t, Vector3& closest) const;
   /// Replaces `best` with triangle t's point when that is closer, or as close with a lower t.
   void Consider(const Vector3& query, Index t, SurfacePoint& best) const;
-  std::array<int, 3> CellOf(const Vector3& point) const;
+  std::array<std::int64_t, 3> CellOf(const Vector3& point) const;
+  std::uint64_t KeyOf(const std::array<std::int64_t, 3>& cell) const;
 
   std::vector<Vector3> Points; ///< the mesh's points, then one centroid per quad
   std::vector<Triangle> Triangles;
@@ -89,11 +92,13 @@ private:
   /// The triangles at each point of Points, CSR: the walk's neighbourhood.
   std::vector<Index> PointTriangleOffsets;
   std::vector<Index> PointTriangles;
-  /// The grid: cell (i, j, k) holds GridTriangles[GridOffsets[c] .. GridOffsets[c + 1]),
-  /// c = i + Cells[0] (j + Cells[1] k), the triangles whose bounding boxes meet the cell.
+  /// The grid, its occupied cells only: cell (i, j, k) has the key i + Cells[0] (j +
+  /// Cells[1] k); the n-th occupied cell (GridKeys ascending) holds the triangles whose
+  /// bounding boxes meet it, GridTriangles[GridOffsets[n] .. GridOffsets[n + 1]).
   Vector3 Lower = Vector3::Zero();
   double CellSize = 1.0;
-  std::array<int, 3> Cells = { 1, 1, 1 };
+  std::array<std::int64_t, 3> Cells = { 1, 1, 1 };
+  std::vector<std::uint64_t> GridKeys;
   std::vector<Index> GridOffsets;
   std::vector<Index> GridTriangles;
 };
