@@ -396,6 +396,31 @@ TEST(SurfacePieces, NonPlanarMeshIsSmoothedOnItsSurface)
   }
 }
 
+TEST(SurfacePieces, PinnedPointsStayAndTheOthersMove)
+{
+  const SurfaceTestMesh sheet = WarpedSheet(10, 0.6, 0.3, 23);
+  MeshPiece piece = PieceOf(sheet);
+  piece.Pinned.assign(sheet.Points.size(), 0);
+  const std::vector<Index> pins = { 12, 27, 60, 61, 93 };
+  for (const Index v : pins)
+  {
+    piece.Pinned[v] = PinnedPoint;
+  }
+  const SmoothedPieces run = SmoothPieces(One(std::move(piece)), SurfaceOptions());
+  ASSERT_EQ(run.Error, "");
+  int moved = 0;
+  for (std::size_t v = 0; v < sheet.Points.size(); ++v)
+  {
+    const bool pinned = std::find(pins.begin(), pins.end(), static_cast<Index>(v)) != pins.end();
+    if (pinned)
+    {
+      EXPECT_EQ(run.Pieces[0].Moved[v], 0) << "pinned point " << v;
+    }
+    moved += run.Pieces[0].Moved[v];
+  }
+  EXPECT_GT(moved, 50);
+}
+
 TEST(SurfacePieces, FloatPointsStayValidAsStored)
 {
   const SurfaceTestMesh sphere = CubeSurface(6, true, 0.3, 5);

@@ -17,16 +17,13 @@ namespace ElasticQuad
 {
 namespace
 {
-// The movable mask: interior points, not pinned, on no feature curve.
+// The movable mask: interior points, not pinned, on no feature curve. Every flag pins, as in
+// the plane without boundary sliding (which surfaces do not support yet): the points of
+// vertex and line cells (gmsh's geometric points and curves) stay.
 std::vector<std::uint8_t> SurfaceMovable(const QuadMesh& mesh, const std::vector<Vector3>& points,
   const std::vector<std::uint8_t>& flags, double featureAngle)
 {
-  std::vector<std::uint8_t> pinned(flags.size(), 0);
-  for (std::size_t v = 0; v < flags.size(); ++v)
-  {
-    pinned[v] = (flags[v] & PinnedPoint) ? 1 : 0;
-  }
-  std::vector<std::uint8_t> movable = MovableVertices(mesh, pinned);
+  std::vector<std::uint8_t> movable = MovableVertices(mesh, flags);
   const SurfaceFeatures features = FindSurfaceFeatures(points, mesh, featureAngle);
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
