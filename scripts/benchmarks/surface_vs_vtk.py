@@ -16,7 +16,7 @@ angle, boundary smoothing off), measured here in one run with one independent im
     surface there (the normal of the input triangle closest to the corner, turned to agree
     with the quad's own input normal).
 
-    pvpython scripts/surfaces/compare_vtk.py BUILD_DIR Data/surfaces/*.msh
+    pvpython scripts/benchmarks/surface_vs_vtk.py BUILD_DIR Data/surfaces/*.msh
 """
 import os
 import subprocess

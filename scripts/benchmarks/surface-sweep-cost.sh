@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The cost of one surface sweep against one planar sweep of the same vertex count
 # (docs/surfaces.md, "Cost of a sweep"): the same jittered n x n sheet flat and bent
-# (make_sheet.py), each smoothed for a fixed number of sweeps (--tolerance 0
+# (surface_sheet.py), each smoothed for a fixed number of sweeps (--tolerance 0
 # --quality-patience 0, so both run every sweep), REPEATS times in alternation; prints the
 # median SmoothingSeconds per sweep of each and their ratio. A benchmark, not a test: the
 # machine is shared, so only the ratio measured in one run means much.
 #
-#   bash scripts/surfaces/sweep-cost.sh [N ...]        (default: 100 300)
+#   bash scripts/benchmarks/surface-sweep-cost.sh [N ...]        (default: 100 300)
 #
 # Knobs: BUILD_DIR (build), SWEEPS (20), REPEATS (5), THREADS (1), PVPYTHON (pvpython).
 set -euo pipefail
@@ -24,7 +24,7 @@ sizes=("$@")
 echo "n vertices sweeps threads planar_ms_per_sweep surface_ms_per_sweep ratio"
 for n in "${sizes[@]}"; do
   for shape in flat bent; do
-    "${PVPYTHON:-pvpython}" "$root/scripts/surfaces/make_sheet.py" "$n" "$shape" "$tmp/$shape.vtp"
+    "${PVPYTHON:-pvpython}" "$root/scripts/benchmarks/surface_sheet.py" "$n" "$shape" "$tmp/$shape.vtp"
   done
   for ((r = 0; r < repeats; ++r)); do
     for shape in flat bent; do

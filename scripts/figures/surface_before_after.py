@@ -2,7 +2,7 @@
 side by side, the quads coloured by their Oddy distortion (the smoother's OddyDistortion cell
 array, 0 to 1.5) with their edges drawn.
 
-    pvpython scripts/surfaces/render_before_after.py BUILD_DIR Data/surfaces/drilled_block.msh OUT.png
+    pvpython scripts/figures/surface_before_after.py BUILD_DIR Data/surfaces/drilled_block.msh OUT.png
 """
 import os
 import subprocess

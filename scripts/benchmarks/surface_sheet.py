@@ -2,7 +2,7 @@
 (seeded), either flat (z = 0) or bent onto z = 0.3 sin(2 pi x / 2) cos(1.5 y): the same
 vertices and cells, so a planar and a surface sweep of the same size can be timed.
 
-    pvpython make_sheet.py N flat|bent OUT.vtp
+    pvpython scripts/benchmarks/surface_sheet.py N flat|bent OUT.vtp
 """
 import math
 import random
