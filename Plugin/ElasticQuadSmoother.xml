@@ -517,15 +517,16 @@
                          number_of_elements="1"
                          default_values="0"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" />
+        <IntRangeDomain name="range" min="0" max="1000" />
         <Documentation>Final shape phase (not in the paper), for every method: after the
         sweeps, this many sweeps in which every vertex of a quad whose Oddy distortion is above
         Shape Phase Threshold takes the small move that lowers its quads' worst distortion
         most among the moves that raise neither the side size errors of its edges nor the
         growth errors at it and its neighbours (each summed), so the mean side size and
         growth errors never rise. On the sample meshes 20 sweeps lower the 99th percentile
-        of the Oddy distortion by 4-19 % and both errors. 0 (the default) turns it
-        off.</Documentation>
+        of the Oddy distortion by 4-19 % and both errors. 0 to 1000 (the phase ends earlier
+        once a sweep moves nothing); 0 (the default) turns it off. The vertices move in
+        parallel, with the same result on any number of threads.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

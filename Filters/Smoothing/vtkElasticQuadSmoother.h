@@ -342,9 +342,13 @@ public:
    * |growth errors| at it and its side neighbours (summed). So the mean side size error and
    * mean |growth error| never rise. Every method gets it. On the sample meshes 20 sweeps
    * with threshold 0.5 lower the p99 Oddy distortion by 4-19 % and both errors
-   * (docs/results.md, "Shape against size"). Default 0 sweeps (off), threshold 0.5.
+   * (docs/results.md, "Shape against size"). The vertices move in parallel over the classes
+   * of a colouring in which no two vertices of a class are within two sides of each other,
+   * so the result is the same bits on any number of threads. ShapePhaseSweeps is clamped to
+   * 0..1000 (the phase ends earlier once a sweep moves nothing). Default 0 sweeps (off),
+   * threshold 0.5.
    */
-  vtkSetClampMacro(ShapePhaseSweeps, int, 0, VTK_INT_MAX);
+  vtkSetClampMacro(ShapePhaseSweeps, int, 0, 1000);
   vtkGetMacro(ShapePhaseSweeps, int);
   vtkSetClampMacro(ShapePhaseThreshold, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShapePhaseThreshold, double);

@@ -9,6 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 using namespace ElasticQuad;
 using namespace ElasticQuadTest;
 
@@ -38,7 +41,7 @@ TEST(ShapePhase, LowersTheWorstDistortionAndRaisesNoError)
   EXPECT_EQ(CountInvertedCells(positions, rough.Quads), 0);
   EXPECT_GT(ExpectOnlyMovableVerticesMoved(rough.Positions, positions, movable), 0);
 
-  // The same run again gives the same bits (one thread, vertex order).
+  // The same run again gives the same bits.
   std::vector<Vector2> again = rough.Positions;
   RunShapePhase(mesh, rough.Size, movable, settings, again);
   for (std::size_t v = 0; v < positions.size(); ++v)
@@ -115,5 +118,122 @@ TEST(ShapePhase, TryingOnlyChangedVerticesGivesTheMovesOfTryingAll)
     {
       ASSERT_EQ(together[v], oneByOne[v]) << "vertex " << v;
     }
+  }
+}
+
+// Two vertices of one class of the phase's colouring are never within two sides of each other
+// (checked by a breadth-first walk of two steps from every vertex, independent of the
+// colouring's own loops), nor corners of one quad.
+TEST(ShapePhase, ItsColouringSeparatesVerticesWithinTwoSides)
+{
+  for (const PlanarMesh& input : { RoughGradedMesh(), GradedUnstructuredMesh(14, 0.35, 5) })
+  {
+    const QuadMesh mesh = BuildMeshOrFail(input);
+    const std::vector<std::uint8_t> movable = MovableVertices(mesh, {});
+    const std::vector<int> color = ColorMovableVerticesAtDistanceTwo(mesh, movable);
+    int colors = 0;
+    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+    {
+      ASSERT_EQ(color[v] >= 0, movable[v] != 0) << "vertex " << v;
+      colors = std::max(colors, color[v] + 1);
+      if (color[v] < 0)
+      {
+        continue;
+      }
+      std::vector<int> steps(mesh.NumberOfPoints, -1);
+      std::vector<Index> frontier{ v };
+      steps[v] = 0;
+      for (int step = 1; step <= 2; ++step)
+      {
+        std::vector<Index> next;
+        for (const Index u : frontier)
+        {
+          for (Index n = mesh.NeighbourOffsets[u]; n < mesh.NeighbourOffsets[u + 1]; ++n)
+          {
+            const Index w = mesh.Neighbours[n];
+            if (steps[w] < 0)
+            {
+              steps[w] = step;
+              next.push_back(w);
+            }
+          }
+        }
+        frontier = next;
+      }
+      for (Index w = 0; w < mesh.NumberOfPoints; ++w)
+      {
+        if (w != v && steps[w] >= 0)
+        {
+          EXPECT_NE(color[v], color[w]) << v << " and " << w << ", " << steps[w] << " sides apart";
+        }
+      }
+    }
+    for (const Quad& quad : mesh.Quads)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int k = i + 1; k < 4; ++k)
+        {
+          if (color[quad[i]] >= 0)
+          {
+            EXPECT_NE(color[quad[i]], color[quad[k]]);
+          }
+        }
+      }
+    }
+    EXPECT_LE(colors, 40) << "a valence <= 6 mesh has at most 36 vertices within two sides";
+  }
+}
+
+// The classes move in parallel: 1, 2 and 3 threads give the same bits and the same moves, and
+// every sweep (one call each) keeps the guarantee on the whole mesh, measured independently
+// by SummarizeQuality: the mean side size error and the mean |growth error| do not rise, no
+// quad is inverted, only movable vertices move.
+TEST(ShapePhase, SameBitsOnAnyThreadCountAndNoErrorRisesPerSweep)
+{
+  for (const PlanarMesh& input : { RoughGradedMesh(), GradedUnstructuredMesh(14, 0.35, 5) })
+  {
+    const QuadMesh mesh = BuildMeshOrFail(input);
+    std::vector<std::uint8_t> pinned(input.Positions.size(), 0);
+    for (std::size_t v = 3; v < pinned.size(); v += 11)
+    {
+      pinned[v] = 1;
+    }
+    const std::vector<std::uint8_t> movable = MovableVertices(mesh, pinned);
+    ShapePhaseSettings settings;
+    settings.Sweeps = 15;
+    settings.Threshold = 0.2;
+    std::vector<Vector2> one = input.Positions;
+    const Index moves = RunShapePhase(mesh, input.Size, movable, settings, one, {}, ThreadedFor(1));
+    EXPECT_GT(moves, 0);
+    for (const int threads : { 2, 3 })
+    {
+      std::vector<Vector2> many = input.Positions;
+      EXPECT_EQ(
+        RunShapePhase(mesh, input.Size, movable, settings, many, {}, ThreadedFor(threads)), moves);
+      EXPECT_TRUE(IdenticalPositions(one, many)) << threads << " threads";
+    }
+
+    ShapePhaseSettings single = settings;
+    single.Sweeps = 1;
+    std::vector<Vector2> positions = input.Positions;
+    QualitySummary before = SummarizeQuality(mesh, positions, input.Size);
+    ASSERT_EQ(before.InvertedCells, 0);
+    const double startP99 = before.P99OddyDistortion;
+    for (int sweep = 0; sweep < settings.Sweeps; ++sweep)
+    {
+      if (RunShapePhase(mesh, input.Size, movable, single, positions, {}, ThreadedFor(2)) == 0)
+      {
+        break;
+      }
+      const QualitySummary after = SummarizeQuality(mesh, positions, input.Size);
+      EXPECT_EQ(after.InvertedCells, 0) << "sweep " << sweep;
+      EXPECT_LE(after.MeanSideSizeError, before.MeanSideSizeError * (1 + 1e-13)) << "sweep " << sweep;
+      EXPECT_LE(after.MeanAbsGrowthError, before.MeanAbsGrowthError * (1 + 1e-12)) << "sweep " << sweep;
+      before = after;
+    }
+    EXPECT_LT(before.P99OddyDistortion, startP99);
+    EXPECT_EQ(CountInvertedCells(positions, input.Quads), 0);
+    ExpectOnlyMovableVerticesMoved(input.Positions, positions, movable);
   }
 }

@@ -314,7 +314,7 @@ set(quadsmooth_absurd_values 1e300 -1e300 0 -1 nan inf 2147483647 99999999999999
 set(quadsmooth_absurd_table
   "--max-sweeps            u u s u u u s u"
   "--quality-patience      u u s u u u s u"
-  "--shape-phase           u u s u u u s u"
+  "--shape-phase           u u s u u u u u"
   "--threads               u u s u u u u u"
   "--tolerance             s u s u u u s s"
   "--distortion-bound      s u s u u u s s"
@@ -334,7 +334,8 @@ set(quadsmooth_range_ends
   "--side-stiffness-d 10 s" "--side-stiffness-d 10.0001 u"
   "--relaxation 0.01 s" "--relaxation 0.0099 u"
   "--shape-exponent 4 s" "--shape-exponent 4.0001 u" "--shape-exponent 0.9999 u"
-  "--feature-angle 180 s" "--feature-angle 180.0001 u" "--threads 1024 s" "--threads 1025 u")
+  "--feature-angle 180 s" "--feature-angle 180.0001 u" "--threads 1024 s" "--threads 1025 u"
+  "--shape-phase 1000 s" "--shape-phase 1001 u")
 set(quadsmooth_absurd_cases ${quadsmooth_range_ends})
 foreach (row IN LISTS quadsmooth_absurd_table)
   string(REGEX REPLACE " +" ";" fields "${row}")

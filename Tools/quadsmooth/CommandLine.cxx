@@ -264,6 +264,7 @@ struct FilterRanges
 {
   RealRange Tolerance, Relaxation, DiagonalWeight, DistortionBound, FeatureAngle, ShapeWeight,
     ShapeExponent, ShapePhaseThreshold, SideStiffnessC, SideStiffnessD;
+  int ShapePhaseSweepsMaximum;
 };
 
 FilterRanges RangesOfTheFilter()
@@ -278,7 +279,8 @@ FilterRanges RangesOfTheFilter()
     { f->GetDiagonalShapeExponentMinValue(), f->GetDiagonalShapeExponentMaxValue() },
     { f->GetShapePhaseThresholdMinValue(), f->GetShapePhaseThresholdMaxValue() },
     { f->GetSideStiffnessCMinValue(), f->GetSideStiffnessCMaxValue() },
-    { f->GetSideStiffnessDMinValue(), f->GetSideStiffnessDMaxValue() } };
+    { f->GetSideStiffnessDMinValue(), f->GetSideStiffnessDMaxValue() },
+    f->GetShapePhaseSweepsMaxValue() };
 }
 
 const std::vector<OptionSpec>& OptionTable()
@@ -352,8 +354,8 @@ const std::vector<OptionSpec>& OptionTable()
     RealOption("--feature-angle", ranges.FeatureAngle, &Options::FeatureAngle),
     RealOption("--shape-weight", ranges.ShapeWeight, &Options::ShapeWeight),
     RealOption("--shape-exponent", ranges.ShapeExponent, &Options::ShapeExponent),
-    IntegerOption(
-      "--shape-phase", 0, INT_MAX, "an integer >= 0", &Options::ShapePhaseSweeps),
+    IntegerOption("--shape-phase", 0, ranges.ShapePhaseSweepsMaximum, "an integer from 0 to 1000",
+      &Options::ShapePhaseSweeps),
     RealOption("--shape-phase-threshold", ranges.ShapePhaseThreshold, &Options::ShapePhaseThreshold),
     { "--preset", true,
       [](Options& o, const std::string& v) -> std::string {
@@ -749,7 +751,7 @@ Options (before or after the paths; '--name=value' also works):
   --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
                           m_d D + 1 + m_s D^p, 0..1e6 (default 0 = off; not in the paper)
   --shape-exponent P      p of the shape term, 1..4 (default 2)
-  --shape-phase N         N sweeps of the final shape phase (an integer >= 0): vertices of
+  --shape-phase N         N sweeps of the final shape phase (0..1000): vertices of
                           quads with Oddy distortion above --shape-phase-threshold (>= 0,
                           default 0.5) move to lower it where no size or growth error
                           rises; it ends early once no vertex moves (default 0 = off; not

@@ -14,7 +14,13 @@ std::vector<std::uint8_t> MovableVertices(
   return movable;
 }
 
-std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable)
+namespace
+{
+// The greedy colouring both colourings share: `conflicts(v, take)` calls take(other) for every
+// vertex whose colour v must not have; v gets the lowest colour not taken.
+template <typename Conflicts>
+std::vector<int> GreedyColoring(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& movable, const Conflicts& conflicts)
 {
   std::vector<int> color(mesh.NumberOfPoints, -1);
   std::vector<std::uint8_t> taken;
@@ -35,22 +41,7 @@ std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<st
         taken[color[other]] = 1;
       }
     };
-    for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
-    {
-      for (const Index other : mesh.Quads[mesh.VertexQuads[n]])
-      {
-        take(other);
-      }
-    }
-    // A triangle's other vertices are side neighbours, which on a quad-only mesh the quads
-    // above have already named.
-    for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
-    {
-      for (const Index other : mesh.Triangles[mesh.VertexTriangles[n]])
-      {
-        take(other);
-      }
-    }
+    conflicts(v, take);
     int chosen = 0;
     while (chosen < static_cast<int>(taken.size()) && taken[chosen])
     {
@@ -59,6 +50,52 @@ std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<st
     color[v] = chosen;
   }
   return color;
+}
+
+// The corners of v's quads and triangles.
+template <typename Take>
+void TakeCellCorners(const QuadMesh& mesh, Index v, const Take& take)
+{
+  for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
+  {
+    for (const Index other : mesh.Quads[mesh.VertexQuads[n]])
+    {
+      take(other);
+    }
+  }
+  for (Index n = mesh.VertexTriangleOffsets[v]; n < mesh.VertexTriangleOffsets[v + 1]; ++n)
+  {
+    for (const Index other : mesh.Triangles[mesh.VertexTriangles[n]])
+    {
+      take(other);
+    }
+  }
+}
+} // namespace
+
+std::vector<int> ColorMovableVertices(const QuadMesh& mesh, const std::vector<std::uint8_t>& movable)
+{
+  // A triangle's other vertices are side neighbours, which on a quad-only mesh the quads
+  // have already named.
+  return GreedyColoring(
+    mesh, movable, [&](Index v, const auto& take) { TakeCellCorners(mesh, v, take); });
+}
+
+std::vector<int> ColorMovableVerticesAtDistanceTwo(
+  const QuadMesh& mesh, const std::vector<std::uint8_t>& movable)
+{
+  return GreedyColoring(mesh, movable, [&](Index v, const auto& take) {
+    TakeCellCorners(mesh, v, take);
+    for (Index n = mesh.NeighbourOffsets[v]; n < mesh.NeighbourOffsets[v + 1]; ++n)
+    {
+      const Index u = mesh.Neighbours[n];
+      take(u);
+      for (Index m = mesh.NeighbourOffsets[u]; m < mesh.NeighbourOffsets[u + 1]; ++m)
+      {
+        take(mesh.Neighbours[m]);
+      }
+    }
+  });
 }
 
 std::vector<std::vector<Index>> GroupByColor(const std::vector<int>& color)

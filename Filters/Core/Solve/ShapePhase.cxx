@@ -1,5 +1,6 @@
 #include "Solve/ShapePhase.h"
 
+#include "Mesh/VertexColoring.h"
 #include "Quality/OddyDistortion.h"
 #include "Quality/QualityMeasures.h"
 
@@ -182,7 +183,7 @@ bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere)
 
 Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const ShapePhaseSettings& settings,
-  std::vector<Vector2>& positions, const StageProgress& progress)
+  std::vector<Vector2>& positions, const StageProgress& progress, const ParallelFor& parallelFor)
 {
   if (settings.Sweeps <= 0)
   {
@@ -194,11 +195,25 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   {
     state.Pairs[v] = OppositeNeighbourPairs(mesh, v);
   }
-  Star star;
   // A vertex's attempt reads the corners of its quads, its side neighbours and theirs (the
-  // opposite pairs at them); when none of those moved since its last attempt it would fail
-  // again, so only vertices marked here are tried: the same moves, without the repeats.
+  // opposite pairs at them), and its move changes only the sides and pairs among those. Two
+  // vertices of one class of this colouring are never within two sides of each other, so
+  // neither reads what the other writes, no side or pair is changed by both, and a class can
+  // move at once: each move is judged exactly as it would be alone, in any order and on any
+  // number of threads, and the errors of the mesh are the sum of those the moves left.
+  const std::vector<std::vector<Index>> classes =
+    GroupByColor(ColorMovableVerticesAtDistanceTwo(mesh, movable));
+  Index movableCount = 0;
+  for (const auto& members : classes)
+  {
+    movableCount += static_cast<Index>(members.size());
+  }
+  // When nothing an attempt reads moved since the vertex's last attempt it would fail again,
+  // so only vertices marked here are tried: the same moves, without the repeats. The marks of
+  // a class's moves are made after the class, on this thread (they fall on other classes and
+  // on the mover itself only).
   std::vector<std::uint8_t> changed(movable.begin(), movable.end());
+  std::vector<std::uint8_t> moved(static_cast<std::size_t>(mesh.NumberOfPoints), 0);
   const auto markAround = [&](Index v) {
     for (Index n = mesh.VertexQuadOffsets[v]; n < mesh.VertexQuadOffsets[v + 1]; ++n)
     {
@@ -217,19 +232,12 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
       }
     }
   };
-  Index moves = 0;
-  for (int sweep = 0; sweep < settings.Sweeps; ++sweep)
-  {
-    Index movesThisSweep = 0;
-    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  const auto attempt = [&](const std::vector<Index>& members, Index begin, Index end) {
+    Star star; // one per range: the body may run on several threads at once
+    for (Index i = begin; i < end; ++i)
     {
-      if (progress && v % VerticesPerReport == 0 && v > 0 &&
-        !progress(RunStage::ShapePhase,
-          (sweep + static_cast<double>(v) / mesh.NumberOfPoints) / settings.Sweeps))
-      {
-        return moves + movesThisSweep;
-      }
-      if (!movable[v] || !changed[v])
+      const Index v = members[i];
+      if (!changed[v])
       {
         continue;
       }
@@ -239,8 +247,47 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
         state, star, positions[v], std::numeric_limits<double>::infinity());
       if (worstHere > settings.Threshold && ImproveVertex(state, v, star, worstHere))
       {
-        ++movesThisSweep;
-        markAround(v); // v's own quads include v
+        moved[v] = 1;
+      }
+    }
+  };
+  const int sweeps = std::min(settings.Sweeps, MaximumShapePhaseSweeps);
+  Index moves = 0;
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    Index movesThisSweep = 0;
+    Index done = 0, nextReport = VerticesPerReport;
+    for (const std::vector<Index>& members : classes)
+    {
+      const Index count = static_cast<Index>(members.size());
+      // Blocks end where the next report is due, so it comes every VerticesPerReport
+      // vertices whatever the sizes of the classes.
+      for (Index begin = 0, blockEnd = 0; begin < count; begin = blockEnd)
+      {
+        blockEnd = std::min(count, begin + (nextReport - done));
+        parallelFor(blockEnd - begin, [&](Index from, Index to) {
+          attempt(members, begin + from, begin + to);
+        });
+        for (Index i = begin; i < blockEnd; ++i)
+        {
+          const Index v = members[i];
+          if (moved[v])
+          {
+            moved[v] = 0;
+            ++movesThisSweep;
+            markAround(v); // v's own quads include v
+          }
+        }
+        done += blockEnd - begin;
+        if (done == nextReport)
+        {
+          nextReport = done + VerticesPerReport;
+          if (progress && done < movableCount && !progress(RunStage::ShapePhase,
+                (sweep + static_cast<double>(done) / movableCount) / sweeps))
+          {
+            return moves + movesThisSweep;
+          }
+        }
       }
     }
     moves += movesThisSweep;

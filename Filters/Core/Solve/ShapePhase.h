@@ -1,8 +1,9 @@
 // A final shape phase (not in the paper; off by default): after the sweeps, the worst quads
 // are improved by small moves that may not raise any vertex's size or growth error.
 //
-// In each of Sweeps Gauss-Seidel sweeps (vertex order, one thread, so the result depends only
-// on the mesh), every movable vertex v of a quad with Oddy distortion above Threshold tries
+// In each of Sweeps sweeps, coloured Gauss-Seidel over the classes of a colouring in which two
+// vertices of one class are never within two sides of each other (so a class moves in
+// parallel and the result is the same bits on any number of threads), every movable vertex v of a quad with Oddy distortion above Threshold tries
 // moves of 10, 5, 2 and 1 % of its mean edge length in 16 directions, and takes the one that
 // lowers the worst distortion of its quads most, among the moves that raise neither
 //   - the sum of the side size errors of v's edges, nor
@@ -21,18 +22,25 @@
 
 namespace ElasticQuad
 {
+/// The most sweeps a shape phase runs (a larger Sweeps is taken as this). The phase ends
+/// before when a sweep moves nothing, which on the meshes measured (docs/results.md) takes
+/// well under 100 sweeps.
+inline constexpr int MaximumShapePhaseSweeps = 1000;
+
 struct ShapePhaseSettings
 {
-  int Sweeps = 0; ///< 0: no shape phase
+  int Sweeps = 0; ///< 0: no shape phase; at most MaximumShapePhaseSweeps
   double Threshold = 0.5; ///< Oddy distortion above which a quad's vertices try to move
 };
 
 /// Moves the Movable vertices of `positions` in place; returns the number of moves taken.
-/// `progress` hears of RunStage::ShapePhase every VerticesPerReport vertices; when it returns
-/// false the phase ends there (every move taken so far was admissible on its own).
+/// `progress` hears of RunStage::ShapePhase every VerticesPerReport vertices, on the calling
+/// thread between the parallel blocks; when it returns false the phase ends there (every move
+/// taken so far was admissible, and none raised an error the others lowered).
 Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const ShapePhaseSettings& settings,
-  std::vector<Vector2>& positions, const StageProgress& progress = {});
+  std::vector<Vector2>& positions, const StageProgress& progress = {},
+  const ParallelFor& parallelFor = SerialFor);
 } // namespace ElasticQuad
 
 #endif

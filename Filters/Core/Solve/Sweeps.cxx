@@ -468,8 +468,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (!result.Aborted && settings.MaximumSweeps > 0)
   {
     stopAtOnce = true; // rank 0 runs the shape phase alone
-    result.ShapePhaseMoves =
-      RunShapePhase(mesh, size, phases.QuadsOnly, settings.ShapePhase, positions, report);
+    result.ShapePhaseMoves = RunShapePhase(
+      mesh, size, phases.QuadsOnly, settings.ShapePhase, positions, report, parallelFor);
     result.Aborted = stopRequested;
   }
   return result;
