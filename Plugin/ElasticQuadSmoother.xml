@@ -285,14 +285,36 @@
         <Documentation>The paper's method as printed: every addition that is not in the paper
         is off for the run, and its property is hidden while this is on: the distortion
         guard (Distortion Bound), Oscillation Damping, the quality stop (Quality Patience:
-        the run sweeps to Convergence Tolerance), Untangling, the diagonal shape term
-        (Diagonal Shape Weight) and the final shape phase (Shape Phase Sweeps). Every other
+        the run sweeps to Convergence Tolerance), Untangling, the stiffness law's additions
+        (Diagonal Shape Weight taken as 0, Diagonal Shape Exponent as 1: the paper's eq. 14)
+        and the final shape phase (Shape Phase Sweeps). Every other
         property applies as set, Sweep Mode and Relaxation Factor included: the paper has two
         procedures, its sequential one (Sweep Mode Gauss-Seidel) and its parallel one (Jacobi
         with Relaxation Factor 1), and the default Colored Gauss-Seidel is neither, so choose
         the one to reproduce. Turning the preset off again restores the hidden properties'
         own values. Off by default.</Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="ShapeEmphasis"
+                            label="Shape Emphasis"
+                            command="SetShapeEmphasis"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>One knob from element size first to element shape first (not in the
+        paper): 0 is the paper's stiffness law (with the shape phase that raises no size or
+        growth error), 0.5 (the default) the law m_d D^2 + 1 with 20 sweeps of that phase, and
+        above 0.5 the diagonals get more shape weight and the phase may raise the size and
+        growth errors to lower the worst distortion, up to 1, where the worst distortion
+        alone decides. It sets Diagonal Shape Weight, Diagonal Shape Exponent, Shape Phase
+        Sweeps and Shape Phase Threshold where those are left at their "from Shape
+        Emphasis" defaults.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="SweepMode"
                          label="Sweep Mode"
@@ -339,9 +361,9 @@
                             number_of_elements="1"
                             default_values="0.5">
         <DoubleRangeDomain name="range" min="0" />
-        <Documentation>m_d in the diagonal spring stiffness E = m_d D_Oddy + 1 (the paper's
-        eq. 14), D_Oddy the Oddy distortion of the spring's quad: the weight of element shape
-        against element size. Larger values give better-shaped cells at a larger side size
+        <Documentation>m_d in the diagonal spring stiffness E = m_d D_Oddy^p + 1 (p = 2 by
+        default, Diagonal Shape Exponent; p = 1 is the paper's eq. 14), D_Oddy the Oddy
+        distortion of the spring's quad: the weight of element shape against element size. Larger values give better-shaped cells at a larger side size
         error; 0 makes the diagonals plain springs of constant stiffness.</Documentation>
       </DoubleVectorProperty>
 
@@ -349,15 +371,13 @@
                             label="Diagonal Shape Weight"
                             command="SetDiagonalShapeWeight"
                             number_of_elements="1"
-                            default_values="0"
+                            default_values="-1"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" />
-        <Documentation>m_s of the diagonal shape term (not in the paper): the diagonal
-        stiffness becomes E = m_d D_Oddy + 1 + m_s D_Oddy^p, so the most distorted quads get
-        more shape force than the paper's eq. 14 gives them. On the sample meshes Diagonal
-        Weight 0 with m_s = 0.5 (p = 2) lowers the 99th percentile of the Oddy distortion by
-        7-31 % and keeps the mean side size and growth errors below every baseline method's.
-        0 (the default) is the paper's stiffness.</Documentation>
+        <DoubleRangeDomain name="range" min="-1" />
+        <Documentation>m_s, an expert knob of the diagonal stiffness (not in the paper):
+        E = (m_d + m_s) D_Oddy^p + 1, so m_s adds shape weight to Diagonal Weight's m_d
+        (also in a triangle's shape spring). -1 (the default): the value Shape Emphasis
+        gives (0 at its default, up to 1 at Shape Emphasis 1).</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -369,11 +389,16 @@
                             label="Diagonal Shape Exponent"
                             command="SetDiagonalShapeExponent"
                             number_of_elements="1"
-                            default_values="2"
+                            default_values="0"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1" max="4" />
-        <Documentation>p of the diagonal shape term m_s D_Oddy^p, from 1 to 4 (default 2).
-        Has no effect while Diagonal Shape Weight is 0.</Documentation>
+        <DoubleRangeDomain name="range" min="0" max="4" />
+        <Documentation>p of the diagonal stiffness E = (m_d + m_s) D_Oddy^p + 1, from 1 to 4;
+        below 1 (the default 0): the p Shape Emphasis gives (2 at its default; p = 2 is not
+        in the paper: the most distorted quads get more shape force than
+        the paper's eq. 14, p = 1, gives them, the nearly square ones less). At m_d = 0.5 it
+        lowered the 99th percentile of the Oddy distortion by 7-31 % on the sample meshes and
+        kept the mean side size and growth errors below every baseline method's. Paper
+        Preset takes it as 1.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -515,9 +540,9 @@
                          label="Shape Phase Sweeps"
                          command="SetShapePhaseSweeps"
                          number_of_elements="1"
-                         default_values="0"
+                         default_values="-1"
                          panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="1000" />
+        <IntRangeDomain name="range" min="-1" max="1000" />
         <Documentation>Final shape phase (not in the paper), for every method: after the
         sweeps, this many sweeps in which every vertex of a quad whose Oddy distortion is above
         Shape Phase Threshold takes the small move that lowers its quads' worst distortion
@@ -525,7 +550,8 @@
         growth errors at it and its neighbours (each summed), so the mean side size and
         growth errors never rise. On the sample meshes 20 sweeps lower the 99th percentile
         of the Oddy distortion by 4-19 % and both errors. 0 to 1000 (the phase ends earlier
-        once a sweep moves nothing); 0 (the default) turns it off. The vertices move in
+        once a sweep moves nothing); 0 turns it off; -1 (the default): the count Shape
+        Emphasis gives (20 at its default). The vertices move in
         parallel, with the same result on any number of threads.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
@@ -538,11 +564,11 @@
                             label="Shape Phase Threshold"
                             command="SetShapePhaseThreshold"
                             number_of_elements="1"
-                            default_values="0.5"
+                            default_values="-1"
                             panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" />
+        <DoubleRangeDomain name="range" min="-1" />
         <Documentation>The Oddy distortion above which a quad's vertices try to move in the
-        final shape phase (default 0.5; a 2:1 rectangle scores 1.125). Has no effect while
+        final shape phase (-1, the default: Shape Emphasis's, 0.5; a 2:1 rectangle scores 1.125). Has no effect while
         Shape Phase Sweeps is 0.</Documentation>
         <Hints>
           <!-- Hidden while Paper Preset overrides it. -->
@@ -676,6 +702,7 @@
       <PropertyGroup label="Method">
         <Property name="Method" />
         <Property name="PaperPreset" />
+        <Property name="ShapeEmphasis" />
         <Property name="SweepMode" />
         <Property name="RelaxationFactor" />
       </PropertyGroup>

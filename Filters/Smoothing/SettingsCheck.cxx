@@ -32,7 +32,7 @@ std::string SettingOutOfRange(vtkElasticQuadSmoother* filter)
     ELASTICQUAD_RANGED_SETTING(ShapePhaseThreshold), ELASTICQUAD_RANGED_SETTING(SideStiffnessC),
     ELASTICQUAD_RANGED_SETTING(SideStiffnessD), ELASTICQUAD_RANGED_SETTING(DiagonalWeight),
     ELASTICQUAD_RANGED_SETTING(DiagonalShapeWeight),
-    ELASTICQUAD_RANGED_SETTING(DiagonalShapeExponent),
+    ELASTICQUAD_RANGED_SETTING(DiagonalShapeExponent), ELASTICQUAD_RANGED_SETTING(ShapeEmphasis),
     ELASTICQUAD_RANGED_SETTING(NewtonResidualTolerance),
     ELASTICQUAD_RANGED_SETTING(NewtonStepTolerance),
     ELASTICQUAD_RANGED_SETTING(DistortionBound), ELASTICQUAD_RANGED_SETTING(ConstantSize) };

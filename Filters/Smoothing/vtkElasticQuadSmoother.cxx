@@ -15,6 +15,7 @@
 #include "Pipeline/PieceSmoothing.h"
 #include "Pipeline/SummaryRow.h"
 #include "Quality/OddyDistortion.h"
+#include "Solve/ShapeEmphasis.h"
 #include "Solve/Sweeps.h"
 
 #include "vtkCompositeDataIterator.h"
@@ -86,7 +87,7 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
   settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();
   settings.Springs.ShapeWeight = filter->GetEffectiveDiagonalShapeWeight();
-  settings.Springs.ShapeExponent = filter->GetDiagonalShapeExponent();
+  settings.Springs.ShapeExponent = filter->GetEffectiveDiagonalShapeExponent();
   settings.Springs.DiagonalRescaling = filter->GetDiagonalRescaling();
   settings.Springs.Jacobian =
     filter->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT
@@ -97,7 +98,8 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.Newton.StepTolerance = filter->GetNewtonStepTolerance();
   settings.Newton.DistortionBound = filter->GetEffectiveDistortionBound();
   settings.ShapePhase.Sweeps = filter->GetEffectiveShapePhaseSweeps();
-  settings.ShapePhase.Threshold = filter->GetShapePhaseThreshold();
+  settings.ShapePhase.Threshold = filter->GetEffectiveShapePhaseThreshold();
+  settings.ShapePhase.ErrorAllowance = filter->GetEffectiveShapePhaseErrorAllowance();
   return settings;
 }
 
@@ -694,14 +696,43 @@ bool vtkElasticQuadSmoother::GetEffectiveUntangling() const
   return this->PaperPreset ? false : this->Untangling;
 }
 
+// The expert knobs left at "from Shape Emphasis" (a negative value; p below 1) take the
+// emphasis's values; Paper Preset overrides both.
 double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeWeight() const
 {
-  return this->PaperPreset ? 0.0 : this->DiagonalShapeWeight;
+  return this->PaperPreset ? 0.0
+    : this->DiagonalShapeWeight < 0.0
+    ? ElasticQuad::ShapeEmphasisSettings(this->ShapeEmphasis).ShapeWeight
+    : this->DiagonalShapeWeight;
+}
+
+double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeExponent() const
+{
+  return this->PaperPreset ? 1.0
+    : this->DiagonalShapeExponent < 1.0
+    ? ElasticQuad::ShapeEmphasisSettings(this->ShapeEmphasis).ShapeExponent
+    : this->DiagonalShapeExponent;
 }
 
 int vtkElasticQuadSmoother::GetEffectiveShapePhaseSweeps() const
 {
-  return this->PaperPreset ? 0 : this->ShapePhaseSweeps;
+  return this->PaperPreset ? 0
+    : this->ShapePhaseSweeps < 0
+    ? ElasticQuad::ShapeEmphasisSettings(this->ShapeEmphasis).Phase.Sweeps
+    : this->ShapePhaseSweeps;
+}
+
+double vtkElasticQuadSmoother::GetEffectiveShapePhaseThreshold() const
+{
+  return this->ShapePhaseThreshold < 0.0
+    ? ElasticQuad::ShapeEmphasisSettings(this->ShapeEmphasis).Phase.Threshold
+    : this->ShapePhaseThreshold;
+}
+
+double vtkElasticQuadSmoother::GetEffectiveShapePhaseErrorAllowance() const
+{
+  return this->PaperPreset ? 0.0
+                           : ElasticQuad::ShapeEmphasisSettings(this->ShapeEmphasis).Phase.ErrorAllowance;
 }
 
 void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
@@ -719,6 +750,7 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";
   os << indent << "ShapePhaseSweeps: " << this->ShapePhaseSweeps << "\n";
+  os << indent << "ShapeEmphasis: " << this->ShapeEmphasis << "\n";
   os << indent << "ShapePhaseThreshold: " << this->ShapePhaseThreshold << "\n";
   os << indent << "SideStiffnessC: " << this->SideStiffnessC << "\n";
   os << indent << "SideStiffnessD: " << this->SideStiffnessD << "\n";

@@ -345,12 +345,13 @@ public:
    * (docs/results.md, "Shape against size"). The vertices move in parallel over the classes
    * of a colouring in which no two vertices of a class are within two sides of each other,
    * so the result is the same bits on any number of threads. ShapePhaseSweeps is clamped to
-   * 0..1000 (the phase ends earlier once a sweep moves nothing). Default 0 sweeps (off),
-   * threshold 0.5.
+   * -1..1000 (the phase ends earlier once a sweep moves nothing); 0 turns it off.
+   * A negative value (the default, -1, for both) takes the value ShapeEmphasis gives
+   * (20 sweeps and threshold 0.5 at its default).
    */
-  vtkSetClampMacro(ShapePhaseSweeps, int, 0, 1000);
+  vtkSetClampMacro(ShapePhaseSweeps, int, -1, 1000);
   vtkGetMacro(ShapePhaseSweeps, int);
-  vtkSetClampMacro(ShapePhaseThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetClampMacro(ShapePhaseThreshold, double, -1.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShapePhaseThreshold, double);
   ///@}
 
@@ -360,8 +361,9 @@ public:
    * off for the run, whatever its own property says: the distortion guard
    * (DistortionBound taken as VTK_DOUBLE_MAX), OscillationDamping, the quality stop
    * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling and the
-   * diagonal shape term (DiagonalShapeWeight taken as 0) and the final shape phase
-   * (ShapePhaseSweeps taken as 0). Every other setting applies as
+   * diagonal stiffness law (DiagonalShapeWeight taken as 0 and DiagonalShapeExponent as 1:
+   * the paper's eq. 14) and the final shape phase (ShapePhaseSweeps taken as 0). Every
+   * other setting applies as
    * set. The properties themselves keep their values, so turning the preset off restores
    * them. Default off.
    */
@@ -379,7 +381,12 @@ public:
   int GetEffectiveQualityPatience() const;
   bool GetEffectiveUntangling() const;
   double GetEffectiveDiagonalShapeWeight() const;
+  double GetEffectiveDiagonalShapeExponent() const;
   int GetEffectiveShapePhaseSweeps() const;
+  double GetEffectiveShapePhaseThreshold() const;
+  /// How far one shape-phase move may raise the errors it is judged on (ShapeEmphasis above
+  /// 0.5 only; 0 keeps the phase's guarantee that no error rises).
+  double GetEffectiveShapePhaseErrorAllowance() const;
   ///@}
   ///@{
   /**
@@ -411,19 +418,37 @@ public:
 
   ///@{
   /**
-   * Diagonal shape term (not in the paper): the diagonal stiffness becomes
-   * E = m_d D + 1 + m_s D^p, m_s = DiagonalShapeWeight, p = DiagonalShapeExponent, so the
-   * most distorted quads get more shape force than eq. (14) gives them. On the sample
-   * meshes DiagonalWeight 0 with m_s = 0.5, p = 2 lowers the p99 Oddy distortion by 7-31 %
-   * and keeps the mean side size and growth errors below every baseline's
-   * (docs/results.md, "Shape against size"); it does not bring the p99 to the baselines'.
-   * Default m_s = 0 (off), p = 2 (clamped to [1, 4]); m_s is clamped to [0, 1e6], like
-   * DiagonalWeight and for the same reason.
+   * The diagonal stiffness law (p != 1 is not in the paper): E = (m_d + m_s) D^p + 1, m_d =
+   * DiagonalWeight, m_s = DiagonalShapeWeight (an expert knob that adds to m_d), p =
+   * DiagonalShapeExponent; a triangle's shape spring uses the same law. p = 2 (the default
+   * since issue 26) gives the most distorted quads more shape force and the nearly square
+   * ones less than the paper's eq. (14), which is p = 1, m_s = 0 (the paper preset). At
+   * m_d = 0.5 it is the setting measured best in issue 18 (docs/results.md, "Shape against
+   * size"). p is clamped to [0, 4], a value below 1 (the default, 0) taking the p that
+   * ShapeEmphasis gives (2 at its default); m_s is clamped to [-1, 1e6] (the upper bound like
+   * DiagonalWeight's and for the same reason), a negative value (the default, -1) taking the
+   * m_s ShapeEmphasis gives (0 at its default).
    */
-  vtkSetClampMacro(DiagonalShapeWeight, double, 0.0, 1e6);
+  vtkSetClampMacro(DiagonalShapeWeight, double, -1.0, 1e6);
   vtkGetMacro(DiagonalShapeWeight, double);
-  vtkSetClampMacro(DiagonalShapeExponent, double, 1.0, 4.0);
+  vtkSetClampMacro(DiagonalShapeExponent, double, 0.0, 4.0);
   vtkGetMacro(DiagonalShapeExponent, double);
+  ///@}
+
+  ///@{
+  /**
+   * Shape Emphasis (issue 26; not in the paper), 0 to 1: one knob that walks the trade-off
+   * between element size and element shape by setting the expert knobs the user left at
+   * their "from Shape Emphasis" defaults (DiagonalShapeExponent p, DiagonalShapeWeight m_s,
+   * ShapePhaseSweeps, ShapePhaseThreshold) and the shape phase's error allowance. 0: size
+   * first (the paper's stiffness, p = 1, with the shape phase that raises no error); 0.5
+   * (the default): p = 2, the phase's 20 sweeps; above 0.5 m_s rises to 1 and the phase may
+   * raise the size and growth errors to lower the worst distortion, up to 1, where the worst
+   * distortion alone decides (Solve/ShapeEmphasis.h; docs/method.md, "Shape Emphasis").
+   * Paper Preset overrides it.
+   */
+  vtkSetClampMacro(ShapeEmphasis, double, 0.0, 1.0);
+  vtkGetMacro(ShapeEmphasis, double);
   ///@}
 
   ///@{
@@ -579,13 +604,14 @@ protected:
   bool BoundarySliding = false;
   double FeatureAngle = 30.0;
   bool PaperPreset = false;
-  int ShapePhaseSweeps = 0;
-  double ShapePhaseThreshold = 0.5;
+  int ShapePhaseSweeps = -1;
+  double ShapePhaseThreshold = -1.0;
+  double ShapeEmphasis = 0.5;
   double SideStiffnessC = 1.0;
   double SideStiffnessD = 0.0;
   double DiagonalWeight = 0.5;
-  double DiagonalShapeWeight = 0.0;
-  double DiagonalShapeExponent = 2.0;
+  double DiagonalShapeWeight = -1.0;
+  double DiagonalShapeExponent = 0.0;
   bool DiagonalRescaling = true;
   int DiagonalJacobian = ACTIVE_CORNER;
   int MaximumNewtonIterations = 20;

@@ -213,11 +213,16 @@ TEST(BoundarySliding, EvensOutABunchedStraightSideAndKeepsItStraight)
   const PlanarMesh grid = GridWithBunchedBottom();
   const QuadMesh mesh = BuildMeshOrFail(grid);
   const std::vector<std::uint8_t> movable = SlidingMask(mesh, grid);
+  // The paper's stiffness law (p = 1): the side springs set the spacing. With the default
+  // p = 2 the diagonals of the 8:1 cells at the left (D about 30, E about 0.5 D^2 = 450)
+  // outweigh the sides, and two of the bottom vertices stay where they are (measured).
+  SmoothingSettings settings = ColoredSettings();
+  settings.Springs.ShapeExponent = 1.0;
   std::vector<Vector2> fixedBoundary = grid.Positions;
-  SmoothMesh(mesh, grid.Size, MovableVertices(mesh, {}), ColoredSettings(), SerialFor, nullptr,
+  SmoothMesh(mesh, grid.Size, MovableVertices(mesh, {}), settings, SerialFor, nullptr,
     fixedBoundary);
   std::vector<Vector2> sliding = grid.Positions;
-  SmoothMesh(mesh, grid.Size, movable, ColoredSettings(), SerialFor, nullptr, sliding);
+  SmoothMesh(mesh, grid.Size, movable, settings, SerialFor, nullptr, sliding);
 
   double worstBefore = 0.0;
   double worstAfter = 0.0;

@@ -2,6 +2,7 @@
 // mean side size error or the mean |growth error|; it moves only movable vertices and never
 // inverts a quad.
 #include "Solve/ShapePhase.h"
+#include "Solve/ShapeEmphasis.h"
 
 #include "Quality/QualityMeasures.h"
 #include "Solve/Sweeps.h"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 using namespace ElasticQuad;
@@ -236,4 +238,68 @@ TEST(ShapePhase, SameBitsOnAnyThreadCountAndNoErrorRisesPerSweep)
     EXPECT_EQ(CountInvertedCells(positions, input.Quads), 0);
     ExpectOnlyMovableVerticesMoved(input.Positions, positions, movable);
   }
+}
+
+// Shape Emphasis's mapping: its default is the phase and law of the default settings, 0 the
+// paper's law, and every knob moves one way from 0 to 1 (p up to 2, then m_s and the phase's
+// allowance and sweeps up), the allowance infinite at 1 only; out of range clamps, NaN is
+// the default.
+TEST(ShapeEmphasis, WalksFromThePapersLawToShapeFirst)
+{
+  const ShapeEmphasisKnobs balanced = ShapeEmphasisSettings(DefaultShapeEmphasis);
+  EXPECT_EQ(balanced.ShapeExponent, SpringParameters().ShapeExponent);
+  EXPECT_EQ(balanced.ShapeWeight, 0.0);
+  EXPECT_EQ(balanced.Phase.Sweeps, 20);
+  EXPECT_EQ(balanced.Phase.Threshold, ShapePhaseSettings().Threshold);
+  EXPECT_EQ(balanced.Phase.ErrorAllowance, 0.0);
+  EXPECT_EQ(ShapeEmphasisSettings(0.0).ShapeExponent, 1.0);
+  EXPECT_EQ(ShapeEmphasisSettings(0.0).Phase.ErrorAllowance, 0.0);
+  EXPECT_EQ(ShapeEmphasisSettings(1.0).ShapeWeight, 1.0);
+  EXPECT_TRUE(std::isinf(ShapeEmphasisSettings(1.0).Phase.ErrorAllowance));
+  EXPECT_EQ(ShapeEmphasisSettings(-3.0).ShapeExponent, 1.0);
+  EXPECT_TRUE(std::isinf(ShapeEmphasisSettings(7.0).Phase.ErrorAllowance));
+  EXPECT_EQ(ShapeEmphasisSettings(std::nan("")).ShapeExponent, balanced.ShapeExponent);
+  ShapeEmphasisKnobs previous = ShapeEmphasisSettings(0.0);
+  for (int step = 1; step <= 100; ++step)
+  {
+    const double e = step / 100.0;
+    const ShapeEmphasisKnobs knobs = ShapeEmphasisSettings(e);
+    SCOPED_TRACE(e);
+    EXPECT_GE(knobs.ShapeExponent, previous.ShapeExponent);
+    EXPECT_GE(knobs.ShapeWeight, previous.ShapeWeight);
+    EXPECT_GE(knobs.Phase.ErrorAllowance, previous.Phase.ErrorAllowance);
+    EXPECT_GE(knobs.Phase.Sweeps, previous.Phase.Sweeps);
+    EXPECT_LE(knobs.Phase.Sweeps, MaximumShapePhaseSweeps);
+    EXPECT_EQ(std::isinf(knobs.Phase.ErrorAllowance), step == 100);
+    previous = knobs;
+  }
+}
+
+// The shape end's phase, where the worst distortion alone decides: it lowers the p99 below
+// what the phase that raises no error reaches, inverts nothing, and keeps the same bits on
+// 1 and 2 threads; an allowance of 0 is the guaranteed phase to the bit.
+TEST(ShapeEmphasis, TheShapeEndsPhaseTradesErrorsForShape)
+{
+  const PlanarMesh& rough = RoughGradedMesh();
+  const QuadMesh mesh = BuildMeshOrFail(rough);
+  const std::vector<std::uint8_t> movable = MovableVertices(mesh, {});
+  ShapePhaseSettings guaranteed;
+  guaranteed.Sweeps = 20;
+  ShapePhaseSettings zero = guaranteed;
+  zero.ErrorAllowance = 0.0;
+  const ShapePhaseSettings free = ShapeEmphasisSettings(1.0).Phase;
+  std::vector<Vector2> kept = rough.Positions, keptAgain = rough.Positions;
+  RunShapePhase(mesh, rough.Size, movable, guaranteed, kept);
+  RunShapePhase(mesh, rough.Size, movable, zero, keptAgain);
+  EXPECT_TRUE(IdenticalPositions(kept, keptAgain));
+  std::vector<Vector2> one = rough.Positions, two = rough.Positions;
+  EXPECT_GT(RunShapePhase(mesh, rough.Size, movable, free, one, {}, ThreadedFor(1)), 0);
+  RunShapePhase(mesh, rough.Size, movable, free, two, {}, ThreadedFor(2));
+  EXPECT_TRUE(IdenticalPositions(one, two));
+  EXPECT_EQ(CountInvertedCells(one, rough.Quads), 0);
+  ExpectOnlyMovableVerticesMoved(rough.Positions, one, movable);
+  const QualitySummary keptQuality = SummarizeQuality(mesh, kept, rough.Size);
+  const QualitySummary freeQuality = SummarizeQuality(mesh, one, rough.Size);
+  EXPECT_LT(freeQuality.P99OddyDistortion, keptQuality.P99OddyDistortion);
+  EXPECT_LT(WorstReferenceOddy(one, rough.Quads), WorstReferenceOddy(kept, rough.Quads));
 }

@@ -264,6 +264,7 @@ TEST(Springs, DiagonalSpringActiveCornerJacobianMatchesFiniteDifferences)
     double size = 0.0;
     DiagonalSpringInput input = RandomDiagonalSpring(random, size);
     input.Jacobian = DiagonalJacobian::ActiveCorner;
+    input.ShapeExponent = 1.0; // the paper's (14); the other exponents are checked below
     const Vector2 t = 0.05 * size * Vector2(unit(random) - 0.5, unit(random) - 0.5);
     auto reference = [&](const Vector2& tt) {
       const Vector2 moved = input.P + tt;
@@ -290,8 +291,9 @@ TEST(Springs, DiagonalSpringActiveCornerJacobianMatchesFiniteDifferences)
 
 TEST(Springs, DiagonalShapeTermJacobianMatchesFiniteDifferences)
 {
-  // E = m_d D + 1 + m_s D^p (the shape term, not in the paper): force against the
-  // reference formula and the Jacobian against central differences, for p = 1.5, 2, 3.
+  // E = (m_d + m_s) D^p + 1 (the law since issue 26, p = 2 by default): force against the
+  // reference formula and the Jacobian against central differences, for p = 1.5, 2, 3, with
+  // and without m_s.
   const std::uint64_t seed = TestSeed(406);
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -301,15 +303,16 @@ TEST(Springs, DiagonalShapeTermJacobianMatchesFiniteDifferences)
     SCOPED_TRACE(CaseLabel(seed, sample));
     double size = 0.0;
     DiagonalSpringInput input = RandomDiagonalSpring(random, size);
-    input.ShapeWeight = 0.05 + 2.0 * unit(random);
+    input.ShapeWeight = sample % 2 == 0 ? 0.0 : 0.05 + 2.0 * unit(random);
     input.ShapeExponent = sample % 3 == 0 ? 1.5 : sample % 3 == 1 ? 2.0 : 3.0;
     input.Jacobian = DiagonalJacobian::ActiveCorner;
     const Vector2 t = 0.05 * size * Vector2(unit(random) - 0.5, unit(random) - 0.5);
     auto reference = [&](const Vector2& tt) {
       const Vector2 moved = input.P + tt;
       const double distortion = Largest(ReferenceCorners(moved, input.J, input.Pi, input.K));
-      const double stiffness = input.DiagonalWeight * distortion + 1.0 +
-        input.ShapeWeight * std::pow(distortion, input.ShapeExponent);
+      const double stiffness =
+        (input.DiagonalWeight + input.ShapeWeight) * std::pow(distortion, input.ShapeExponent) +
+        1.0;
       return Vector2(ReferenceStrain(moved - input.Pi, input.RestLength) * stiffness);
     };
     const SpringForce spring = DiagonalSpring(input, t);
@@ -329,9 +332,11 @@ TEST(Springs, DiagonalShapeTermJacobianMatchesFiniteDifferences)
   EXPECT_GT(checked, 2000);
 }
 
-TEST(Springs, DiagonalShapeTermOffIsThePapersStiffness)
+TEST(Springs, ExponentOneIsThePapersStiffnessAndTheDefaultIsTheMeasuredSetting)
 {
-  // ShapeWeight 0 gives the same bits as eq. (14) alone, whatever the exponent.
+  // p = 1 with m_s = 0 gives the bits of eq. (14), E = m_d D + 1 times g, computed here from
+  // the same g and D; and the default (m_d 0.5, p 2) gives the stiffness of the setting issue
+  // 18 measured under the old law m_d D + 1 + m_s D^p, with m_d 0, m_s 0.5, p 2: 1 + 0.5 D^2.
   const std::uint64_t seed = TestSeed(407);
   std::mt19937_64 random(seed);
   for (int sample = 0; sample < 200; ++sample)
@@ -344,12 +349,18 @@ TEST(Springs, DiagonalShapeTermOffIsThePapersStiffness)
     input.Pi = q[2];
     input.K = q[3];
     input.RestLength = 0.9 * (q[2] - q[0]).norm();
-    DiagonalSpringInput other = input;
-    other.ShapeExponent = 3.0;
     const Vector2 t(0.01, -0.02);
-    const SpringForce a = DiagonalSpring(input, t), b = DiagonalSpring(other, t);
-    EXPECT_EQ(a.Force, b.Force);
-    EXPECT_EQ(a.Jacobian, b.Jacobian);
+    const SpringForce g = StrainDirection(input.P + t - input.Pi, input.RestLength);
+    const double D = DistortionOfMovedQuad(input.P + t, input.J, input.Pi, input.K).Value;
+    ASSERT_EQ(input.ShapeExponent, 2.0) << "the default exponent";
+    ASSERT_EQ(input.DiagonalWeight, 0.5);
+    const SpringForce byDefault = DiagonalSpring(input, t);
+    const Vector2 measured = g.Force * (1.0 + 0.5 * D * D);
+    EXPECT_LE((byDefault.Force - measured).norm(), 1e-15 * (1.0 + measured.norm()));
+    DiagonalSpringInput paper = input;
+    paper.ShapeExponent = 1.0;
+    const SpringForce a = DiagonalSpring(paper, t);
+    EXPECT_EQ(a.Force, Vector2(g.Force * (paper.DiagonalWeight * D + 1.0)));
   }
 }
 
@@ -364,12 +375,14 @@ TEST(Springs, DiagonalSpringPaperSecantIsSection4Matrix)
     double size = 0.0;
     DiagonalSpringInput input = RandomDiagonalSpring(random, size);
     input.Jacobian = DiagonalJacobian::PaperSecant;
+    input.ShapeExponent = sample % 2 == 0 ? 1.0 : 2.0;
     input.OptimalPosition = input.P + (unit(random) - 0.5) * (input.Pi - input.P);
     input.OptimalDistortion = 0.5 * unit(random);
     const Vector2 t = 0.05 * size * Vector2(unit(random) - 0.5, unit(random) - 0.5);
     const SpringForce spring = DiagonalSpring(input, t);
 
-    // M = E Dg + g m_d deltaD t^T, deltaD = (D(Q(m*)) - D(Q(t))) / |P_O(m*) P_S(t)|.
+    // M = E Dg + g E'(D) deltaD t^T, deltaD = (D(Q(m*)) - D(Q(t))) / |P_O(m*) P_S(t)|, with
+    // E = m_d D^p + 1 (p = 1: the paper's m_d D + 1, E' = m_d).
     const Vector2 moved = input.P + t;
     const Vector2 w = moved - input.Pi;
     const double l = w.norm();
@@ -377,10 +390,12 @@ TEST(Springs, DiagonalSpringPaperSecantIsSection4Matrix)
     const Matrix2 dg = (1.0 / L - 1.0 / l) * Matrix2::Identity() + w * w.transpose() / (l * l * l);
     const Vector2 g = ReferenceStrain(w, L);
     const double distortion = Largest(ReferenceCorners(moved, input.J, input.Pi, input.K));
-    const double E = input.DiagonalWeight * distortion + 1.0;
+    const double p = input.ShapeExponent;
+    const double E = input.DiagonalWeight * std::pow(distortion, p) + 1.0;
+    const double slope = input.DiagonalWeight * p * std::pow(distortion, p - 1.0);
     const double deltaD =
       (input.OptimalDistortion - distortion) / (input.OptimalPosition - moved).norm();
-    const Matrix2 expected = E * dg + g * (input.DiagonalWeight * deltaD) * t.transpose();
+    const Matrix2 expected = E * dg + g * (slope * deltaD) * t.transpose();
     EXPECT_LE((spring.Jacobian - expected).norm(), 1e-10 * (1.0 + expected.norm()))
       << "got\n" << spring.Jacobian << "\nexpected\n" << expected;
     EXPECT_LE((spring.Force - E * g).norm(), 1e-11 * (1.0 + (E * g).norm()));
@@ -400,6 +415,6 @@ TEST(Springs, DiagonalSpringPaperSecantIsSection4Matrix)
   const double l = w.norm();
   const Matrix2 dg = (1.0 - 1.0 / l) * Matrix2::Identity() + w * w.transpose() / (l * l * l);
   const double E = input.DiagonalWeight *
-      Largest(ReferenceCorners(input.P, input.J, input.Pi, input.K)) + 1.0;
+      std::pow(Largest(ReferenceCorners(input.P, input.J, input.Pi, input.K)), 2.0) + 1.0;
   EXPECT_LE((atZero.Jacobian - E * dg).norm(), 1e-12);
 }

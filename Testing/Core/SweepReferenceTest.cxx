@@ -16,7 +16,9 @@
 // The default path, damping on, has fingerprints of its own (DefaultPath*): recorded with
 // the code of the commit that added them, they guard the default sweeps against any later
 // change of result, like the ones above. The damped runs settle instead of cycling, so they
-// hold the same tolerance at 100 sweeps.
+// hold the same tolerance at 100 sweeps. They were recorded again (g++ Release) when the
+// default stiffness law became m_d D^2 + 1 (issue 26); the runs without damping keep the
+// paper's law, p = 1, and their fingerprints.
 #include "GradedQuadMesh.h"
 #include "Solve/Sweeps.h"
 
@@ -53,6 +55,10 @@ Fingerprint Run(SweepMode mode, int sweeps, int threads, bool damping)
   settings.Mode = mode;
   settings.MaximumSweeps = sweeps;
   settings.Damping.Enabled = damping;
+  if (!damping)
+  {
+    settings.Springs.ShapeExponent = 1.0; // the paper's stiffness, which they were recorded with
+  }
   std::vector<Vector2> positions = mesh.Positions;
   const SmoothingResult result = SmoothMesh(topology, mesh.Size, MovableVertices(topology, {}),
     settings, threads == 1 ? ParallelFor(SerialFor) : ThreadedFor(threads), nullptr, positions);
@@ -121,19 +127,19 @@ TEST(SweepReference, DefaultPathWithDampingColoredGaussSeidel)
 {
   EXPECT_TRUE(SmoothingSettings().Damping.Enabled);
   ExpectFingerprint(SweepMode::ColoredGaussSeidel, 25,
-    { 2782.3534804082656, 1916.0627852942312, 8321.3135680682244, 25 }, true);
+    { 2780.171737027099, 1913.1228569806442, 8315.0223318316221, 25 }, true);
   ExpectFingerprint(SweepMode::ColoredGaussSeidel, 100,
-    { 2761.6178622754428, 1905.5617925327174, 8259.0908604409069, 100 }, true);
+    { 2752.884988259922, 1894.2311463405765, 8232.948586516959, 100 }, true);
 }
 
 TEST(SweepReference, DefaultPathWithDampingJacobi)
 {
   ExpectFingerprint(SweepMode::Jacobi, 25,
-    { 2788.5292603576977, 1918.9447761881504, 8340.0263942545134, 25 }, true);
+    { 2788.0189617460642, 1918.3305283393345, 8338.5681684071606, 25 }, true);
 }
 
 TEST(SweepReference, DefaultPathWithDampingGaussSeidel)
 {
   ExpectFingerprint(SweepMode::GaussSeidel, 25,
-    { 2781.6498206099604, 1917.0634284583953, 8319.2058532969531, 25 }, true);
+    { 2780.1849267346734, 1914.2385812115444, 8314.9636372218829, 25 }, true);
 }

@@ -567,7 +567,7 @@ TEST(Sweeps, ScaleInvariance)
     settings.Tolerance = 0.0;
     std::vector<Vector2> reference = graded.Positions;
     SmoothMesh(mesh, graded.Size, movable, settings, SerialFor, nullptr, reference);
-    for (const double scale : { 1e-3, 1e3 })
+    for (const double scale : { 1.0 / 1024, 1024.0, 1e-3, 1e3 })
     {
       SCOPED_TRACE("scale " + std::to_string(scale));
       std::vector<Vector2> positions;
@@ -588,8 +588,13 @@ TEST(Sweeps, ScaleInvariance)
       {
         largest = std::max(largest, (positions[v] / scale - reference[v]).norm());
       }
-      // Relative to the domain size (about 1).
-      EXPECT_LE(largest, 1e-9) << "largest difference of positions / scale";
+      // Relative to the domain size (about 1). A power of two scales every operation exactly,
+      // so any length the code took as absolute would show: the same bits. 1e-3 and 1e3
+      // round differently, and a decision near its threshold (a guard halving, the damping)
+      // may then go the other way: with the default p = 2 one such flip in Gauss-Seidel
+      // leaves 1.4e-6 after 30 sweeps (both scales alike; below 1e-9 with p = 1).
+      const bool exact = std::exp2(std::round(std::log2(scale))) == scale;
+      EXPECT_LE(largest, exact ? 0.0 : 1e-5) << "largest difference of positions / scale";
     }
   }
 }

@@ -39,7 +39,10 @@ Vector2 ReferenceForce(const VertexSprings& springs, const SpringParameters& par
     const Vector2 w = moved - d.Pi;
     const double l = w.norm();
     const std::array<double, 4> c = ReferenceCorners(moved, d.J, d.Pi, d.K);
-    const double E = parameters.DiagonalWeight * std::max({ c[0], c[1], c[2], c[3] }) + 1.0;
+    // The stiffness law (m_d + m_s) D^p + 1 (p = 2 by default; the paper's is p = 1).
+    const double E = (parameters.DiagonalWeight + parameters.ShapeWeight) *
+        std::pow(std::max({ c[0], c[1], c[2], c[3] }), parameters.ShapeExponent) +
+      1.0;
     total += w / l * (l - d.RestLength) / d.RestLength * E;
   }
   return total;

@@ -326,6 +326,7 @@ TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
   EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 7);
   EXPECT_TRUE(smoother->GetEffectiveUntangling());
   EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.2);
+  EXPECT_EQ(smoother->GetEffectiveDiagonalShapeExponent(), 2.0);
   const std::vector<std::string> before = LinesOf(Printed(smoother));
 
   smoother->PaperPresetOn();
@@ -334,6 +335,7 @@ TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
   EXPECT_EQ(smoother->GetEffectiveQualityPatience(), 0);
   EXPECT_FALSE(smoother->GetEffectiveUntangling());
   EXPECT_EQ(smoother->GetEffectiveDiagonalShapeWeight(), 0.0);
+  EXPECT_EQ(smoother->GetEffectiveDiagonalShapeExponent(), 1.0);
   EXPECT_EQ(smoother->GetEffectiveShapePhaseSweeps(), 0);
   // The properties keep their own values: of every printed setting only PaperPreset changed.
   const std::vector<std::string> after = LinesOf(Printed(smoother));
@@ -356,7 +358,8 @@ TEST(Settings, PaperPresetTurnsOffExactlyTheAdditions)
 
 TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
 {
-  // A rough grid, where the guard, the damping, the quality stop and the shape term all
+  // A rough grid, where the guard, the damping, the quality stop, the stiffness law and the
+  // shape phase all
   // change the result: the preset's output equals the one with each turned off by hand, bit
   // for bit, and the other settings (here m_d and the sweep cap) still apply.
   auto input = MakeGrid(12, 12, 0.35, 11);
@@ -380,6 +383,7 @@ TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
     s->SetQualityPatience(0);
     s->UntanglingOff();
     s->SetDiagonalShapeWeight(0.0);
+    s->SetDiagonalShapeExponent(1.0);
     s->SetShapePhaseSweeps(0);
   });
   auto defaults = run([](vtkElasticQuadSmoother*) {});
@@ -389,9 +393,49 @@ TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
   EXPECT_EQ(CountInvertedQuads(preset), 0);
 }
 
+// The default since issue 26 (m_d 0.5, p 2, the shape phase's 20 sweeps) is the setting issue
+// 18 measured best under the old law m_d D + 1 + m_s D^p, m_d 0, m_s 0.5, p 2: its stiffness
+// 0.5 D^2 + 1 is now (m_d + m_s) D^p + 1 with m_d 0, m_s 0.5 too, to the bit. And the
+// default differs from the paper's law (p = 1) and from the run without the phase.
+TEST(Settings, TheDefaultIsTheSettingMeasuredInIssue18)
+{
+  auto input = ReadSampleMesh("l_shape.vtp");
+  auto run = [&](const std::function<void(vtkElasticQuadSmoother*)>& setup) {
+    vtkNew<vtkElasticQuadSmoother> smoother;
+    smoother->SetInputData(input);
+    setup(smoother);
+    smoother->Update();
+    auto output = vtkSmartPointer<vtkPolyData>::New();
+    output->DeepCopy(smoother->GetOutput());
+    return output;
+  };
+  auto defaults = run([](vtkElasticQuadSmoother* s) {
+    EXPECT_EQ(s->GetDiagonalWeight(), 0.5);
+    EXPECT_EQ(s->GetShapeEmphasis(), 0.5);
+    EXPECT_EQ(s->GetEffectiveDiagonalShapeWeight(), 0.0);
+    EXPECT_EQ(s->GetEffectiveDiagonalShapeExponent(), 2.0);
+    EXPECT_EQ(s->GetEffectiveShapePhaseSweeps(), 20);
+    EXPECT_EQ(s->GetEffectiveShapePhaseThreshold(), 0.5);
+    EXPECT_EQ(s->GetEffectiveShapePhaseErrorAllowance(), 0.0);
+  });
+  auto measured = run([](vtkElasticQuadSmoother* s) {
+    s->SetDiagonalWeight(0.0);
+    s->SetDiagonalShapeWeight(0.5);
+    s->SetDiagonalShapeExponent(2.0);
+    s->SetShapePhaseSweeps(20);
+    s->SetShapePhaseThreshold(0.5);
+  });
+  auto paperLaw = run([](vtkElasticQuadSmoother* s) { s->SetDiagonalShapeExponent(1.0); });
+  auto noPhase = run([](vtkElasticQuadSmoother* s) { s->SetShapePhaseSweeps(0); });
+  EXPECT_TRUE(SamePointsBitwise(defaults, measured, AllPoints(defaults)));
+  EXPECT_FALSE(SamePointsBitwise(defaults, paperLaw, AllPoints(defaults)));
+  EXPECT_FALSE(SamePointsBitwise(defaults, noPhase, AllPoints(defaults)));
+  EXPECT_LT(Summary(defaults, 1, "P99OddyDistortion"), Summary(paperLaw, 1, "P99OddyDistortion"));
+}
+
 TEST(Settings, DiagonalShapeTermLowersTheWorstDistortion)
 {
-  // The shape term puts more force on the worst quads: on a rough graded sample mesh the
+  // m_s adds to m_d and puts more force on the worst quads: on a rough graded sample mesh the
   // p99 Oddy distortion falls, no cell inverts, the boundary stays.
   auto input = ReadSampleMesh("l_shape.vtp");
   auto run = [&](double shapeWeight) {

@@ -38,7 +38,7 @@ PANEL_GROUPS = [
     ("Size", ["SizeSource", "SizeArray", "SizeSmoothingRings", "ConstantSize"]),
     ("Fixed Points", ["FixedPointsArray"]),
     ("Boundary", ["BoundarySliding", "FeatureAngle"]),
-    ("Method", ["Method", "PaperPreset", "SweepMode", "RelaxationFactor"]),
+    ("Method", ["Method", "PaperPreset", "ShapeEmphasis", "SweepMode", "RelaxationFactor"]),
     ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
     ("Sweeps and Stopping", ["MaximumNumberOfSweeps", "ConvergenceTolerance", "QualityPatience",
@@ -48,7 +48,7 @@ PANEL_GROUPS = [
                           "NewtonStepTolerance"]),
     ("Performance", ["NumberOfThreads"]),
 ]
-DEFAULT_PANEL = {"SizeSource", "SizeArray", "ConstantSize", "FixedPointsArray", "Method", "PaperPreset", "SweepMode", "RelaxationFactor",
+DEFAULT_PANEL = {"SizeSource", "SizeArray", "ConstantSize", "FixedPointsArray", "Method", "PaperPreset", "ShapeEmphasis", "SweepMode", "RelaxationFactor",
                  "DiagonalWeight", "MaximumNumberOfSweeps", "ConvergenceTolerance",
                  "QualityPatience"}
 METHODS = {0: "Elastic", 1: "Laplacian", 2: "Giuliani", 3: "Giuliani (Sarrate-Huerta)",
@@ -62,7 +62,7 @@ AUTOMATIC, POINT_ARRAY, MESH, CONSTANT = 0, 1, 2, 3
 # What Paper Preset overrides (vtkElasticQuadSmoother::SetPaperPreset).
 PAPER_PRESET_OVERRIDES = {"QualityPatience", "OscillationDamping", "DistortionBound", "Untangling",
                           "DiagonalShapeWeight", "DiagonalShapeExponent", "ShapePhaseSweeps",
-                          "ShapePhaseThreshold"}
+                          "ShapePhaseThreshold", "ShapeEmphasis"}
 
 
 def acts(name, method, mode, source, preset=0, sliding=0, has_size=True):
@@ -390,6 +390,7 @@ if smoother is not None:
         "DiagonalShapeExponent": (3.0, "GetDiagonalShapeExponent", 3.0),
         "ShapePhaseSweeps": (4, "GetShapePhaseSweeps", 4),
         "ShapePhaseThreshold": (0.8, "GetShapePhaseThreshold", 0.8),
+        "ShapeEmphasis": (0.7, "GetShapeEmphasis", 0.7),
         "SideStiffeningRate": (1.5, "GetSideStiffnessC", 1.5),
         "SideStiffeningOnset": (0.1, "GetSideStiffnessD", 0.1),
         "DiagonalWeight": (0.4, "GetDiagonalWeight", 0.4),

@@ -280,6 +280,8 @@ set(quadsmooth_effects
   "shape_weight|grid.vtp|--shape-weight 1||differ"
   "shape_exponent|grid.vtp|--shape-weight 1 --shape-exponent 4|--shape-weight 1|differ"
   "shape_phase|grid.vtp|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 0|--max-sweeps 2|differ"
+  "shape_emphasis|grid.vtp|--shape-emphasis 1||differ"
+  "shape_emphasis_given_knobs|grid.vtp|--shape-emphasis 0 --shape-exponent 2 --shape-phase 20|--shape-emphasis 0.5|same"
   "shape_phase_threshold|grid.vtp|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 0|--max-sweeps 2 --shape-phase 5 --shape-phase-threshold 1e300|differ"
   "no_diagonal_rescaling|grid.vtp|--no-diagonal-rescaling||differ"
   "no_oscillation_damping|grid.vtp|--no-oscillation-damping||differ"
@@ -334,6 +336,7 @@ set(quadsmooth_range_ends
   "--side-stiffness-d 10 s" "--side-stiffness-d 10.0001 u"
   "--relaxation 0.01 s" "--relaxation 0.0099 u"
   "--shape-exponent 4 s" "--shape-exponent 4.0001 u" "--shape-exponent 0.9999 u"
+  "--shape-emphasis 0 s" "--shape-emphasis 1 s" "--shape-emphasis 1.0001 u" "--shape-emphasis -0.0001 u"
   "--feature-angle 180 s" "--feature-angle 180.0001 u" "--threads 1024 s" "--threads 1025 u"
   "--shape-phase 1000 s" "--shape-phase 1001 u")
 set(quadsmooth_absurd_cases ${quadsmooth_range_ends})

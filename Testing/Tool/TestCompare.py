@@ -124,8 +124,9 @@ def check_metrics(folder, methods, table):
         check(settings["method"] == "elastic", "sweep point ran elastic")
         check(t["metrics"]["sweeps"] == 3, "sweep point capped by --tradeoff-max-sweeps")
     for t in m_d:
-        check(t["shape_weight"] == 0 and t["metrics"]["settings"]["shape_phase"] == 0,
-              "the m_d sweep keeps the shape term and phase off")
+        check(t["shape_weight"] == 0 and t["metrics"]["settings"]["shape_phase"] == 20 and
+              t["metrics"]["settings"]["shape_exponent"] == 2,
+              "the m_d sweep keeps the other defaults (p 2, the shape phase's 20 sweeps)")
     for t in m_s:
         check(t["diagonal_weight"] == 0 and
               t["metrics"]["settings"]["shape_phase"] == SHAPE_PHASE_SWEEPS,

@@ -263,7 +263,7 @@ OptionSpec OnlyFor(int commands, OptionSpec spec)
 struct FilterRanges
 {
   RealRange Tolerance, Relaxation, DiagonalWeight, DistortionBound, FeatureAngle, ShapeWeight,
-    ShapeExponent, ShapePhaseThreshold, SideStiffnessC, SideStiffnessD;
+    ShapeExponent, ShapePhaseThreshold, SideStiffnessC, SideStiffnessD, ShapeEmphasis;
   int ShapePhaseSweepsMaximum;
 };
 
@@ -275,11 +275,14 @@ FilterRanges RangesOfTheFilter()
     { f->GetDiagonalWeightMinValue(), f->GetDiagonalWeightMaxValue() },
     { f->GetDistortionBoundMinValue(), f->GetDistortionBoundMaxValue() },
     { f->GetFeatureAngleMinValue(), f->GetFeatureAngleMaxValue() },
-    { f->GetDiagonalShapeWeightMinValue(), f->GetDiagonalShapeWeightMaxValue() },
-    { f->GetDiagonalShapeExponentMinValue(), f->GetDiagonalShapeExponentMaxValue() },
-    { f->GetShapePhaseThresholdMinValue(), f->GetShapePhaseThresholdMaxValue() },
+    // The filter's lower ends below these mean "from Shape Emphasis", which an option left
+    // out already says.
+    { 0.0, f->GetDiagonalShapeWeightMaxValue() },
+    { 1.0, f->GetDiagonalShapeExponentMaxValue() },
+    { 0.0, f->GetShapePhaseThresholdMaxValue() },
     { f->GetSideStiffnessCMinValue(), f->GetSideStiffnessCMaxValue() },
     { f->GetSideStiffnessDMinValue(), f->GetSideStiffnessDMaxValue() },
+    { f->GetShapeEmphasisMinValue(), f->GetShapeEmphasisMaxValue() },
     f->GetShapePhaseSweepsMaxValue() };
 }
 
@@ -352,6 +355,7 @@ const std::vector<OptionSpec>& OptionTable()
         return {};
       } },
     RealOption("--feature-angle", ranges.FeatureAngle, &Options::FeatureAngle),
+    RealOption("--shape-emphasis", ranges.ShapeEmphasis, &Options::ShapeEmphasis),
     RealOption("--shape-weight", ranges.ShapeWeight, &Options::ShapeWeight),
     RealOption("--shape-exponent", ranges.ShapeExponent, &Options::ShapeExponent),
     IntegerOption("--shape-phase", 0, ranges.ShapePhaseSweepsMaximum, "an integer from 0 to 1000",
@@ -748,17 +752,23 @@ Options (before or after the paths; '--name=value' also works):
                           stay (default: boundary fixed; not in the paper)
   --feature-angle DEG     with --slide-boundary: the boundary turn that makes a corner,
                           0..180
-  --shape-weight M        m_s of the diagonal shape term: diagonal stiffness
-                          m_d D + 1 + m_s D^p, 0..1e6 (default 0 = off; not in the paper)
-  --shape-exponent P      p of the shape term, 1..4 (default 2)
+  --shape-emphasis X      0..1 (default 0.5): one knob from size first (0: the paper's
+                          stiffness p = 1, with the shape phase that raises no error) to
+                          shape first (1: p 2, m_s 1, a shape phase that may raise the size
+                          and growth errors to lower the worst distortion); it sets the
+                          four options below unless they are given (not in the paper)
+  --shape-weight M        m_s, added to m_d in the diagonal stiffness
+                          (m_d + m_s) D^p + 1, 0..1e6 (default 0; not in the paper)
+  --shape-exponent P      p of the diagonal stiffness, 1..4 (default 2; the paper's is 1)
   --shape-phase N         N sweeps of the final shape phase (0..1000): vertices of
                           quads with Oddy distortion above --shape-phase-threshold (>= 0,
                           default 0.5) move to lower it where no size or growth error
-                          rises; it ends early once no vertex moves (default 0 = off; not
-                          in the paper)
+                          rises; it ends early once no vertex moves (default 20; 0 = off;
+                          not in the paper)
   --preset paper          the paper's method as printed: the distortion bound, the
                           oscillation damping, the quality stop (sweeps to the tolerance),
-                          the untangling stage, the shape term and the shape phase off,
+                          the untangling stage and the shape phase off, the diagonal
+                          stiffness the paper's m_d D + 1 (--shape-exponent 1, no m_s),
                           whatever the
                           options above say; every other option still applies
   --metrics FILE.json     also write the before/after quality, sweeps, convergence and

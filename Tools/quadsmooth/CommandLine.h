@@ -71,6 +71,7 @@ struct Options
   std::optional<double> SideStiffnessD;
   std::optional<double> DistortionBound;
   std::optional<double> FeatureAngle;
+  std::optional<double> ShapeEmphasis;
   std::optional<double> ShapeWeight;
   std::optional<double> ShapeExponent;
   std::optional<int> ShapePhaseSweeps;

@@ -143,6 +143,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options, vtkPoly
   {
     smoother->SetFeatureAngle(*options.FeatureAngle);
   }
+  if (options.ShapeEmphasis)
+  {
+    smoother->SetShapeEmphasis(*options.ShapeEmphasis);
+  }
   if (options.ShapeWeight)
   {
     smoother->SetDiagonalShapeWeight(*options.ShapeWeight);
@@ -185,9 +189,11 @@ Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options, const 
     { "diagonal_rescaling", s->GetDiagonalRescaling() != 0 },
     { "distortion_bound", JsonNumber(s->GetEffectiveDistortionBound()) },
     { "shape_weight", JsonNumber(s->GetEffectiveDiagonalShapeWeight()) },
-    { "shape_exponent", JsonNumber(s->GetDiagonalShapeExponent()) },
+    { "shape_exponent", JsonNumber(s->GetEffectiveDiagonalShapeExponent()) },
     { "shape_phase", s->GetEffectiveShapePhaseSweeps() },
-    { "shape_phase_threshold", JsonNumber(s->GetShapePhaseThreshold()) },
+    { "shape_phase_threshold", JsonNumber(s->GetEffectiveShapePhaseThreshold()) },
+    { "shape_emphasis", JsonNumber(s->GetShapeEmphasis()) },
+    { "shape_phase_error_allowance", JsonNumber(s->GetEffectiveShapePhaseErrorAllowance()) },
     { "diagonal_jacobian",
       s->GetDiagonalJacobian() == vtkElasticQuadSmoother::PAPER_SECANT ? "paper-secant"
                                                                        : "active-corner" },

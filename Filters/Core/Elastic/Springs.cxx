@@ -96,21 +96,23 @@ MovingQuadDistortion DistortionOfMovedQuad(
   return result;
 }
 
+DistortionStiffness DiagonalStiffness(double weight, double exponent, double distortion)
+{
+  // (14) at p = 1 to the bit: no pow there.
+  const double power = exponent == 1.0 ? 1.0 : std::pow(distortion, exponent - 1.0);
+  return { weight * power * distortion + 1.0, weight * exponent * power };
+}
+
 SpringForce DiagonalSpring(const DiagonalSpringInput& input, const Vector2& t)
 {
   const Vector2 moved = input.P + t;
   const SpringForce g = StrainDirection(moved - input.Pi, input.RestLength);
   const MovingQuadDistortion distortion =
     DistortionOfMovedQuad(moved, input.J, input.Pi, input.K);
-  // (14), plus the shape term m_s D^p when ShapeWeight > 0; dE/dD is the factor below.
-  double stiffness = input.DiagonalWeight * distortion.Value + 1.0;
-  double stiffnessSlope = input.DiagonalWeight;
-  if (input.ShapeWeight > 0.0)
-  {
-    const double power = std::pow(distortion.Value, input.ShapeExponent - 1.0);
-    stiffness += input.ShapeWeight * power * distortion.Value;
-    stiffnessSlope += input.ShapeWeight * input.ShapeExponent * power;
-  }
+  const DistortionStiffness law = DiagonalStiffness(
+    input.DiagonalWeight + input.ShapeWeight, input.ShapeExponent, distortion.Value);
+  const double stiffness = law.Value;
+  const double stiffnessSlope = law.Slope;
   SpringForce result;
   result.Force = g.Force * stiffness;
   // (15): E Dg + g DE^T, with DE replaced by a generalized derivative.

@@ -8,9 +8,10 @@
 // - A side (section 3.1) has L = (size_Pi + size_P) / 2 and E = 1 + exp(c(|1 - L/l| - d)) (8),
 //   with the Jacobian (9).
 // - A diagonal of quad {P, J, Pi, K} (section 3.2) has the ideal length of Proposition 3.1 and
-//   E = m_d D_Oddy({P + t, J, Pi, K}) + 1 (14), which is only piecewise smooth (a max over
-//   corners), so its Jacobian (15) is a generalized one: the gradient of the active corner, or
-//   the paper's secant-like matrix of section 4.
+//   E = (m_d + m_s) D^p + 1 with D = D_Oddy({P + t, J, Pi, K}): the paper's (14) at p = 1,
+//   m_s = 0; p = 2 by default (not in the paper, issue 26). It is only piecewise smooth (a max
+//   over corners), so its Jacobian (15) is a generalized one: the gradient of the active
+//   corner, or the paper's secant-like matrix of section 4, each times dE/dD.
 #ifndef ElasticQuad_Springs_h
 #define ElasticQuad_Springs_h
 
@@ -64,14 +65,24 @@ inline MovingCorners MovingCornersOf(
 /// of 0.07); SolveVertex chooses k. k = 0 is (7)-(9) exactly.
 SpringForce SideSpring(const Vector2& w, double restLength, double c, double d, double scale = 0.0);
 
+/// The stiffness law of the diagonal and triangle shape springs, E = w D^p + 1 with w =
+/// m_d + m_s, and its slope dE/dD = w p D^(p-1); at p = 1 it is the paper's (14), m_d D + 1.
+struct DistortionStiffness
+{
+  double Value = 1.0;
+  double Slope = 0.0;
+};
+DistortionStiffness DiagonalStiffness(double weight, double exponent, double distortion);
+
 /// A diagonal spring of quad {P, J, Pi, K} with P moved by t (eqs. 7, 14, 15).
 struct DiagonalSpringInput
 {
   Vector2 P, J, Pi, K;     ///< positions before the move, counter-clockwise
   double RestLength = 0.0; ///< the ideal length, rescaled if asked
   double DiagonalWeight = 0.5;
-  /// The shape term added to (14) (not in the paper): E = m_d D + 1 + m_s D^p, m_s =
-  /// ShapeWeight, p = ShapeExponent; 0 (the default) is the paper's stiffness.
+  /// The stiffness law (not in the paper at p != 1): E = (m_d + m_s) D^p + 1, m_d =
+  /// DiagonalWeight, m_s = ShapeWeight (an expert knob that adds to m_d; 0 by default), p =
+  /// ShapeExponent (2 by default; 1 with m_s = 0 is the paper's (14) to the bit).
   double ShapeWeight = 0.0;
   double ShapeExponent = 2.0;
   DiagonalJacobian Jacobian = DiagonalJacobian::ActiveCorner;
@@ -85,7 +96,8 @@ SpringForce DiagonalSpring(const DiagonalSpringInput& input, const Vector2& t);
 /// in the paper): from the midpoint M of BC to P, with rest length the height of the
 /// equilateral triangle on BC (sqrt(3)/2 |BC|, rescaled like a diagonal), so that with the
 /// side springs, whose rest lengths give the size, the triangle is pulled towards the
-/// equilateral triangle of the desired size. Its stiffness E = m_d D_tri + 1 takes the
+/// equilateral triangle of the desired size. Its stiffness E = (m_d + m_s) D_tri^p + 1 (the
+/// diagonals' law, DiagonalSpringInput) takes the
 /// triangle's distortion (OddyDistortion.h) before the solve and keeps it during it, so the
 /// force E g(P + t - M) has the exact Jacobian E Dg and is the gradient of E (l - L)^2 / (2L).
 struct TriangleSpringInput

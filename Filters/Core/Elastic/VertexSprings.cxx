@@ -77,7 +77,9 @@ TriangleSpringInput MakeTriangleSpring(const Vector2& p, const Vector2& b, const
   {
     triangle.RestLength *= desiredSides / actualSides;
   }
-  triangle.Stiffness = parameters.DiagonalWeight * TriangleDistortion({ p, b, c }) + 1.0;
+  triangle.Stiffness = DiagonalStiffness(parameters.DiagonalWeight + parameters.ShapeWeight,
+    parameters.ShapeExponent, TriangleDistortion({ p, b, c }))
+                         .Value;
   return triangle;
 }
 

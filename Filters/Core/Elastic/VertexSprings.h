@@ -18,7 +18,8 @@ struct SpringParameters
   double SideStiffnessC = 1.0; ///< c of eq. (8)
   double SideStiffnessD = 0.0; ///< d of eq. (8)
   double DiagonalWeight = 0.5; ///< m_d of eq. (14)
-  /// m_s and p of the shape term m_s D^p added to (14) (not in the paper; 0: off).
+  /// m_s and p of the diagonal stiffness E = (m_d + m_s) D^p + 1 (DiagonalSpringInput; the
+  /// paper's (14) at m_s = 0, p = 1). p = 2 by default (issue 26).
   double ShapeWeight = 0.0;
   double ShapeExponent = 2.0;
   /// Scale ideal diagonals by mean(desired side lengths)/mean(actual side lengths) of the quad.
@@ -55,7 +56,8 @@ DiagonalSpringInput MakeDiagonalSpring(const Vector2& p, const Vector2& j, const
 
 /// The shape spring of triangle {P, B, C} (counter-clockwise) for the current positions:
 /// rest length sqrt(3)/2 |BC|, times desiredSides / actualSides (the sums of the triangle's
-/// desired and actual side lengths) when DiagonalRescaling is on; stiffness m_d D_tri + 1.
+/// desired and actual side lengths) when DiagonalRescaling is on; stiffness
+/// (m_d + m_s) D_tri^p + 1, the diagonals' law.
 TriangleSpringInput MakeTriangleSpring(const Vector2& p, const Vector2& b, const Vector2& c,
   double desiredSides, double actualSides, const SpringParameters& parameters);
 } // namespace ElasticQuad

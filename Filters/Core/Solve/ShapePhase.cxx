@@ -127,8 +127,9 @@ const std::array<Vector2, Directions>& TrialDirections()
 // the best admissible move, if any (true when v moved). Most trials do not lower the worst
 // distortion, so that test comes first and the error sums of v where it stands are computed
 // only once a trial passes it.
-bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere)
+bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere, double allowance)
 {
+  const bool bounded = std::isfinite(allowance);
   const Index first = s.Mesh.NeighbourOffsets[v], last = s.Mesh.NeighbourOffsets[v + 1];
   if (first == last)
   {
@@ -155,17 +156,22 @@ bool ImproveVertex(PhaseState& s, Index v, const Star& star, double worstHere)
       {
         continue;
       }
-      if (!errorsHere)
+      if (bounded)
       {
-        errorsHere.emplace(EdgeErrorSum(s, v), GrowthErrorSum(s, v));
-      }
-      s.Positions[v] = trial;
-      const bool admissible =
-        !(EdgeErrorSum(s, v) > errorsHere->first) && !(GrowthErrorSum(s, v) > errorsHere->second);
-      s.Positions[v] = start;
-      if (!admissible)
-      {
-        continue;
+        if (!errorsHere)
+        {
+          // (1 + 0) x is x: with no allowance the test is the plain "does not rise".
+          errorsHere.emplace((1.0 + allowance) * EdgeErrorSum(s, v),
+            (1.0 + allowance) * GrowthErrorSum(s, v));
+        }
+        s.Positions[v] = trial;
+        const bool admissible = !(EdgeErrorSum(s, v) > errorsHere->first) &&
+          !(GrowthErrorSum(s, v) > errorsHere->second);
+        s.Positions[v] = start;
+        if (!admissible)
+        {
+          continue;
+        }
       }
       best = worst;
       bestPosition = trial;
@@ -245,7 +251,8 @@ Index RunShapePhase(const QuadMesh& mesh, const std::vector<double>& size,
       GatherStar(state, v, star);
       const double worstHere = WorstAroundBelow(
         state, star, positions[v], std::numeric_limits<double>::infinity());
-      if (worstHere > settings.Threshold && ImproveVertex(state, v, star, worstHere))
+      if (worstHere > settings.Threshold &&
+        ImproveVertex(state, v, star, worstHere, settings.ErrorAllowance))
       {
         moved[v] = 1;
       }

@@ -10,7 +10,8 @@
 //   - the sum of the |growth errors| of the opposite pairs at v and at its side neighbours
 // (the only edges and pairs a move of v changes). The first step length with an accepted
 // move is taken. So the mean side size error and the mean |growth error| of the mesh never
-// rise, and since an inverted corner scores 10^6, no valid quad is inverted.
+// rise, and since an inverted corner scores 10^6, no valid quad is inverted. (With an
+// ErrorAllowance > 0 a move may raise them by that fraction; no valid quad is inverted still.)
 #ifndef ElasticQuad_ShapePhase_h
 #define ElasticQuad_ShapePhase_h
 
@@ -31,6 +32,10 @@ struct ShapePhaseSettings
 {
   int Sweeps = 0; ///< 0: no shape phase; at most MaximumShapePhaseSweeps
   double Threshold = 0.5; ///< Oddy distortion above which a quad's vertices try to move
+  /// How far one move may raise the two error sums it is judged on, as a fraction of their
+  /// values before it: 0 (the default) keeps the guarantee above; > 0 trades size and growth
+  /// for shape (ShapeEmphasis.h's shape end); infinity: the worst distortion alone decides.
+  double ErrorAllowance = 0.0;
 };
 
 /// Moves the Movable vertices of `positions` in place; returns the number of moves taken.
