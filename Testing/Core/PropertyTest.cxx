@@ -22,6 +22,7 @@
 #include "Quality/QualityMeasures.h"
 #include "Quality/StoppingRule.h"
 #include "Solve/BoundarySliding.h"
+#include "Solve/ShapeEmphasis.h"
 #include "Solve/Sweeps.h"
 
 #include <gtest/gtest.h>
@@ -51,6 +52,14 @@ struct SmoothingConfiguration
   double SlideFeatureAngle = -1.0;
 };
 
+void ApplyShapeEmphasis(double emphasis, SmoothingSettings& settings)
+{
+  const ShapeEmphasisKnobs knobs = ShapeEmphasisSettings(emphasis);
+  settings.Springs.ShapeWeight = knobs.ShapeWeight;
+  settings.Springs.ShapeExponent = knobs.ShapeExponent;
+  settings.ShapePhase = knobs.Phase;
+}
+
 const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
 {
   static const std::vector<SmoothingConfiguration> configurations = {
@@ -74,14 +83,11 @@ const std::vector<SmoothingConfiguration>& SmoothingConfigurations()
     { "colored-gauss-seidel/slide-boundary",
       [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; }, 30.0 },
     { "jacobi/slide-boundary", [](SmoothingSettings& s) { s.Mode = SweepMode::Jacobi; }, 30.0 },
-    // The best shape setting of issue 18: the shape term in place of m_d, then the shape phase.
-    { "colored-gauss-seidel/shape-term-and-phase",
-      [](SmoothingSettings& s) {
-        s.Mode = SweepMode::ColoredGaussSeidel;
-        s.Springs.DiagonalWeight = 0.0;
-        s.Springs.ShapeWeight = 0.5;
-        s.ShapePhase.Sweeps = 20;
-      } },
+    // Shape Emphasis (issue 26) at its two ends and at its default, the filter's default
+    // (p 2 and the shape phase; issue 18's best shape setting): the knobs it sets.
+    { "colored-gauss-seidel/shape-emphasis-0", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; ApplyShapeEmphasis(0.0, s); } },
+    { "colored-gauss-seidel/shape-emphasis-0.5-default", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; ApplyShapeEmphasis(0.5, s); } },
+    { "colored-gauss-seidel/shape-emphasis-1", [](SmoothingSettings& s) { s.Mode = SweepMode::ColoredGaussSeidel; ApplyShapeEmphasis(1.0, s); } },
   };
   return configurations;
 }

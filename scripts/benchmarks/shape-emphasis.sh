@@ -5,7 +5,7 @@
 #     new defaults),
 #   - the old default (the diagonal stiffness m_d D + 1, no shape phase:
 #     `--shape-exponent 1 --shape-phase 0`),
-#   - the knob at every value of $EMPHASES (default 0 0.25 0.5 0.75 1),
+#   - the knob at every value of $EMPHASES (default 0 0.25 0.5 0.55 0.6 0.75 0.9 1),
 # then scripts/benchmarks/shape_emphasis_table.py prints the Markdown tables (old default,
 # new default, shape end, as p99 over the best baseline's, side and growth errors, whether
 # both errors are strictly the lowest of all methods, whether the new default is on the
@@ -16,7 +16,7 @@ cd "$(dirname "$0")/../.."
 build_dir=${BUILD_DIR:-build}
 tool="$build_dir/bin/quadsmooth"
 out=${OUT:-build-shape-emphasis}
-emphases=${EMPHASES:-0 0.25 0.5 0.75 1}
+emphases=${EMPHASES:-0 0.25 0.5 0.55 0.6 0.75 0.9 1}
 meshes=${MESHES:-Data/*.vtp Data/heldout/*.vtp}
 figure_meshes=${FIGURE_MESHES:-plate_with_hole,perturbed_grid}
 mkdir -p "$out"

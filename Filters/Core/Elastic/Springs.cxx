@@ -98,8 +98,11 @@ MovingQuadDistortion DistortionOfMovedQuad(
 
 DistortionStiffness DiagonalStiffness(double weight, double exponent, double distortion)
 {
-  // (14) at p = 1 to the bit: no pow there.
-  const double power = exponent == 1.0 ? 1.0 : std::pow(distortion, exponent - 1.0);
+  // (14) at p = 1 to the bit: no pow there; nor at the default p = 2, where pow(D, 1) is D
+  // exactly (and the pow was 5 % of a run's time).
+  const double power = exponent == 1.0 ? 1.0
+    : exponent == 2.0                  ? distortion
+                                       : std::pow(distortion, exponent - 1.0);
   return { weight * power * distortion + 1.0, weight * exponent * power };
 }
 

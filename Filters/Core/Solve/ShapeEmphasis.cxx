@@ -20,7 +20,8 @@ ShapeEmphasisKnobs ShapeEmphasisSettings(double emphasis)
   const double s = 2.0 * (e - DefaultShapeEmphasis); // 0 to 1 over the shape half
   knobs.ShapeExponent = 2.0;
   knobs.ShapeWeight = s;
-  knobs.Phase.ErrorAllowance = s < 1.0 ? s / (1.0 - s) : std::numeric_limits<double>::infinity();
+  knobs.Phase.ErrorAllowance =
+    s < 1.0 ? 0.1 * s / (1.0 - s) : std::numeric_limits<double>::infinity();
   knobs.Phase.Sweeps = 20 + static_cast<int>(std::lround(80.0 * s));
   return knobs;
 }

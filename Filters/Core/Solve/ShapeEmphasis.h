@@ -26,8 +26,9 @@ struct ShapeEmphasisKnobs
 /// - [0, 0.5]: p = 1 + 2e (0: the paper's stiffness), m_s 0, the shape phase's 20 sweeps at
 ///   threshold 0.5 that raise no error;
 /// - (0.5, 1]: p 2, m_s = 2 (e - 0.5) (1 at e = 1), and the phase trades errors for shape:
-///   allowance a = s / (1 - s) with s = 2 (e - 0.5) (0.25 at e = 0.6, 1 at 0.75, infinity at
-///   1, where the worst distortion alone decides), threshold 0.5, 20 + 80 s sweeps.
+///   allowance a = 0.1 s / (1 - s) with s = 2 (e - 0.5) (0.025 at e = 0.6, 0.1 at 0.75, 0.9
+///   at 0.95, infinity at 1, where the worst distortion alone decides), threshold 0.5,
+///   20 + 80 s sweeps.
 ShapeEmphasisKnobs ShapeEmphasisSettings(double emphasis);
 } // namespace ElasticQuad
 

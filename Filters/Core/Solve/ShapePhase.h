@@ -1,5 +1,6 @@
-// A final shape phase (not in the paper; off by default): after the sweeps, the worst quads
-// are improved by small moves that may not raise any vertex's size or growth error.
+// A final shape phase (not in the paper; on by default in the filter since issue 26): after
+// the sweeps, the worst quads are improved by small moves that may not raise any vertex's
+// size or growth error.
 //
 // In each of Sweeps sweeps, coloured Gauss-Seidel over the classes of a colouring in which two
 // vertices of one class are never within two sides of each other (so a class moves in

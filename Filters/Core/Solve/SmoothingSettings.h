@@ -43,7 +43,8 @@ struct SmoothingSettings
   SpringParameters Springs;
   NewtonSettings Newton;
   /// The final shape phase after the sweeps (ShapePhase.h; not in the paper; off when
-  /// ShapePhase.Sweeps is 0, the default). Every method gets it.
+  /// ShapePhase.Sweeps is 0, the default here: the filter's default, 20, comes from its
+  /// Shape Emphasis, Solve/ShapeEmphasis.h). Every method gets it.
   ShapePhaseSettings ShapePhase;
 };
 
