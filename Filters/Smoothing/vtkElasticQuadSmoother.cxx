@@ -140,6 +140,7 @@ PieceSmoothingOptions OptionsOf(vtkElasticQuadSmoother* filter, int pointType)
   options.ConstantSize = filter->GetConstantSize();
   options.BoundarySliding = filter->GetBoundarySliding();
   options.FeatureAngle = filter->GetFeatureAngle();
+  options.ShapePhaseAsked = filter->GetShapePhaseSweeps() >= 0; // < 0: from Shape Emphasis
   // ReadInputPiece accepts float and double points only.
   options.Precision = pointType == VTK_DOUBLE ? PointPrecision::Double : PointPrecision::Float;
   return options;

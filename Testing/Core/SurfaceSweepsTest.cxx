@@ -475,6 +475,13 @@ TEST(SurfacePieces, BadSurfacesAndUnsupportedSettingsSaySo)
   EXPECT_EQ(run.Error, "");
   EXPECT_TRUE(HasWarning(run, "Jacobi sweeps are not supported on surfaces yet"));
   EXPECT_TRUE(HasWarning(run, "shape phase is not supported on surfaces yet"));
+  // The default shape phase (from Shape Emphasis, not asked for) is skipped without a word.
+  PieceSmoothingOptions defaultPhase = SurfaceOptions();
+  defaultPhase.Settings.ShapePhase.Sweeps = 20;
+  defaultPhase.ShapePhaseAsked = false;
+  const SmoothedPieces quiet = SmoothPieces(One(PieceOf(sheet)), defaultPhase);
+  EXPECT_EQ(quiet.Error, "");
+  EXPECT_TRUE(quiet.Warnings.empty()) << quiet.Warnings.front();
   // Jacobi on a surface is the coloured run, bit for bit.
   PieceSmoothingOptions colored = others;
   colored.Settings.Mode = SweepMode::ColoredGaussSeidel;

@@ -55,6 +55,11 @@ struct PieceSmoothingOptions
   /// (Solve/BoundarySliding.h); off, every boundary point stays fixed.
   bool BoundarySliding = false;
   double FeatureAngle = 30.0;
+  /// Whether the caller asked for Settings.ShapePhase itself (false: it is the default that
+  /// Shape Emphasis gives). A surface has no shape phase yet: an asked-for one is skipped with
+  /// a warning, the default one quietly (a warning on every default run would say nothing the
+  /// user could act on).
+  bool ShapePhaseAsked = true;
   PointPrecision Precision = PointPrecision::Double; ///< of the points the caller writes
 };
 

@@ -114,7 +114,7 @@ std::string UnsupportedOnSurfaces(
     warnings.push_back("Jacobi sweeps are not supported on surfaces yet: the surface was "
                        "smoothed with coloured Gauss-Seidel sweeps");
   }
-  if (settings.ShapePhase.Sweeps > 0)
+  if (settings.ShapePhase.Sweeps > 0 && options.ShapePhaseAsked)
   {
     warnings.push_back("the shape phase is not supported on surfaces yet and was skipped");
   }
