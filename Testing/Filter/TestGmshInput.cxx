@@ -338,10 +338,18 @@ TEST(GmshInput, WithBoundarySlidingBoundaryLinesSlideAndTheRestStays)
   verts->InsertNextCell(1, &middle);
   input->SetVerts(verts);
 
-  const Outcome fixed = Smooth(input);
+  // The paper's stiffness law (p = 1), as in BoundarySliding.EvensOutABunchedStraightSide...:
+  // with the default p = 2 the diagonals of the bunched cells outweigh their sides, and
+  // whether bottom point 2 moves then turns on the last bits (it stays under clang's code).
+  // This test is about gmsh's cell kinds under sliding, not about the stiffness law.
+  const auto paperLaw = [](vtkElasticQuadSmoother* s) { s->SetDiagonalShapeExponent(1.0); };
+  const Outcome fixed = Smooth(input, paperLaw);
   ASSERT_TRUE(fixed.Errors.empty()) << fixed.Errors.front();
   EXPECT_TRUE(SamePointsBitwise(input, fixed.Output, BoundaryPoints(input)));
-  const Outcome slid = Smooth(input, [](vtkElasticQuadSmoother* s) { s->BoundarySlidingOn(); });
+  const Outcome slid = Smooth(input, [&](vtkElasticQuadSmoother* s) {
+    paperLaw(s);
+    s->BoundarySlidingOn();
+  });
   ASSERT_TRUE(slid.Errors.empty()) << slid.Errors.front();
   EXPECT_TRUE(SamePointsBitwise(input, slid.Output, { 0, 3, 6, 42, 48, 8, 9, 10 }));
   for (const vtkIdType p : { 1, 2, 4, 5 })
