@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets from their seed corpora, in the build that scripts/checks/sanitize.sh
-# made (run that first), FUZZ_SECONDS (default 60) in all, split evenly between them:
+# made (run that first), FUZZ_SECONDS (default 60) split evenly between them, side by side:
 #   ElasticQuadFuzzCore    the core alone (Testing/Fuzz/corpus/)
 #   ElasticQuadFuzzFilter  vtkElasticQuadSmoother through VTK (Testing/Fuzz/corpus-filter/)
 # A finding stops with the crashing input written to $build_dir/fuzz-findings/ and a
@@ -17,6 +17,9 @@ mkdir -p "$findings"
 targets=(ElasticQuadFuzzCore:corpus ElasticQuadFuzzFilter:corpus-filter)
 share=$(( seconds / ${#targets[@]} ))
 (( share > 0 )) || share=1
+# The targets run side by side (libFuzzer runs one process, on one core), each for its share,
+# each into its own log, printed when both have ended.
+pids=() logs=() works=()
 for entry in "${targets[@]}"; do
   target=${entry%%:*}
   corpus=Testing/Fuzz/${entry#*:}
@@ -27,7 +30,15 @@ for entry in "${targets[@]}"; do
   cp "$corpus"/* "$work/"
   echo "fuzz: $target for $share s"
   "$binary" -max_total_time="$share" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$findings/" "$work"
-  rm -rf "$work"
+    -print_final_stats=1 -artifact_prefix="$findings/" "$work" > "$work.log" 2>&1 &
+  pids+=($!) logs+=("$work.log") works+=("$work")
 done
+failed=0
+for i in "${!pids[@]}"; do
+  wait "${pids[$i]}" || failed=1
+  echo "fuzz: ${targets[$i]%%:*}:"
+  cat "${logs[$i]}"
+  rm -rf "${works[$i]}" "${logs[$i]}"
+done
+((failed == 0)) || { echo "fuzz: a target found a crash: see $findings/" >&2; exit 1; }
 echo "fuzz: no finding"

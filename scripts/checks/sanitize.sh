@@ -37,7 +37,9 @@ source scripts/checks/sanitizer-options.sh
 #   the Baseline.SmoothsASampleMesh... and the PlateauStop/EqualQuality.DefaultRunIsClose...
 #   instances: each runs a method to convergence (or 500 sweeps) on a sample mesh, together
 #   over 500 s instrumented; the small-mesh OscillationDamping, StoppingRule (the quality and
-#   plateau rules) and BaselineSweeps tests run the same code instrumented.
+#   plateau rules) and BaselineSweeps tests run the same code instrumented; so does
+#   gmsh.GmshSurfaces.SampleSurfaces... (three 5,000-7,000-point sample surfaces to
+#   convergence; the SurfaceSweeps and SurfacePieces tests run the surface path).
 # - quadsmooth.out_of_memory_is_not_a_rejected_mesh: it scans prlimit --as address-space
 #   limits, and ASan cannot start under any of them (it reserves terabytes of shadow address
 #   space: "ReserveShadowMemoryRange failed ... Perhaps you're using ulimit -v").
@@ -50,6 +52,6 @@ slow+='|FullStepJacobiStillNeverInverts|ProgressNeverGoesBackAndReachesOne'
 slow+='|^SweepReference[.]|SharedObjectiveBlocksGiveTheSerialBits'
 slow+='|EndsTheLimitCycleAtATrueEquilibrium|BeatsTheEquilibriumOnAStronglyGradedMesh'
 slow+='|SmoothsASampleMeshWithTheSharedGuarantees|DefaultRunIsCloseToFiveHundredSweeps'
-slow+='|out_of_memory_is_not_a_rejected_mesh'
+slow+='|out_of_memory_is_not_a_rejected_mesh|SampleSurfacesAreSmoothedOnTheirSurfaceWithTheirCurvesKept'
 cd "$build_dir"
 ctest -E "$slow" --output-on-failure -j"${CTEST_PARALLEL_LEVEL:-2}"
