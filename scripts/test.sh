@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Install dependencies, build, run every test, two at a time (CTEST_PARALLEL_LEVEL=N runs N
 # at once; the tests that start several processes or a GUI say so to ctest: PROCESSORS,
-# RUN_SERIAL). Three at a time on the 2 cores was measured slower (ctest 316 s against 270 s:
-# every test slows, and the MPI tests at the end still run one by one).
+# RUN_SERIAL). Three at a time on the 2 cores measured slower: docs/results.md, "Test suite
+# and CI run times".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
