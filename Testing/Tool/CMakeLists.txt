@@ -575,22 +575,37 @@ add_test(NAME quadsmooth.out_of_memory_is_not_a_rejected_mesh
 set_tests_properties(quadsmooth.out_of_memory_is_not_a_rejected_mesh PROPERTIES
   LABELS "quadsmooth" TIMEOUT 300)
 
+# The sweeps of a run that must still be smoothing a few seconds after it started: instrumented
+# code (ELASTICQUAD_SANITIZE) runs each sweep over ten times slower.
+if (ELASTICQUAD_SANITIZE)
+  set(quadsmooth_long_run_sweeps 15)
+else ()
+  set(quadsmooth_long_run_sweeps 150)
+endif ()
 # --- results that cannot be put in place (an OUTPUT under a regular file, OUTPUT or the
 # metrics path turning into a folder mid-run): exit 1, and a previous OUTPUT and metrics file
 # are left byte for byte as they were
 add_test(NAME quadsmooth.commit_failure_keeps_previous_files
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/CommitFailureCase.sh" $<TARGET_FILE:quadsmooth>
-    "${PROJECT_SOURCE_DIR}/Data/rectangle_circle.vtp" "${quadsmooth_case_root}/commit_failure")
+    "${PROJECT_SOURCE_DIR}/Data/rectangle_circle.vtp" "${quadsmooth_case_root}/commit_failure"
+    ${quadsmooth_long_run_sweeps})
 set_tests_properties(quadsmooth.commit_failure_keeps_previous_files PROPERTIES
   LABELS "quadsmooth" TIMEOUT 300)
 
 # --- quadsmooth compare, end to end on the smallest sample mesh (few sweeps, two m_d values):
 # files, table, JSON, CSV, figures (pvpython under xvfb-run), and the missing-renderer errors.
 set(quadsmooth_compare_methods "elastic,laplacian,giuliani,giuliani-sarrate-huerta,product")
+# The instrumented build checks how quadsmooth starts the renderer and takes its result (one
+# retried rendering); the figures themselves are pvpython's, checked PNG by PNG here.
+if (ELASTICQUAD_SANITIZE)
+  set(quadsmooth_compare_figures retry-only)
+else ()
+  set(quadsmooth_compare_figures all)
+endif ()
 add_test(NAME quadsmooth.compare.end_to_end
   COMMAND "${quadsmooth_test_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCompare.py"
     "$<TARGET_FILE:quadsmooth>" "${PROJECT_SOURCE_DIR}/Data/holdout_channel.vtp"
-    "${quadsmooth_case_root}/compare" "${quadsmooth_compare_methods}")
+    "${quadsmooth_case_root}/compare" "${quadsmooth_compare_methods}" ${quadsmooth_compare_figures})
 # COST: the longest test of the tool's; ctest -j starts it first instead of last (in a fresh
 # build there is no timing history to order by), so it runs beside the others.
 set_tests_properties(quadsmooth.compare.end_to_end PROPERTIES

@@ -3,8 +3,11 @@
 # (byte for byte) when it cannot put its results in place: one error line, exit 1, no
 # temporary file.
 #
-#   CommitFailureCase.sh QUADSMOOTH INPUT CASE_DIR
+#   CommitFailureCase.sh QUADSMOOTH INPUT CASE_DIR [SWEEPS]
 #
+# SWEEPS (default 150) is the length of the runs that are still smoothing when a destination
+# turns into a folder: a few seconds of run, whatever the build (an instrumented build runs
+# each sweep over ten times slower, so its tests pass fewer).
 # 1. OUTPUT under a regular file (fails before smoothing), metrics file present.
 # 2. OUTPUT turns into a folder while the tool smooths (its final rename fails after the
 #    metrics are ready), metrics file present.
@@ -14,6 +17,7 @@ set -u
 tool=$1
 input=$2
 dir=$3
+sweeps=${4:-150}
 fail() { echo "CommitFailureCase: $*" >&2; exit 1; }
 rm -rf "$dir" && mkdir -p "$dir" || fail "cannot make $dir"
 
@@ -43,7 +47,7 @@ wait_for_temporaries() {
 }
 
 # A run long enough (a few seconds) to turn a destination into a folder while it smooths.
-long_run=(--quiet --threads 1 --tolerance 0 --quality-patience 0 --max-sweeps 150)
+long_run=(--quiet --threads 1 --tolerance 0 --quality-patience 0 --max-sweeps "$sweeps")
 
 # --- 1. OUTPUT's parent is a regular file
 case1=$dir/parent_is_file

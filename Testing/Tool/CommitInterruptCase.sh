@@ -19,10 +19,12 @@ dir=$(cd "$dir" && pwd)
 printf '%s' 'previous output, must survive or be replaced together with the metrics' > "$dir/old_mesh"
 printf '%s' '{"previous": "metrics"}' > "$dir/old_metrics"
 
-# run NAME [INTERRUPT_AT_CALL]: quadsmooth in $dir/NAME with the shim; sets code.
+# run NAME [INTERRUPT_AT_CALL]: quadsmooth in $dir/NAME with the shim; sets code. One sweep
+# and no shape phase: the files are what is checked here, and the runs are many.
 run() {
   (cd "$dir/$1" && INTERRUPT_LOG="$dir/$1.log" INTERRUPT_AT_CALL="${2:-}" LD_PRELOAD="$shim" \
-    "$tool" --quiet "$input" out.vtp --metrics m.json > stdout 2> stderr)
+    "$tool" --quiet --max-sweeps 1 --shape-phase 0 "$input" out.vtp --metrics m.json \
+    > stdout 2> stderr)
   code=$?
 }
 

@@ -1,6 +1,6 @@
 """End-to-end test of `quadsmooth compare` (run with Debian's python3: needs Pillow, numpy).
 
-    python3 TestCompare.py QUADSMOOTH INPUT CASE_DIR METHOD[,METHOD...]
+    python3 TestCompare.py QUADSMOOTH INPUT CASE_DIR METHOD[,METHOD...] [all|retry-only]
 
 Runs `quadsmooth compare INPUT --out CASE_DIR/out` with few sweeps and a two-point m_d sweep,
 then checks what it wrote: the Markdown table parses, has the Table 1 columns and one row per
@@ -9,6 +9,11 @@ every mesh file exists; every PNG is a valid image of the expected size and not 
 the two ways the figures can be impossible (no pvpython, no xvfb-run without a display) must
 each fail with one clear error line after the other files are written, and --no-figures must
 succeed without touching pvpython.
+
+With `retry-only` (the sanitizer build's run) the first run passes --no-figures, and the one
+real rendering is the retried one: the figures are pvpython's (no instrumented code of ours
+draws them), so an instrumented build checks only how quadsmooth starts the renderer and
+takes its result; every PNG is checked in the uninstrumented run.
 """
 
 import csv
@@ -181,6 +186,10 @@ def check_figures(folder, methods):
 def main(argv):
     quadsmooth, mesh, case_dir, methods = argv[:4]
     methods = methods.split(",")
+    figures = argv[4] if len(argv) > 4 else "all"
+    if figures not in ("all", "retry-only"):
+        print("TestCompare: figures must be all or retry-only, not %r" % figures)
+        return 2
     shutil.rmtree(case_dir, ignore_errors=True)
     os.makedirs(case_dir)
     out = os.path.join(case_dir, "out")
@@ -188,14 +197,15 @@ def main(argv):
               "--shape-weights", ",".join("%g" % w for w in SHAPE_WEIGHTS),
               "--tradeoff-max-sweeps", "3", "--quiet"]
 
-    p = run(quadsmooth, common + ["--out", out])
+    p = run(quadsmooth, common + ["--out", out] + (["--no-figures"] if figures != "all" else []))
     if check(p.returncode == 0, "compare exit %d" % p.returncode):
         check(p.stderr == "", "--quiet compare printed on stderr")
         table = check_table(out, methods)
         with open(os.path.join(out, "table.md")) as f:
             check(f.read() in p.stdout, "stdout holds the table")
         check_metrics(out, methods, table)
-        check_figures(out, methods)
+        if figures == "all":
+            check_figures(out, methods)
     elif os.path.exists(os.path.join(out, "figures.log")):
         # The renderer's own log says why.
         with open(os.path.join(out, "figures.log")) as f:

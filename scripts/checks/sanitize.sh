@@ -2,7 +2,8 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer, part of ASan on Linux)
 # build of the core, the filter and quadsmooth, then their tests: the core, filter and tool
 # suites of ctest, everything but the Python/ParaView ones (pvpython and paraview cannot load
-# an instrumented library). Built with clang into its own folder, $SANITIZE_BUILD_DIR
+# an instrumented library). The tests' own harness is not instrumented (Testing/CMakeLists.txt
+# says why). Built with clang into its own folder, $SANITIZE_BUILD_DIR
 # (default build-sanitize), together with the libFuzzer targets that scripts/checks/fuzz.sh runs.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
