@@ -235,14 +235,10 @@
                             default_values="30.0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180" />
-        <Documentation>With Boundary Sliding (hidden without it): a boundary point where the
-        boundary turns by more than this many degrees, from 0 to 180, is a corner and stays
-        fixed. On a mesh that is not planar (smoothed on its own surface) it is also the angle
-        between two cells above which their edge is a feature edge, whose points stay fixed.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="BoundarySliding" value="1" />
-        </Hints>
+        <Documentation>From 0 to 180 degrees. On a mesh that is not planar (smoothed on its own
+        surface): the angle between two cells above which their edge is a feature edge, whose
+        points stay fixed, with or without Boundary Sliding. With Boundary Sliding: a boundary
+        point where the boundary turns by more than this angle is a corner and stays fixed.</Documentation>
       </DoubleVectorProperty>
 
       <!-- ================================= Method ================================= -->

@@ -130,19 +130,20 @@ def check_sample(app, qt, simple):
     checks.check("Size Smoothing Rings is hidden while a size array is used",
                  visible(panel, "BoundarySliding", QWidget)
                  and not visible(panel, "SizeSmoothingRings", QWidget))
-    checks.check("Feature Angle is hidden while Boundary Sliding is off",
+    # Feature Angle is the surface's feature angle too (a non-planar mesh keeps its feature
+    # edges with or without Boundary Sliding): it shows (advanced) whatever Boundary Sliding.
+    checks.check("Feature Angle shows while Boundary Sliding is off",
                  visible(panel, "BoundarySliding", QWidget)
-                 and not visible(panel, "FeatureAngle", QWidget))
+                 and visible(panel, "FeatureAngle", QWidget))
     sliding = panel.findChild(QWidget, "BoundarySliding")
     box = sliding.findChild(QCheckBox) if sliding is not None else None
     if checks.check("Boundary Sliding is a check box", box is not None):
         box.click()
         settle(app)
-        checks.check("Feature Angle shows once Boundary Sliding is on",
+        checks.check("and still shows once Boundary Sliding is on",
                      visible(panel, "FeatureAngle", QWidget))
         box.click()
         settle(app)
-        checks.check("and hides again when it is off", not visible(panel, "FeatureAngle", QWidget))
     for name in ("NumberOfThreads", "MaximumNewtonIterations", "SizeSmoothingRings"):
         widget = panel.findChild(QWidget, name)
         checks.check("%s is a plain entry (no slider)" % name,

@@ -75,8 +75,7 @@ def acts(name, method, mode, source, preset=0, sliding=0, has_size=True):
         return source in (AUTOMATIC, POINT_ARRAY)
     if name == "SizeSmoothingRings":
         return source == MESH or (source == AUTOMATIC and not has_size)
-    if name == "FeatureAngle":
-        return bool(sliding)
+    # FeatureAngle acts on every surface mesh (its feature edges stay), sliding or not.
     if name == "ConstantSize":
         return source == CONSTANT
     if name == "RelaxationFactor":
