@@ -10,6 +10,12 @@ endif ()
 # runs at full speed. The sanitizer runtime is still linked into every test program.
 if (ELASTICQUAD_SANITIZE)
   add_compile_options(-fno-sanitize=${ELASTICQUAD_SANITIZE})
+  # The compiler no longer says so to the harness (__has_feature(address_sanitizer)), but its
+  # programs run on AddressSanitizer's allocator, which a test of running out of memory must
+  # know.
+  if (ELASTICQUAD_SANITIZE MATCHES "address")
+    add_compile_definitions(ELASTICQUAD_TEST_ASAN_RUNTIME=1)
+  endif ()
 endif ()
 add_subdirectory(Core)
 add_subdirectory(Filter)

@@ -32,7 +32,8 @@
 #ifndef __has_feature
 #define __has_feature(x) 0
 #endif
-#if defined(__SANITIZE_ADDRESS__) || __has_feature(address_sanitizer)
+#if defined(__SANITIZE_ADDRESS__) || __has_feature(address_sanitizer) || \
+  defined(ELASTICQUAD_TEST_ASAN_RUNTIME)
 #define ELASTICQUAD_TEST_UNDER_ASAN 1
 #else
 #define ELASTICQUAD_TEST_UNDER_ASAN 0
