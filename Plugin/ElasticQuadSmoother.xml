@@ -286,7 +286,8 @@
         <Documentation>The paper's method as printed: every addition that is not in the paper
         is off for the run, and its property is hidden while this is on: the distortion
         guard (Distortion Bound), Oscillation Damping, the quality stop (Quality Patience:
-        the run sweeps to Convergence Tolerance), Untangling, the stiffness law's additions
+        the run sweeps to Convergence Tolerance), Untangling, Global Predictor, the stiffness
+        law's additions
         (Diagonal Shape Weight taken as 0, Diagonal Shape Exponent as 1: the paper's eq. 14)
         and the final shape phase (Shape Phase Sweeps). Every other
         property applies as set, Sweep Mode and Relaxation Factor included: the paper has two
@@ -601,6 +602,27 @@
         </Hints>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="GlobalPredictor"
+                         label="Global Predictor"
+                         command="SetGlobalPredictor"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Global predictor (not in the paper; elastic method, planar meshes):
+        before the sweeps the whole interior is solved at once for a linearised model of the
+        springs (sides and diagonals at their desired lengths, directions frozen, a sparse
+        symmetric system solved by conjugate gradients); moves that would invert a cell or
+        raise its distortion above both its own and Distortion Bound are put back. The sweeps
+        then finish. It removes the smooth, mesh-wide part of the error that the sweeps take
+        longest over.</Documentation>
+        <Hints>
+          <!-- Hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PaperPreset" value="0" />
+        </Hints>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Untangling"
                          label="Untangling"
                          command="SetUntangling"
@@ -725,6 +747,7 @@
         <Property name="MaximumNumberOfSweeps" />
         <Property name="ConvergenceTolerance" />
         <Property name="QualityPatience" />
+        <Property name="GlobalPredictor" />
         <Property name="OscillationDamping" />
         <Property name="ShapePhaseSweeps" />
         <Property name="ShapePhaseThreshold" />

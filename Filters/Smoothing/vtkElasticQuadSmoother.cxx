@@ -83,6 +83,7 @@ SmoothingSettings SettingsOf(vtkElasticQuadSmoother* filter)
   settings.QualityPatience = filter->GetEffectiveQualityPatience();
   settings.Damping.Enabled = filter->GetEffectiveOscillationDamping();
   settings.Untangle = filter->GetEffectiveUntangling();
+  settings.Predictor.Enabled = filter->GetEffectiveGlobalPredictor();
   settings.Springs.SideStiffnessC = filter->GetSideStiffnessC();
   settings.Springs.SideStiffnessD = filter->GetSideStiffnessD();
   settings.Springs.DiagonalWeight = filter->GetDiagonalWeight();
@@ -697,6 +698,11 @@ bool vtkElasticQuadSmoother::GetEffectiveUntangling() const
   return this->PaperPreset ? false : this->Untangling;
 }
 
+bool vtkElasticQuadSmoother::GetEffectiveGlobalPredictor() const
+{
+  return this->PaperPreset ? false : this->GlobalPredictor;
+}
+
 // The expert knobs left at "from Shape Emphasis" (a negative value; p below 1) take the
 // emphasis's values; Paper Preset overrides both.
 double vtkElasticQuadSmoother::GetEffectiveDiagonalShapeWeight() const
@@ -747,6 +753,7 @@ void vtkElasticQuadSmoother::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QualityPatience: " << this->QualityPatience << "\n";
   os << indent << "OscillationDamping: " << (this->OscillationDamping ? "On" : "Off") << "\n";
   os << indent << "Untangling: " << (this->Untangling ? "On" : "Off") << "\n";
+  os << indent << "GlobalPredictor: " << (this->GlobalPredictor ? "On" : "Off") << "\n";
   os << indent << "BoundarySliding: " << (this->BoundarySliding ? "On" : "Off") << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "PaperPreset: " << (this->PaperPreset ? "On" : "Off") << "\n";

@@ -327,6 +327,21 @@ public:
 
   ///@{
   /**
+   * Global predictor (not in the paper; elastic method, planar meshes): before the sweeps,
+   * the whole interior is solved at once for a linearised model of the springs (sides and
+   * diagonals at their desired lengths, directions frozen, a few rounds of a sparse
+   * symmetric system solved by conjugate gradients), moves that would invert a cell or raise
+   * its distortion above both its own and the distortion bound put back; then the sweeps
+   * finish. It removes the smooth, mesh-wide part of the error the sweeps take longest over.
+   * Default on.
+   */
+  vtkSetMacro(GlobalPredictor, bool);
+  vtkGetMacro(GlobalPredictor, bool);
+  vtkBooleanMacro(GlobalPredictor, bool);
+  ///@}
+
+  ///@{
+  /**
    * Boundary sliding (not in the paper): when on, boundary points move along the input's
    * boundary polyline instead of staying fixed, so the cells along the boundary get sized and
    * shaped too while the domain keeps its outline. Each takes the step of a free point and
@@ -371,7 +386,8 @@ public:
    * The paper's method as printed: when on, every addition that is not in the paper is
    * off for the run, whatever its own property says: the distortion guard
    * (DistortionBound taken as VTK_DOUBLE_MAX), OscillationDamping, the quality stop
-   * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling and the
+   * (QualityPatience taken as 0: sweep to ConvergenceTolerance), Untangling, the
+   * GlobalPredictor and the
    * diagonal stiffness law (DiagonalShapeWeight taken as 0 and DiagonalShapeExponent as 1:
    * the paper's eq. 14) and the final shape phase (ShapePhaseSweeps taken as 0). Every
    * other setting applies as
@@ -391,6 +407,7 @@ public:
   bool GetEffectiveOscillationDamping() const;
   int GetEffectiveQualityPatience() const;
   bool GetEffectiveUntangling() const;
+  bool GetEffectiveGlobalPredictor() const;
   double GetEffectiveDiagonalShapeWeight() const;
   double GetEffectiveDiagonalShapeExponent() const;
   int GetEffectiveShapePhaseSweeps() const;
@@ -612,6 +629,7 @@ protected:
   int QualityPatience = 10;
   bool OscillationDamping = true;
   bool Untangling = true;
+  bool GlobalPredictor = true;
   bool BoundarySliding = false;
   double FeatureAngle = 30.0;
   bool PaperPreset = false;

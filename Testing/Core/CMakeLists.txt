@@ -10,6 +10,7 @@ add_executable(ElasticQuadCoreTests
   BaselineSweepsTest.cxx
   BoundarySlidingTest.cxx
   EscapeTangles.cxx
+  GlobalPredictorTest.cxx
   IdealDiagonalTest.cxx
   LocalSizeTest.cxx
   MergePiecesTest.cxx

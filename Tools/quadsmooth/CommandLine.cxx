@@ -349,6 +349,11 @@ const std::vector<OptionSpec>& OptionTable()
         o.NoUntangling = true;
         return {};
       } },
+    { "--no-global-predictor", false,
+      [](Options& o, const std::string&) -> std::string {
+        o.NoGlobalPredictor = true;
+        return {};
+      } },
     { "--slide-boundary", false,
       [](Options& o, const std::string&) -> std::string {
         o.SlideBoundary = true;
@@ -746,6 +751,9 @@ Options (before or after the paths; '--name=value' also works):
                           the paper)
   --no-untangling         leave inverted input cells to the smoothing (default: untangle
                           them first; not in the paper)
+  --no-global-predictor   start the sweeps from the input (default: from the global
+                          predictor, a sparse solve of linearised springs over the whole
+                          interior; elastic method, planar meshes; not in the paper)
   --slide-boundary        boundary nodes slide along the input's boundary polyline instead
                           of staying fixed; corners sharper than --feature-angle (default
                           30 degrees), fixed points, gmsh's geometric points (the ends of
@@ -769,7 +777,8 @@ Options (before or after the paths; '--name=value' also works):
                           not in the paper)
   --preset paper          the paper's method as printed: the distortion bound, the
                           oscillation damping, the quality stop (sweeps to the tolerance),
-                          the untangling stage and the shape phase off, the diagonal
+                          the untangling stage, the global predictor and the shape phase
+                          off, the diagonal
                           stiffness the paper's m_d D + 1 (--shape-exponent 1, no m_s),
                           whatever the options above say; every other option still
                           applies

@@ -81,6 +81,7 @@ struct Options
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
   bool NoUntangling = false;
+  bool NoGlobalPredictor = false;
   bool SlideBoundary = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;

@@ -138,6 +138,10 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options, vtkPoly
   {
     smoother->UntanglingOff();
   }
+  if (options.NoGlobalPredictor)
+  {
+    smoother->GlobalPredictorOff();
+  }
   smoother->SetBoundarySliding(options.SlideBoundary);
   if (options.FeatureAngle)
   {
@@ -181,6 +185,7 @@ Json EffectiveSettings(vtkElasticQuadSmoother* s, const Options& options, const 
     { "quality_patience", s->GetEffectiveQualityPatience() },
     { "oscillation_damping", s->GetEffectiveOscillationDamping() },
     { "untangling", s->GetEffectiveUntangling() },
+    { "global_predictor", s->GetEffectiveGlobalPredictor() },
     { "boundary_sliding", s->GetBoundarySliding() },
     { "feature_angle", JsonNumber(s->GetFeatureAngle()) },
     { "threads", s->GetNumberOfThreads() },

@@ -4,6 +4,7 @@
 #define ElasticQuad_SmoothingSettings_h
 
 #include "Elastic/VertexSolver.h"
+#include "Solve/GlobalPredictor.h"
 #include "Solve/OscillationDamping.h"
 #include "Solve/ShapePhase.h"
 #include "Solve/SmoothingMethod.h"
@@ -40,6 +41,10 @@ struct SmoothingSettings
   /// without inverted cells is not touched by it.
   bool Untangle = true;
   UntangleSettings Untangling;
+  /// The global predictor before the sweeps (GlobalPredictor.h; not in the paper; elastic
+  /// method only, off when Enabled is false, the default here: the filter's default comes
+  /// from its GlobalPredictor property).
+  GlobalPredictorSettings Predictor;
   SpringParameters Springs;
   NewtonSettings Newton;
   /// The final shape phase after the sweeps (ShapePhase.h; not in the paper; off when

@@ -390,6 +390,15 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
       loops, ranks);
   }
+  // The predictor comes after the keeper has scored the input (sweep 0), so the quality
+  // rule's fall counts the predictor's share, and the input stays a candidate. Every rank of
+  // a distributed run computes it whole, serially, from the same positions: the same bits.
+  if (settings.Predictor.Enabled && settings.Method == SmoothingMethod::Elastic &&
+    settings.MaximumSweeps > 0)
+  {
+    result.Prediction = PredictPositions(mesh, size, freeVertices,
+      settings.Newton.DistortionBound, settings.Predictor, positions);
+  }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
   {

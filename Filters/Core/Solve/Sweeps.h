@@ -47,6 +47,8 @@ struct SmoothingResult
   int UntanglingSweeps = 0;
   /// Vertex moves of the final shape phase (ShapePhase.h; 0 when it is off).
   Index ShapePhaseMoves = 0;
+  /// The global predictor's work before the sweeps (GlobalPredictor.h; all 0 when it is off).
+  PredictionResult Prediction;
 };
 
 /// Moves the movable vertices of `positions` in place: those marked 1 freely, those marked

@@ -1,0 +1,92 @@
+// A global predictor under the local sweeps (issue 28; not in the paper).
+//
+// The coloured Gauss-Seidel sweeps carry information one ring of vertices per sweep, so the
+// smooth, mesh-wide part of the error (a region that should grow or shrink as a whole) takes
+// sweeps in proportion to the mesh's diameter. The predictor solves the whole interior at once
+// for a linearised model of the springs, then the sweeps finish the local work.
+//
+// The model: every side {a, b} is a spring of rest length L = (size_a + size_b) / 2 and every
+// quad diagonal one of rest length sqrt(2) times the quad's mean corner size (the diagonal of
+// a square of the desired size: the rescaled ideal diagonal of a square quad), each of
+// stiffness 1 / L (the paper's eq. 7 divides the strain by L: this is its weight at rest,
+// frozen). With the directions d of the springs frozen at the current positions, the energy
+//     sum over springs of (1 / L) |x_a - x_b - L d|^2 + Regularisation * sum over free v of
+//     k_v |x_v - x_v,current|^2     (k_v: the sum of the stiffnesses at v)
+// is quadratic in the free positions: a sparse symmetric positive definite system, the same
+// matrix for x and y (a size-weighted graph Laplacian with the fixed vertices as Dirichlet
+// values, the small Tikhonov term keeping a component without fixed vertex well posed). It is
+// solved by conjugate gradients with an incomplete Cholesky preconditioner (Eigen), warm
+// started from the current positions; the directions are then updated and the system solved
+// again (a local-global iteration, `Rounds` times).
+//
+// Only moves that keep the mesh acceptable are kept: after each round, every cell that one of
+// its moved vertices left inverted, or whose Oddy distortion rose above both DistortionBound
+// and the worst cell's at the predictor's start (the promise the sweeps' guard keeps: the
+// worst output cell is never worse than max(worst input cell, bound)), has its moved vertices
+// put back where they stood, until no such cell is left (each pass puts back at least one
+// vertex, and the positions before the round passed, so this ends). Where that puts back more
+// than 1 % of the free vertices, the round's step is halved (up to 4 times) and tried again.
+// A per-cell bound (no cell above both its own distortion and the bound) was tried first: on
+// the 10^4 benchmark mesh it put back 7,687 of 9,825 vertices of the whole step, each put-back
+// vertex spoiling its neighbours' cells in turn.
+//
+// Fixed vertices (movable 0: boundary, pinned, sliding, unused) are never written. The
+// computation is serial and its order fixed, so the result does not depend on the caller's
+// thread count, and every rank of a distributed run computes the same bits (Eigen is used
+// without OpenMP).
+#ifndef ElasticQuad_GlobalPredictor_h
+#define ElasticQuad_GlobalPredictor_h
+
+#include "Mesh/QuadMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ElasticQuad
+{
+struct GlobalPredictorSettings
+{
+  /// Off by default in the core; the filter's default comes from its GlobalPredictor property.
+  bool Enabled = false;
+  /// Local-global rounds: solves with the directions updated in between.
+  int Rounds = 3;
+  /// Conjugate gradients stop at this relative residual |b - A x| / |b| (1e-6 and 1e-8 gave
+  /// the same quality at 1e5 vertices for 17 and 29 times the iterations: BENCHMARKS.md) ...
+  double Tolerance = 1e-4;
+  /// ... or after this many iterations per round.
+  int MaximumIterations = 1000;
+};
+
+/// The Tikhonov weight tying each free vertex to its position at the start of a round,
+/// relative to the sum of the stiffnesses at the vertex.
+inline constexpr double PredictorRegularisation = 1e-6;
+
+struct PredictionResult
+{
+  int Rounds = 0;              ///< rounds solved
+  int Iterations = 0;          ///< conjugate gradient iterations, summed over the rounds
+  Index RevertedVertices = 0;  ///< moves put back by the acceptance test, summed over rounds
+};
+
+/// Moves the vertices marked 1 in `movable` (and used by a cell) to the predictor's positions;
+/// every other vertex is read and never written. `distortionBound` is the guard's bound
+/// (SmoothingSettings::Newton.DistortionBound).
+PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double>& size,
+  const std::vector<std::uint8_t>& movable, double distortionBound,
+  const GlobalPredictorSettings& settings, std::vector<Vector2>& positions);
+
+/// One spring of the model at vertex v: the other end, the rest length and the stiffness.
+struct PredictorSpring
+{
+  Index Other;
+  double RestLength;
+  double Stiffness;
+};
+
+/// The model's springs at v, sides first (in Neighbours order), then the diagonals of v's
+/// quads (in VertexQuads order). For the tests and the assembly alike.
+void PredictorSpringsAt(const QuadMesh& mesh, const std::vector<double>& size, Index v,
+  std::vector<PredictorSpring>& springs);
+} // namespace ElasticQuad
+
+#endif
