@@ -271,3 +271,29 @@ TEST(GlobalPredictor, ASmoothingRunWithItGivesTheSameBitsOnAnyThreadCount)
   EXPECT_FALSE(IdenticalPositions(without, reference)) << "the predictor must change the run";
   EXPECT_EQ(CountInvertedCells(reference, geometry.Quads), 0);
 }
+
+TEST(GlobalPredictor, AStopBeforeTheFirstSolveLeavesThePositionsAsTheyWere)
+{
+  const PlanarMesh geometry = GradedUnstructuredMesh(4, 0.3, 7);
+  const QuadMesh mesh = BuildMeshOrFail(geometry);
+  const std::vector<std::uint8_t> movable = MovableVertices(mesh, {});
+  GlobalPredictorSettings settings;
+  settings.Enabled = true;
+  int reports = 0;
+  std::vector<Vector2> positions = geometry.Positions;
+  const PredictionResult stopped = PredictPositions(mesh, geometry.Size, movable, 2.0, settings,
+    positions, [&](RunStage stage, double) {
+      EXPECT_EQ(stage, RunStage::Sweeps);
+      return ++reports < 1;
+    });
+  EXPECT_TRUE(stopped.Stopped);
+  EXPECT_EQ(stopped.Rounds, 0);
+  EXPECT_TRUE(IdenticalPositions(positions, geometry.Positions));
+  // Uninterrupted, it reports before each of the two solves of every round.
+  reports = 0;
+  const PredictionResult whole = PredictPositions(mesh, geometry.Size, movable, 2.0, settings,
+    positions, [&](RunStage, double) { return ++reports > 0; });
+  EXPECT_FALSE(whole.Stopped);
+  EXPECT_EQ(reports, 2 * settings.Rounds);
+  EXPECT_FALSE(IdenticalPositions(positions, geometry.Positions));
+}

@@ -290,7 +290,8 @@ void PredictorSpringsAt(const QuadMesh& mesh, const std::vector<double>& size, I
 
 PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, double distortionBound,
-  const GlobalPredictorSettings& settings, std::vector<Vector2>& positions)
+  const GlobalPredictorSettings& settings, std::vector<Vector2>& positions,
+  const StageProgress& progress)
 {
   PredictionResult result;
   int count = 0;
@@ -327,6 +328,12 @@ PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double
     const Eigen::MatrixX2d rhs = RightHandSide(mesh, size, unknown, count, before);
     for (int axis = 0; axis < 2; ++axis)
     {
+      if (progress && !progress(RunStage::Sweeps, 0.0))
+      {
+        positions = before;
+        result.Stopped = true;
+        return result;
+      }
       for (Index v = 0; v < mesh.NumberOfPoints; ++v)
       {
         if (unknown[v] >= 0)

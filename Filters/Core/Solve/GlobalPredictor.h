@@ -37,6 +37,7 @@
 #ifndef ElasticQuad_GlobalPredictor_h
 #define ElasticQuad_GlobalPredictor_h
 
+#include "Base/Progress.h"
 #include "Mesh/QuadMesh.h"
 
 #include <cstdint>
@@ -66,14 +67,18 @@ struct PredictionResult
   int Rounds = 0;              ///< rounds solved
   int Iterations = 0;          ///< conjugate gradient iterations, summed over the rounds
   Index RevertedVertices = 0;  ///< moves put back by the acceptance test, summed over rounds
+  bool Stopped = false;        ///< `progress` asked to stop (the positions of the rounds done)
 };
 
 /// Moves the vertices marked 1 in `movable` (and used by a cell) to the predictor's positions;
 /// every other vertex is read and never written. `distortionBound` is the guard's bound
-/// (SmoothingSettings::Newton.DistortionBound).
+/// (SmoothingSettings::Newton.DistortionBound). `progress` hears RunStage::Sweeps at 0 before
+/// each solve (there are 2 per round, one per coordinate); when it returns false the
+/// predictor stops there, with the positions of the rounds done.
 PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, double distortionBound,
-  const GlobalPredictorSettings& settings, std::vector<Vector2>& positions);
+  const GlobalPredictorSettings& settings, std::vector<Vector2>& positions,
+  const StageProgress& progress = {});
 
 /// One spring of the model at vertex v: the other end, the rest length and the stiffness.
 struct PredictorSpring

@@ -397,7 +397,12 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     settings.MaximumSweeps > 0)
   {
     result.Prediction = PredictPositions(mesh, size, freeVertices,
-      settings.Newton.DistortionBound, settings.Predictor, positions);
+      settings.Newton.DistortionBound, settings.Predictor, positions, report);
+    if (stopRequested && stopAtOnce)
+    {
+      result.Aborted = true; // the positions of the rounds done, each one accepted
+      return result;
+    }
   }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
