@@ -517,6 +517,33 @@
         </Hints>
       </IntVectorProperty>
 
+      <IntVectorProperty name="GlobalPredictor"
+                         label="Global Predictor"
+                         command="SetGlobalPredictor"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Global predictor (not in the paper; elastic method, planar meshes):
+        before the sweeps the whole interior is solved at once for a linearised model of the
+        springs (sides and diagonals at their desired lengths, directions frozen, a sparse
+        symmetric system solved by conjugate gradients); moves that would invert a cell or
+        raise its distortion above both its own and Distortion Bound are put back. The sweeps
+        then finish. It removes the smooth, mesh-wide part of the error that the sweeps take
+        longest over.</Documentation>
+        <Hints>
+          <!-- Method Elastic only, and hidden while Paper Preset overrides it. -->
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="and">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Method" value="0" />
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="PaperPreset" value="0" />
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+      </IntVectorProperty>
+
       <IntVectorProperty name="OscillationDamping"
                          label="Oscillation Damping"
                          command="SetOscillationDamping"
@@ -601,27 +628,6 @@
                                    property="PaperPreset" value="0" />
         </Hints>
       </DoubleVectorProperty>
-
-      <IntVectorProperty name="GlobalPredictor"
-                         label="Global Predictor"
-                         command="SetGlobalPredictor"
-                         number_of_elements="1"
-                         default_values="1"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool" />
-        <Documentation>Global predictor (not in the paper; elastic method, planar meshes):
-        before the sweeps the whole interior is solved at once for a linearised model of the
-        springs (sides and diagonals at their desired lengths, directions frozen, a sparse
-        symmetric system solved by conjugate gradients); moves that would invert a cell or
-        raise its distortion above both its own and Distortion Bound are put back. The sweeps
-        then finish. It removes the smooth, mesh-wide part of the error that the sweeps take
-        longest over.</Documentation>
-        <Hints>
-          <!-- Hidden while Paper Preset overrides it. -->
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="PaperPreset" value="0" />
-        </Hints>
-      </IntVectorProperty>
 
       <IntVectorProperty name="Untangling"
                          label="Untangling"

@@ -289,11 +289,11 @@ TEST(GlobalPredictor, AStopBeforeTheFirstSolveLeavesThePositionsAsTheyWere)
   EXPECT_TRUE(stopped.Stopped);
   EXPECT_EQ(stopped.Rounds, 0);
   EXPECT_TRUE(IdenticalPositions(positions, geometry.Positions));
-  // Uninterrupted, it reports before each of the two solves of every round.
+  // Uninterrupted, it reports before the solve of every round.
   reports = 0;
   const PredictionResult whole = PredictPositions(mesh, geometry.Size, movable, 2.0, settings,
     positions, [&](RunStage, double) { return ++reports > 0; });
   EXPECT_FALSE(whole.Stopped);
-  EXPECT_EQ(reports, 2 * settings.Rounds);
+  EXPECT_EQ(reports, settings.Rounds);
   EXPECT_FALSE(IdenticalPositions(positions, geometry.Positions));
 }

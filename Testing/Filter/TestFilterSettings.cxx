@@ -382,6 +382,7 @@ TEST(Settings, PaperPresetRunsAsTheAdditionsSwitchedOffByHand)
     s->OscillationDampingOff();
     s->SetQualityPatience(0);
     s->UntanglingOff();
+    s->GlobalPredictorOff();
     s->SetDiagonalShapeWeight(0.0);
     s->SetDiagonalShapeExponent(1.0);
     s->SetShapePhaseSweeps(0);

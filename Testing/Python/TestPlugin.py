@@ -42,7 +42,7 @@ PANEL_GROUPS = [
     ("Springs", ["DiagonalWeight", "DiagonalShapeWeight", "DiagonalShapeExponent", "SideStiffnessC", "SideStiffnessD", "DiagonalRescaling",
                  "DiagonalJacobian"]),
     ("Sweeps and Stopping", ["MaximumNumberOfSweeps", "ConvergenceTolerance", "QualityPatience",
-                             "OscillationDamping", "ShapePhaseSweeps", "ShapePhaseThreshold"]),
+                             "GlobalPredictor", "OscillationDamping", "ShapePhaseSweeps", "ShapePhaseThreshold"]),
     ("Safeguards", ["DistortionBound", "Untangling"]),
     ("Per-Vertex Solve", ["MaximumNewtonIterations", "NewtonResidualTolerance",
                           "NewtonStepTolerance"]),
@@ -61,6 +61,7 @@ AUTOMATIC, POINT_ARRAY, MESH, CONSTANT = 0, 1, 2, 3
 
 # What Paper Preset overrides (vtkElasticQuadSmoother::SetPaperPreset).
 PAPER_PRESET_OVERRIDES = {"QualityPatience", "OscillationDamping", "DistortionBound", "Untangling",
+                          "GlobalPredictor",
                           "DiagonalShapeWeight", "DiagonalShapeExponent", "ShapePhaseSweeps",
                           "ShapePhaseThreshold", "ShapeEmphasis"}
 
@@ -81,7 +82,7 @@ def acts(name, method, mode, source, preset=0, sliding=0, has_size=True):
         return source == CONSTANT
     if name == "RelaxationFactor":
         return mode == JACOBI
-    if name in dict(PANEL_GROUPS)["Springs"]:
+    if name in dict(PANEL_GROUPS)["Springs"] or name == "GlobalPredictor":
         return method == ELASTIC
     if name in dict(PANEL_GROUPS)["Per-Vertex Solve"]:
         return method != LAPLACIAN  # Laplacian's target is closed-form
@@ -382,6 +383,7 @@ if smoother is not None:
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
         "Untangling": (0, "GetUntangling", False),
+        "GlobalPredictor": (0, "GetGlobalPredictor", False),
         # Left off: check_smoothed below wants the boundary fixed; turned on after it.
         "BoundarySliding": (0, "GetBoundarySliding", False),
         "FeatureAngle": (40.0, "GetFeatureAngle", 40.0),

@@ -13,8 +13,7 @@ namespace ElasticQuad
 namespace
 {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-using Solver = Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper,
-  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>;
+using Preconditioner = Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>;
 
 constexpr double SquareDiagonal = 1.4142135623730951; // sqrt(2)
 // A round's step is halved at most this many times ...
@@ -108,13 +107,15 @@ SparseMatrix AssembleMatrix(const QuadMesh& mesh, const std::vector<double>& siz
   return matrix;
 }
 
-// The right-hand side of one round, one column per coordinate: for free vertex v, the sum over
-// its springs of k L d (d the unit direction from the other end to v at `current`), plus k x
-// of each fixed other end, plus the regularisation's pull to v's current position.
-Eigen::MatrixX2d RightHandSide(const QuadMesh& mesh, const std::vector<double>& size,
+// The right-hand side of one round, one column per coordinate, for the move u from `current`:
+// for free vertex v, the sum over its springs of k (L d - (x_v - x_other)), d the unit direction
+// from the other end to v (the frozen energy's negative half-gradient at `current`; the
+// regularisation's pull is 0 there). It depends on differences of positions only, so a moved
+// or rotated mesh gets the same (moved or rotated) forces.
+Eigen::MatrixX2d SpringForces(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<int>& unknown, int count, const std::vector<Vector2>& current)
 {
-  Eigen::MatrixX2d rhs(count, 2);
+  Eigen::MatrixX2d forces(count, 2);
   std::vector<PredictorSpring> springs;
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
   {
@@ -124,26 +125,63 @@ Eigen::MatrixX2d RightHandSide(const QuadMesh& mesh, const std::vector<double>& 
       continue;
     }
     PredictorSpringsAt(mesh, size, v, springs);
-    Vector2 b = Vector2::Zero();
-    double stiffness = 0.0;
+    Vector2 f = Vector2::Zero();
     for (const PredictorSpring& spring : springs)
     {
-      stiffness += spring.Stiffness;
       const Vector2 w = current[v] - current[spring.Other];
       const double length = w.norm();
       if (length > 0.0)
       {
-        b += (spring.Stiffness * spring.RestLength / length) * w;
-      }
-      if (unknown[spring.Other] < 0)
-      {
-        b += spring.Stiffness * current[spring.Other];
+        f += (spring.Stiffness * (spring.RestLength - length) / length) * w;
       }
     }
-    b += (PredictorRegularisation * stiffness) * current[v];
-    rhs.row(i) = b.transpose();
+    forces.row(i) = f.transpose();
   }
-  return rhs;
+  return forces;
+}
+
+// Preconditioned conjugate gradients for A U = F with both columns at once and scalar steps
+// from the Frobenius inner product: CG on the system I_2 (x) A, so a rotation of the plane
+// (F -> F R^T) rotates the iterates alike and the stop (|R| <= tolerance |F|) is the same.
+// Solving x and y apart would stop each at its own iteration and break that. Returns the
+// iterations made.
+int BlockConjugateGradients(const SparseMatrix& matrix, const Preconditioner& preconditioner,
+  const Eigen::MatrixX2d& forces, double tolerance, int maximumIterations, Eigen::MatrixX2d& u)
+{
+  u.setZero(forces.rows(), 2);
+  const double target = tolerance * forces.norm();
+  Eigen::MatrixX2d residual = forces;
+  if (residual.norm() <= target || forces.norm() == 0.0)
+  {
+    return 0;
+  }
+  Eigen::MatrixX2d z = preconditioner.solve(residual);
+  Eigen::MatrixX2d direction = z;
+  Eigen::MatrixX2d product(forces.rows(), 2);
+  double rz = (residual.array() * z.array()).sum();
+  int iteration = 0;
+  while (iteration < maximumIterations)
+  {
+    ++iteration;
+    product.noalias() = matrix * direction;
+    const double curvature = (direction.array() * product.array()).sum();
+    if (!(curvature > 0.0))
+    {
+      break; // no descent left (rounding at the solution)
+    }
+    const double alpha = rz / curvature;
+    u += alpha * direction;
+    residual -= alpha * product;
+    if (residual.norm() <= target)
+    {
+      break;
+    }
+    z = preconditioner.solve(residual);
+    const double rzNext = (residual.array() * z.array()).sum();
+    direction = z + (rzNext / rz) * direction;
+    rz = rzNext;
+  }
+  return iteration;
 }
 
 std::array<Vector2, 4> QuadCorners(const Quad& quad, const std::vector<Vector2>& positions)
@@ -300,20 +338,16 @@ PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double
   {
     return result;
   }
-  Solver solver;
-  solver.setTolerance(settings.Tolerance);
-  solver.setMaxIterations(std::max(1, settings.MaximumIterations));
-  // The solver keeps a reference to the matrix: it must outlive the solves.
+  // The preconditioner keeps a reference to the matrix: it must outlive the solves.
   const SparseMatrix matrix = AssembleMatrix(mesh, size, unknown, count);
-  solver.compute(matrix);
-  if (solver.info() != Eigen::Success)
+  Preconditioner preconditioner(matrix);
+  if (preconditioner.info() != Eigen::Success)
   {
-    return result; // the preconditioner failed: no prediction, the sweeps start as they would
+    return result; // the factorisation failed: no prediction, the sweeps start as they would
   }
   std::vector<Vector2> before;
   std::vector<Vector2> target = positions;
-  Eigen::VectorXd guess(count);
-  Eigen::VectorXd solution(count);
+  Eigen::MatrixX2d move;
   // The worst cell may not get worse than max(the bound, the worst cell of the input): the
   // promise the sweeps' guard keeps too.
   double allowed = distortionBound;
@@ -324,32 +358,20 @@ PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double
   }
   for (int round = 0; round < settings.Rounds; ++round)
   {
-    before = positions;
-    const Eigen::MatrixX2d rhs = RightHandSide(mesh, size, unknown, count, before);
-    for (int axis = 0; axis < 2; ++axis)
+    if (progress && !progress(RunStage::Sweeps, 0.0))
     {
-      if (progress && !progress(RunStage::Sweeps, 0.0))
-      {
-        positions = before;
-        result.Stopped = true;
-        return result;
-      }
-      for (Index v = 0; v < mesh.NumberOfPoints; ++v)
-      {
-        if (unknown[v] >= 0)
-        {
-          guess[unknown[v]] = before[v][axis];
-        }
-      }
-      solution = solver.solveWithGuess(rhs.col(axis), guess);
-      result.Iterations += static_cast<int>(solver.iterations());
-      for (Index v = 0; v < mesh.NumberOfPoints; ++v)
-      {
-        if (unknown[v] >= 0 && std::isfinite(solution[unknown[v]]))
-        {
-          target[v][axis] = solution[unknown[v]];
-        }
-      }
+      result.Stopped = true;
+      return result;
+    }
+    before = positions;
+    result.Iterations += BlockConjugateGradients(matrix, preconditioner,
+      SpringForces(mesh, size, unknown, count, before), settings.Tolerance,
+      std::max(1, settings.MaximumIterations), move);
+    for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+    {
+      const int i = unknown[v];
+      const Vector2 step(i >= 0 ? move(i, 0) : 0.0, i >= 0 ? move(i, 1) : 0.0);
+      target[v] = i >= 0 && step.allFinite() ? Vector2(before[v] + step) : before[v];
     }
     // The whole step, then shorter ones while the acceptance test puts back more than a
     // small share of the moves (a step too long for the mesh spoils cells everywhere, and
@@ -370,7 +392,6 @@ PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double
     }
     result.RevertedVertices += reverted;
     ++result.Rounds;
-
   }
   return result;
 }

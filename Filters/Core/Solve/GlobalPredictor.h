@@ -15,9 +15,11 @@
 // is quadratic in the free positions: a sparse symmetric positive definite system, the same
 // matrix for x and y (a size-weighted graph Laplacian with the fixed vertices as Dirichlet
 // values, the small Tikhonov term keeping a component without fixed vertex well posed). It is
-// solved by conjugate gradients with an incomplete Cholesky preconditioner (Eigen), warm
-// started from the current positions; the directions are then updated and the system solved
-// again (a local-global iteration, `Rounds` times).
+// solved for the move from the current positions (its right-hand side the springs' forces, so
+// a translated or rotated mesh gets the same moves, translated or rotated) by conjugate
+// gradients on both coordinates at once with an incomplete Cholesky preconditioner (Eigen's),
+// to a residual of Tolerance times the forces; the directions are then updated and the system
+// solved again (a local-global iteration, `Rounds` times).
 //
 // Only moves that keep the mesh acceptable are kept: after each round, every cell that one of
 // its moved vertices left inverted, or whose Oddy distortion rose above both DistortionBound
@@ -51,9 +53,9 @@ struct GlobalPredictorSettings
   bool Enabled = false;
   /// Local-global rounds: solves with the directions updated in between.
   int Rounds = 3;
-  /// Conjugate gradients stop at this relative residual |b - A x| / |b| (1e-6 and 1e-8 gave
-  /// the same quality at 1e5 vertices for 17 and 29 times the iterations: BENCHMARKS.md) ...
-  double Tolerance = 1e-4;
+  /// Conjugate gradients stop once the residual is this share of the forces (Frobenius
+  /// norms over both coordinates; BENCHMARKS.md has the trade-off) ...
+  double Tolerance = 1e-2;
   /// ... or after this many iterations per round.
   int MaximumIterations = 1000;
 };
@@ -73,8 +75,8 @@ struct PredictionResult
 /// Moves the vertices marked 1 in `movable` (and used by a cell) to the predictor's positions;
 /// every other vertex is read and never written. `distortionBound` is the guard's bound
 /// (SmoothingSettings::Newton.DistortionBound). `progress` hears RunStage::Sweeps at 0 before
-/// each solve (there are 2 per round, one per coordinate); when it returns false the
-/// predictor stops there, with the positions of the rounds done.
+/// each round's solve; when it returns false the predictor stops there, with the positions of
+/// the rounds done.
 PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, double distortionBound,
   const GlobalPredictorSettings& settings, std::vector<Vector2>& positions,

@@ -384,15 +384,11 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     result.Converged = true;
     return result;
   }
-  std::optional<BestIterateKeeper> keeper;
-  if (settings.QualityPatience > 0)
-  {
-    keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
-      loops, ranks);
-  }
-  // The predictor comes after the keeper has scored the input (sweep 0), so the quality
-  // rule's fall counts the predictor's share, and the input stays a candidate. Every rank of
-  // a distributed run computes it whole, serially, from the same positions: the same bits.
+  // The predictor first (every rank of a distributed run computes it whole, serially, from
+  // the same positions: the same bits), then the keeper scores its result as sweep 0: the
+  // quality rule then measures the sweeps' own progress. (Scored from the input instead, the
+  // predictor's large first fall made the 1 % plateau come after 14 sweeps, with p99 Oddy up
+  // to 1.2 times the 500-sweep reference's on the sample meshes: BENCHMARKS.md.)
   if (settings.Predictor.Enabled && settings.Method == SmoothingMethod::Elastic &&
     settings.MaximumSweeps > 0)
   {
@@ -403,6 +399,12 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       result.Aborted = true; // the positions of the rounds done, each one accepted
       return result;
     }
+  }
+  std::optional<BestIterateKeeper> keeper;
+  if (settings.QualityPatience > 0)
+  {
+    keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
+      loops, ranks);
   }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)
