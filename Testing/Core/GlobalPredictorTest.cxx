@@ -27,7 +27,7 @@ GlobalPredictorSettings TightSettings(int rounds)
   settings.Enabled = true;
   settings.Rounds = rounds;
   settings.Tolerance = 1e-14;
-  settings.MaximumIterations = 100000;
+  settings.Iterations = 100000;
   return settings;
 }
 

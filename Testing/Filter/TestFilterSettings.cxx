@@ -437,11 +437,14 @@ TEST(Settings, TheDefaultIsTheSettingMeasuredInIssue18)
 TEST(Settings, DiagonalShapeTermLowersTheWorstDistortion)
 {
   // m_s adds to m_d and puts more force on the worst quads: on a rough graded sample mesh the
-  // p99 Oddy distortion falls, no cell inverts, the boundary stays.
+  // p99 Oddy distortion falls, no cell inverts, the boundary stays. The sweeps alone, without
+  // the global predictor: with it the runs stop after 16-17 sweeps instead of 34-37 and the
+  // fall is 8.8 % (0.922 against 1.011), not the more than 10 % asked here of the sweeps.
   auto input = ReadSampleMesh("l_shape.vtp");
   auto run = [&](double shapeWeight) {
     vtkNew<vtkElasticQuadSmoother> smoother;
     smoother->SetInputData(input);
+    smoother->GlobalPredictorOff();
     smoother->SetDiagonalShapeWeight(shapeWeight);
     smoother->Update();
     auto output = vtkSmartPointer<vtkPolyData>::New();

@@ -366,7 +366,7 @@ PredictionResult PredictPositions(const QuadMesh& mesh, const std::vector<double
     before = positions;
     result.Iterations += BlockConjugateGradients(matrix, preconditioner,
       SpringForces(mesh, size, unknown, count, before), settings.Tolerance,
-      std::max(1, settings.MaximumIterations), move);
+      std::max(1, settings.Iterations), move);
     for (Index v = 0; v < mesh.NumberOfPoints; ++v)
     {
       const int i = unknown[v];

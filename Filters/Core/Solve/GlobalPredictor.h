@@ -53,11 +53,15 @@ struct GlobalPredictorSettings
   bool Enabled = false;
   /// Local-global rounds: solves with the directions updated in between.
   int Rounds = 3;
-  /// Conjugate gradients stop once the residual is this share of the forces (Frobenius
-  /// norms over both coordinates; BENCHMARKS.md has the trade-off) ...
-  double Tolerance = 1e-2;
-  /// ... or after this many iterations per round.
-  int MaximumIterations = 1000;
+  /// Conjugate gradient iterations per round. A fixed count, not a tolerance: a stop on the
+  /// residual jumps by a whole iteration where the residual crosses the threshold, so a mesh
+  /// moved or rotated by rounding-level differences could come out a visible step apart (the
+  /// filter's tilted-plane test saw 4e-5); a fixed count keeps the result continuous in the
+  /// input. The smooth error the predictor is for is what the first iterations remove.
+  int Iterations = 25;
+  /// ... stopping earlier only once the residual is this share of the forces (Frobenius
+  /// norms over both coordinates): solved to rounding, where a step more changes nothing.
+  double Tolerance = 1e-12;
 };
 
 /// The Tikhonov weight tying each free vertex to its position at the start of a round,
