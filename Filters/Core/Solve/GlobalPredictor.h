@@ -58,7 +58,7 @@ struct GlobalPredictorSettings
   /// moved or rotated by rounding-level differences could come out a visible step apart (the
   /// filter's tilted-plane test saw 4e-5); a fixed count keeps the result continuous in the
   /// input. The smooth error the predictor is for is what the first iterations remove.
-  int Iterations = 25;
+  int Iterations = 15;
   /// ... stopping earlier only once the residual is this share of the forces (Frobenius
   /// norms over both coordinates): solved to rounding, where a step more changes nothing.
   double Tolerance = 1e-12;
