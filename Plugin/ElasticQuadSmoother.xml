@@ -521,7 +521,7 @@
                          label="Global Predictor"
                          command="SetGlobalPredictor"
                          number_of_elements="1"
-                         default_values="1"
+                         default_values="0"
                          panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Global predictor (not in the paper; elastic method, planar meshes):
@@ -530,7 +530,9 @@
         symmetric system solved by conjugate gradients); moves that would invert a cell or
         raise its distortion above both its own and Distortion Bound are put back. The sweeps
         then finish. It removes the smooth, mesh-wide part of the error that the sweeps take
-        longest over.</Documentation>
+        longest over: about half the sweeps, but a p99 Oddy distortion or growth error more
+        than 5 % above the 500-sweep reference's on some sample meshes. Off by
+        default.</Documentation>
         <Hints>
           <!-- Method Elastic only, and hidden while Paper Preset overrides it. -->
           <PropertyWidgetDecorator type="CompositeDecorator">

@@ -332,8 +332,9 @@ public:
    * diagonals at their desired lengths, directions frozen, a few rounds of a sparse
    * symmetric system solved by conjugate gradients), moves that would invert a cell or raise
    * its distortion above both its own and the distortion bound put back; then the sweeps
-   * finish. It removes the smooth, mesh-wide part of the error the sweeps take longest over.
-   * Default on.
+   * finish. It removes the smooth, mesh-wide part of the error the sweeps take longest over:
+   * about half the sweeps, but on 4 of the 9 sample meshes a p99 Oddy distortion or growth
+   * error more than 5 % above the 500-sweep reference's (BENCHMARKS.md). Default off.
    */
   vtkSetMacro(GlobalPredictor, bool);
   vtkGetMacro(GlobalPredictor, bool);
@@ -629,7 +630,7 @@ protected:
   int QualityPatience = 10;
   bool OscillationDamping = true;
   bool Untangling = true;
-  bool GlobalPredictor = true;
+  bool GlobalPredictor = false;
   bool BoundarySliding = false;
   double FeatureAngle = 30.0;
   bool PaperPreset = false;

@@ -383,7 +383,7 @@ if smoother is not None:
         "QualityPatience": (7, "GetQualityPatience", 7),
         "OscillationDamping": (0, "GetOscillationDamping", False),
         "Untangling": (0, "GetUntangling", False),
-        "GlobalPredictor": (0, "GetGlobalPredictor", False),
+        "GlobalPredictor": (1, "GetGlobalPredictor", True),
         # Left off: check_smoothed below wants the boundary fixed; turned on after it.
         "BoundarySliding": (0, "GetBoundarySliding", False),
         "FeatureAngle": (40.0, "GetFeatureAngle", 40.0),

@@ -349,9 +349,9 @@ const std::vector<OptionSpec>& OptionTable()
         o.NoUntangling = true;
         return {};
       } },
-    { "--no-global-predictor", false,
+    { "--global-predictor", false,
       [](Options& o, const std::string&) -> std::string {
-        o.NoGlobalPredictor = true;
+        o.GlobalPredictor = true;
         return {};
       } },
     { "--slide-boundary", false,
@@ -751,9 +751,9 @@ Options (before or after the paths; '--name=value' also works):
                           the paper)
   --no-untangling         leave inverted input cells to the smoothing (default: untangle
                           them first; not in the paper)
-  --no-global-predictor   start the sweeps from the input (default: from the global
-                          predictor, a sparse solve of linearised springs over the whole
-                          interior; elastic method, planar meshes; not in the paper)
+  --global-predictor      start the sweeps from the global predictor, a sparse solve of
+                          linearised springs over the whole interior (default: from the
+                          input; elastic method, planar meshes; not in the paper)
   --slide-boundary        boundary nodes slide along the input's boundary polyline instead
                           of staying fixed; corners sharper than --feature-angle (default
                           30 degrees), fixed points, gmsh's geometric points (the ends of

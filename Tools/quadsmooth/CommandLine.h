@@ -81,7 +81,7 @@ struct Options
   bool NoDiagonalRescaling = false;
   bool NoOscillationDamping = false;
   bool NoUntangling = false;
-  bool NoGlobalPredictor = false;
+  bool GlobalPredictor = false;
   bool SlideBoundary = false;
   std::optional<std::string> MetricsPath;
   bool Quiet = false;

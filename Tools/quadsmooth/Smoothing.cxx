@@ -138,9 +138,9 @@ void Configure(vtkElasticQuadSmoother* smoother, const Options& options, vtkPoly
   {
     smoother->UntanglingOff();
   }
-  if (options.NoGlobalPredictor)
+  if (options.GlobalPredictor)
   {
-    smoother->GlobalPredictorOff();
+    smoother->GlobalPredictorOn();
   }
   smoother->SetBoundarySliding(options.SlideBoundary);
   if (options.FeatureAngle)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 28: the default run (global predictor on) against the same run without it
-# (--no-global-predictor) and against 100 iterations of vtkSmoothPolyDataFilter
+# Issue 28: the default run with the global predictor (--global-predictor) and without it (the
+# default) against 100 iterations of vtkSmoothPolyDataFilter
 # (laplacian_time.py), alternated REPEATS times (default 3) per mesh on THREADS threads
 # (default 2), each quadsmooth run's peak memory from /usr/bin/time; with REFERENCE=1 also the
 # 500-sweep reference of each (--max-sweeps 500 --quality-patience 0, once, predictor on and
@@ -37,16 +37,17 @@ for mesh in "$@"; do
   for ((r = 1; r <= repeats; ++r)); do
     echo "$(date -u +%H:%M:%S) $name repeat $r" >&2
     pvpython "$root/scripts/benchmarks/laplacian_time.py" "$file" 100 "$out/$name.laplacian.$r.json"
-    quadsmooth "$out/$name.default.$r.json" "$file" "$out/out.vtp"
-    quadsmooth "$out/$name.no-predictor.$r.json" --no-global-predictor "$file" "$out/out.vtp"
+    quadsmooth "$out/$name.predictor.$r.json" --global-predictor "$file" "$out/out.vtp"
+    quadsmooth "$out/$name.no-predictor.$r.json" "$file" "$out/out.vtp"
   done
   if [[ -n ${REFERENCE:-} ]]; then
     echo "$(date -u +%H:%M:%S) $name references" >&2
     [[ -s $out/$name.reference.json ]] ||
-      quadsmooth "$out/$name.reference.json" --max-sweeps 500 --quality-patience 0 "$file" "$out/out.vtp"
+      quadsmooth "$out/$name.reference.json" --max-sweeps 500 --quality-patience 0 \
+        --global-predictor "$file" "$out/out.vtp"
     [[ -s $out/$name.reference-no-predictor.json ]] ||
       quadsmooth "$out/$name.reference-no-predictor.json" --max-sweeps 500 --quality-patience 0 \
-        --no-global-predictor "$file" "$out/out.vtp"
+        "$file" "$out/out.vtp"
   fi
 done
 rm -f "$out/out.vtp"

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The tables of scripts/benchmarks/predictor.sh: per mesh, the default run (global predictor
-on) and the run without it against 100 vtkSmoothPolyDataFilter iterations of the same repeat
+"""The tables of scripts/benchmarks/predictor.sh: per mesh, the default run with the global
+predictor and without it against 100 vtkSmoothPolyDataFilter iterations of the same repeat
 (median of the per-repeat ratios), sweeps, peak memory, and each run's quality against the
 500-sweep reference (ratio run / reference; issue 28's "equal quality" is each <= 1.05).
 Usage: predictor_table.py OUT_DIR."""
@@ -9,6 +9,8 @@ import json
 import os
 import statistics
 import sys
+
+from default_run_table import load
 
 FIGURES = [("P99OddyDistortion", "p99 Oddy"), ("MeanSideSizeError", "side"),
            ("MeanAbsGrowthError", "growth")]
@@ -27,14 +29,6 @@ def runs(out, name, kind):
     return found
 
 
-def load(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except OSError:
-        return None
-
-
 def main(out):
     names = sorted({os.path.basename(p).split(".")[0] for p in glob.glob(os.path.join(out, "*.json"))},
                    key=lambda n: (n.startswith("bench_"), n))
@@ -46,7 +40,7 @@ def main(out):
         if laplacian:
             print("| %s | 100 Laplacian iterations | | %.2f (%d) | 1 | | | | | |" % (
                 name, statistics.median(r["seconds"] for r in laplacian), len(laplacian)))
-        for kind, reference_kind in (("default", "reference"), ("no-predictor", "reference-no-predictor")):
+        for kind, reference_kind in (("predictor", "reference"), ("no-predictor", "reference-no-predictor")):
             done = runs(out, name, kind)
             if not done:
                 continue
