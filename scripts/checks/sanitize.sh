@@ -44,9 +44,8 @@ source scripts/checks/sanitizer-options.sh
 # - quadsmooth.out_of_memory_is_not_a_rejected_mesh: it scans prlimit --as address-space
 #   limits, and ASan cannot start under any of them (it reserves terabytes of shadow address
 #   space: "ReserveShadowMemoryRange failed ... Perhaps you're using ulimit -v").
-# The property test runs 4 seeds of each kind here (100 valid, 50 tangled and 100 quad-dominant
-# in scripts/test.sh,
-# 10,000 of each in scripts/checks/nightly.sh).
+# The property test runs 4 seeds of each kind here (100 valid, 50 tangled and 100
+# quad-dominant in scripts/test.sh, 10,000 of each in scripts/checks/nightly.sh).
 export ELASTICQUAD_PROPERTY_MESHES=${ELASTICQUAD_PROPERTY_MESHES:-4}
 slow='^Python[.]|^IdealDiagonal[.]MatchesBruteForceScan'
 slow+='|DefaultSettingsImproveAndKeepTheMeshValid|RelaxedJacobiSettlesOnAGradedUnstructuredMesh'
