@@ -38,7 +38,11 @@ enum Tag : int
   ResultDesiredSize,
   ResultCellValues,
   ResultFlipped,
-  ResultSummary
+  ResultSummary,
+  JobHeader,
+  JobIndices,
+  JobValues,
+  JobMovable
 };
 
 // Sends or receives a vector whose length both sides know already; nothing for an empty one.
@@ -192,78 +196,219 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
   }
 }
 
-void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad::QuadMesh* mesh,
-  const std::vector<ElasticQuad::Vector2>& positions, const std::vector<double>& size,
-  const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings)
+void AnnounceSweepJobs(
+  vtkMultiProcessController* controller, const ElasticQuad::SmoothingSettings* settings)
 {
-  long header[4] = { mesh ? 1 : 0, mesh ? static_cast<long>(mesh->NumberOfPoints) : 0,
-    mesh ? static_cast<long>(mesh->Quads.size()) : 0,
-    mesh ? static_cast<long>(mesh->Triangles.size()) : 0 };
-  controller->Broadcast(header, 4, 0);
-  if (!mesh)
+  long shared = settings ? 1 : 0;
+  controller->Broadcast(&shared, 1, 0);
+  if (!settings)
   {
     return;
   }
   // Every rank runs this same program: the settings record travels as its bytes.
   static_assert(std::is_trivially_copyable<ElasticQuad::SmoothingSettings>::value,
     "the settings must be plain data to travel as bytes");
-  std::vector<unsigned char> record(sizeof(settings));
-  std::memcpy(record.data(), &settings, sizeof(settings));
+  std::vector<unsigned char> record(sizeof(*settings));
+  std::memcpy(record.data(), settings, sizeof(*settings));
   BroadcastVector(controller, record);
-  std::vector<Index> corners = FlatCells(mesh->Quads);
-  BroadcastVector(controller, corners);
-  corners = FlatCells(mesh->Triangles);
-  BroadcastVector(controller, corners);
-  std::vector<double> flat(2 * positions.size());
-  for (std::size_t v = 0; v < positions.size(); ++v)
+}
+
+namespace
+{
+// A sub-mesh job's integers travel in one stream: counts, then the cells, then the lists of
+// the partition and of the objective share, each list as its length and its items.
+void AppendList(std::vector<Index>& stream, const std::vector<Index>& list)
+{
+  stream.push_back(static_cast<Index>(list.size()));
+  stream.insert(stream.end(), list.begin(), list.end());
+}
+
+void AppendLists(std::vector<Index>& stream, const std::vector<std::vector<Index>>& lists)
+{
+  stream.push_back(static_cast<Index>(lists.size()));
+  for (const std::vector<Index>& list : lists)
   {
-    flat[2 * v] = positions[v].x();
-    flat[2 * v + 1] = positions[v].y();
+    AppendList(stream, list);
   }
-  BroadcastVector(controller, flat);
-  flat = size;
-  BroadcastVector(controller, flat);
-  std::vector<std::uint8_t> mask = movable;
-  BroadcastVector(controller, mask);
+}
+
+// Reads a stream AppendList wrote; throws on a stream that ends early.
+class IndexReader
+{
+public:
+  explicit IndexReader(const std::vector<Index>& stream)
+    : Stream(stream)
+  {
+  }
+  Index Next()
+  {
+    if (this->At >= this->Stream.size())
+    {
+      throw std::runtime_error("the sub-mesh job rank 0 sent ends early");
+    }
+    return this->Stream[this->At++];
+  }
+  std::vector<Index> Items(std::size_t count)
+  {
+    if (this->Stream.size() - this->At < count)
+    {
+      throw std::runtime_error("the sub-mesh job rank 0 sent ends early");
+    }
+    std::vector<Index> items(this->Stream.begin() + static_cast<std::ptrdiff_t>(this->At),
+      this->Stream.begin() + static_cast<std::ptrdiff_t>(this->At + count));
+    this->At += count;
+    return items;
+  }
+  std::vector<Index> List() { return this->Items(static_cast<std::size_t>(this->Next())); }
+  std::vector<std::vector<Index>> Lists()
+  {
+    std::vector<std::vector<Index>> lists(static_cast<std::size_t>(this->Next()));
+    for (std::vector<Index>& list : lists)
+    {
+      list = this->List();
+    }
+    return lists;
+  }
+
+private:
+  const std::vector<Index>& Stream;
+  std::size_t At = 0;
+};
+} // namespace
+
+void SendSubMeshJob(
+  vtkMultiProcessController* controller, int rank, const ElasticQuad::SubMeshJob& job)
+{
+  const ElasticQuad::SweepShare& share = job.Share;
+  const ElasticQuad::SweepPartition& partition = share.Partition;
+  const ElasticQuad::ObjectiveShare& objective = share.Objective;
+  std::vector<Index> stream = { job.NumberOfPoints, static_cast<Index>(job.Quads.size()),
+    static_cast<Index>(job.Triangles.size()), share.VerticesPerSweep, share.UntanglingSweeps,
+    partition.Rank, partition.NumberOfRanks, objective.VertexBlocks, objective.CellBlocks,
+    objective.Edges, objective.GrowthPairs, objective.Cells };
+  const std::vector<Index> quads = FlatCells(job.Quads);
+  stream.insert(stream.end(), quads.begin(), quads.end());
+  const std::vector<Index> triangles = FlatCells(job.Triangles);
+  stream.insert(stream.end(), triangles.begin(), triangles.end());
+  AppendLists(stream, partition.OwnedClasses);
+  for (const auto* lists : { &partition.Send, &partition.Receive })
+  {
+    stream.push_back(static_cast<Index>(lists->size()));
+    for (const std::vector<std::vector<Index>>& byRank : *lists)
+    {
+      AppendLists(stream, byRank);
+    }
+  }
+  AppendList(stream, partition.Owned[partition.Rank]);
+  for (const std::vector<Index>* list : { &objective.VertexBlockIds,
+         &objective.VertexBlockOffsets, &objective.BlockVertices, &objective.CellBlockIds,
+         &objective.CellBlockOffsets, &objective.BlockCells })
+  {
+    AppendList(stream, *list);
+  }
+  std::vector<double> values(3 * job.Positions.size());
+  for (std::size_t v = 0; v < job.Positions.size(); ++v)
+  {
+    values[2 * v] = job.Positions[v].x();
+    values[2 * v + 1] = job.Positions[v].y();
+    values[2 * job.Positions.size() + v] = job.Size[v];
+  }
+  long header[2] = { static_cast<long>(stream.size()), static_cast<long>(job.NumberOfPoints) };
+  controller->Send(header, 2, rank, JobHeader);
+  SendVector(controller, stream, rank, JobIndices);
+  SendVector(controller, values, rank, JobValues);
+  SendVector(controller, job.Movable, rank, JobMovable);
+}
+
+void SendNoSubMeshJob(vtkMultiProcessController* controller, int rank)
+{
+  long header[2] = { -1, 0 };
+  controller->Send(header, 2, rank, JobHeader);
 }
 
 bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool& announced)
 {
-  long header[4];
-  controller->Broadcast(header, 4, 0);
-  announced = header[0] != 0;
+  long shared = 0;
+  controller->Broadcast(&shared, 1, 0);
+  announced = shared != 0;
   if (!announced)
   {
     return false;
   }
-  // Everything is received before anything is checked: rank 0 goes on broadcasting until the
-  // job is complete, so a rank that stopped half-way would leave it waiting.
+  // Everything is received before anything is checked: rank 0 goes on sending until every
+  // job is out, so a rank that stopped half-way would leave it waiting.
   std::vector<unsigned char> record(sizeof(job.Settings));
   BroadcastVector(controller, record);
   std::memcpy(&job.Settings, record.data(), sizeof(job.Settings));
-  std::vector<Index> quads(4 * header[2]);
-  BroadcastVector(controller, quads);
-  std::vector<Index> triangles(3 * header[3]);
-  BroadcastVector(controller, triangles);
-  std::vector<double> flat(2 * header[1]);
-  BroadcastVector(controller, flat);
-  job.Size.resize(header[1]);
-  BroadcastVector(controller, job.Size);
-  job.Movable.resize(header[1]);
-  BroadcastVector(controller, job.Movable);
-  job.Positions.resize(header[1]);
-  for (long v = 0; v < header[1]; ++v)
+  long header[2];
+  controller->Receive(header, 2, 0, JobHeader);
+  if (header[0] < 0)
   {
-    job.Positions[v] = ElasticQuad::Vector2(flat[2 * v], flat[2 * v + 1]);
+    throw std::runtime_error("rank 0 sent no sub-mesh");
   }
-  // The same cells in the same order give the adjacency rank 0 has: orientation only swaps
-  // corners and keeps the corner numbers in step (Testing/Core/OrientationTest.cxx checks
-  // the rebuilt mesh against the re-oriented one).
-  ElasticQuad::QuadMeshOrError built = ElasticQuad::BuildQuadMesh(static_cast<Index>(header[1]),
-    CellsFromFlat<4>(quads), CellsFromFlat<3>(triangles));
+  std::vector<Index> stream;
+  ReceiveVector(controller, stream, static_cast<std::size_t>(header[0]), 0, JobIndices);
+  const std::size_t points = static_cast<std::size_t>(header[1]);
+  std::vector<double> values;
+  ReceiveVector(controller, values, 3 * points, 0, JobValues);
+  ReceiveVector(controller, job.Movable, points, 0, JobMovable);
+
+  IndexReader read(stream);
+  const Index numberOfPoints = read.Next();
+  const Index numberOfQuads = read.Next();
+  const Index numberOfTriangles = read.Next();
+  ElasticQuad::SweepShare& share = job.Share;
+  share.VerticesPerSweep = read.Next();
+  share.UntanglingSweeps = read.Next();
+  ElasticQuad::SweepPartition& partition = share.Partition;
+  partition.Rank = read.Next();
+  partition.NumberOfRanks = read.Next();
+  ElasticQuad::ObjectiveShare& objective = share.Objective;
+  objective.VertexBlocks = read.Next();
+  objective.CellBlocks = read.Next();
+  objective.Edges = read.Next();
+  objective.GrowthPairs = read.Next();
+  objective.Cells = read.Next();
+  if (numberOfPoints != static_cast<Index>(points) || numberOfQuads < 0 || numberOfTriangles < 0 ||
+    partition.Rank != controller->GetLocalProcessId() ||
+    partition.NumberOfRanks != controller->GetNumberOfProcesses())
+  {
+    throw std::runtime_error("the sub-mesh job rank 0 sent does not fit this rank");
+  }
+  std::vector<Index> quads = read.Items(4 * static_cast<std::size_t>(numberOfQuads));
+  std::vector<Index> triangles = read.Items(3 * static_cast<std::size_t>(numberOfTriangles));
+  partition.OwnedClasses = read.Lists();
+  for (auto* lists : { &partition.Send, &partition.Receive })
+  {
+    lists->resize(static_cast<std::size_t>(read.Next()));
+    for (std::vector<std::vector<Index>>& byRank : *lists)
+    {
+      byRank = read.Lists();
+    }
+  }
+  partition.Owned.assign(static_cast<std::size_t>(partition.NumberOfRanks), {});
+  partition.Owned[partition.Rank] = read.List();
+  for (std::vector<Index>* list : { &objective.VertexBlockIds, &objective.VertexBlockOffsets,
+         &objective.BlockVertices, &objective.CellBlockIds, &objective.CellBlockOffsets,
+         &objective.BlockCells })
+  {
+    *list = read.List();
+  }
+  std::vector<Index>().swap(stream);
+  job.Positions.resize(points);
+  job.Size.resize(points);
+  for (std::size_t v = 0; v < points; ++v)
+  {
+    job.Positions[v] = ElasticQuad::Vector2(values[2 * v], values[2 * v + 1]);
+    job.Size[v] = values[2 * points + v];
+  }
+  // The cells in the whole mesh's order and the vertices in its order give each vertex's
+  // cells, neighbours and corners in the whole mesh's order (Solve/SweepShare.h).
+  ElasticQuad::QuadMeshOrError built = ElasticQuad::BuildQuadMesh(
+    numberOfPoints, CellsFromFlat<4>(quads), CellsFromFlat<3>(triangles));
   if (!built.Error.empty())
   {
-    throw std::runtime_error("the mesh rank 0 sent does not build: " + built.Error);
+    throw std::runtime_error("the sub-mesh rank 0 sent does not build: " + built.Error);
   }
   job.Mesh = std::move(built.Mesh);
   return true;

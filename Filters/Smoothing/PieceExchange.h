@@ -1,6 +1,7 @@
 // A distributed run's messages: every rank's piece to rank 0, which merges them
-// (Mesh/MergePieces.h) and prepares the mesh; the prepared mesh to every rank when the ranks
-// share the sweeps (Solve/SweepPartition.h); each rank's share of the result back. Sent
+// (Mesh/MergePieces.h) and prepares the mesh; to every other rank its own sub-mesh of the
+// prepared mesh when the ranks share the sweeps (Solve/SweepShare.h); each rank's share of
+// the result back. Sent
 // through the vtkMultiProcessController the filter was given (ParaView's: MPI under pvserver,
 // pvbatch).
 #ifndef ElasticQuad_PieceExchange_h
@@ -11,6 +12,7 @@
 #include "Mesh/QuadMesh.h"
 #include "Pipeline/PieceSmoothing.h"
 #include "Solve/SmoothingSettings.h"
+#include "Solve/SweepShare.h"
 
 #include <string>
 #include <vector>
@@ -19,8 +21,9 @@ class vtkMultiProcessController;
 
 namespace ElasticQuadPiece
 {
-/// What every rank needs to share the sweeps: the mesh, inputs and settings of SmoothMesh as
-/// rank 0 prepared them (merged, canonically numbered, oriented, sized).
+/// What a rank other than 0 needs to share the sweeps: its sub-mesh of the mesh rank 0
+/// prepared (merged, canonically numbered, oriented, sized), its inputs there, its share and
+/// the settings (SmoothMesh with a SweepShare).
 struct SweepJob
 {
   ElasticQuad::QuadMesh Mesh;
@@ -28,6 +31,7 @@ struct SweepJob
   std::vector<double> Size;
   std::vector<std::uint8_t> Movable;
   ElasticQuad::SmoothingSettings Settings;
+  ElasticQuad::SweepShare Share;
 };
 
 /// Rank 0 receives every rank's piece (its own moved in first), each rank's error ("" when
@@ -37,12 +41,17 @@ void GatherPieces(vtkMultiProcessController* controller, InputPiece& local,
   const std::string& localError, std::vector<ElasticQuad::MeshPiece>& pieces,
   std::vector<std::string>& errors, int& pointType);
 
-/// Rank 0, once per run: tells every rank whether the sweeps are shared and, when `mesh` is
-/// given, broadcasts the job. Every other rank calls ReceiveSweepJob once, after
-/// GatherPieces: true when a job came (then in `job`).
-void BroadcastSweepJob(vtkMultiProcessController* controller, const ElasticQuad::QuadMesh* mesh,
-  const std::vector<ElasticQuad::Vector2>& positions, const std::vector<double>& size,
-  const std::vector<std::uint8_t>& movable, const ElasticQuad::SmoothingSettings& settings);
+/// Rank 0, once per run: tells every rank whether the sweeps are shared (`settings` given:
+/// then with these settings, and SendSubMeshJob follows to every rank). Every other rank
+/// calls ReceiveSweepJob once, after GatherPieces: true when a job came (then in `job`).
+void AnnounceSweepJobs(
+  vtkMultiProcessController* controller, const ElasticQuad::SmoothingSettings* settings);
+/// Rank 0, after AnnounceSweepJobs with settings: rank `rank`'s job (PrepareSubMeshJobs).
+void SendSubMeshJob(
+  vtkMultiProcessController* controller, int rank, const ElasticQuad::SubMeshJob& job);
+/// Rank 0, instead of SendSubMeshJob when it could not make rank `rank`'s job: that rank's
+/// ReceiveSweepJob throws (after AnnounceSweepJobs said a job comes).
+void SendNoSubMeshJob(vtkMultiProcessController* controller, int rank);
 /// `announced` is set as soon as rank 0's header says whether a job comes, so a caller that
 /// catches an exception from the rest still knows it (the ranks then vote on the job).
 bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool& announced);

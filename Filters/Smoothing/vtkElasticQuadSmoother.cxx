@@ -214,8 +214,8 @@ std::string Attempt(Stage&& stage)
 }
 
 // A distributed run, on every rank: every rank's piece to rank 0, the whole mesh smoothed
-// there once (the sweeps shared by the ranks when they can be), each rank's share of the
-// result back; the serial result on any number of ranks (Mesh/MergePieces.h). Returns this
+// there once (the sweeps shared by the ranks when they can be, each other rank on its own
+// sub-mesh), each rank's share of the result back; the serial result on any number of ranks (Mesh/MergePieces.h). Returns this
 // rank's piece (Pieces[0]), the run's report and, on rank 0, the warnings; or the error every
 // rank reports. Each stage that ends in a collective ends in a vote (AgreeOnError) first, so
 // a rank that fails cannot leave the others waiting: the pieces read, the sweep job received,
@@ -254,7 +254,7 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
         error = Attempt([&]() {
           OnFilterSMP(filter, [&]() {
             SmoothMesh(job.Mesh, job.Size, job.Movable, job.Settings, SharedSweepsFor(me),
-              progress.AfterSweep, job.Positions, &ranks, progress.InStages);
+              progress.AfterSweep, job.Positions, &ranks, progress.InStages, &job.Share);
           });
         });
         AgreeOnError(controller, error); // rank 0 sends the verdict with the results
@@ -274,13 +274,29 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
                                          const std::vector<std::uint8_t>& movable,
                                          const SmoothingSettings& settings) -> RankLink* {
     const bool share = CanShareSweeps(movable, settings);
-    BroadcastSweepJob(controller, share ? &mesh : nullptr, positions, size, movable, settings);
+    AnnounceSweepJobs(controller, share ? &settings : nullptr);
     told = true;
     if (!share)
     {
       return nullptr;
     }
-    const std::string verdict = AgreeOnError(controller, ""); // did every rank get the job?
+    // Each rank its own sub-mesh, made and sent one at a time (Solve/SweepShare.h). A rank
+    // that hears of no job (rank 0 failed while making them) gets an empty header instead,
+    // so none is left waiting; the vote then ends the run.
+    int sent = 0;
+    const std::string failure = Attempt([&]() {
+      PrepareSubMeshJobs(mesh, positions, size, movable, settings, SMPFor,
+        controller->GetNumberOfProcesses(), [&](int rank, const SubMeshJob& job) {
+          SendSubMeshJob(controller, rank, job);
+          sent = rank;
+        });
+    });
+    for (int rank = sent + 1; rank < controller->GetNumberOfProcesses(); ++rank)
+    {
+      SendNoSubMeshJob(controller, rank);
+    }
+    const std::string verdict = AgreeOnError(controller,
+      failure.empty() ? "" : "rank 0: failed while preparing the sub-meshes: " + failure);
     if (!verdict.empty())
     {
       throw AgreedFailure(verdict);
@@ -298,7 +314,7 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
   auto release = [&](const std::string& message) {
     if (!told)
     {
-      BroadcastSweepJob(controller, nullptr, {}, {}, {}, SmoothingSettings());
+      AnnounceSweepJobs(controller, nullptr);
     }
     SendResults(controller, run.Pieces, run.Report, message);
   };

@@ -1,10 +1,13 @@
-// Sweeps.h with a RankLink, Solve/SweepPartition.h: the sweeps shared by 2-4 ranks (threads
-// linked through a mailbox here, MPI in the filter) give the serial result bit for bit, on
-// random valid, tangled and quad-dominant meshes and on meshes large enough that the quality
-// objective's blocks are shared too; the ranks really exchange, and all stop together.
+// Sweeps.h with a RankLink, Solve/SweepPartition.h, Solve/SweepShare.h: the sweeps shared by
+// 2-4 ranks (threads linked through a mailbox here, MPI in the filter), rank 0 on the whole
+// mesh and every other rank on its own sub-mesh as the filter runs them, give the serial
+// result bit for bit, on random valid, tangled and quad-dominant meshes and on meshes large
+// enough that the quality objective's blocks are shared too; the sub-meshes hold about their
+// rank's share only; the ranks really exchange, and all stop together.
 #include "Quality/StoppingRule.h"
 #include "Solve/BoundarySliding.h"
 #include "Solve/SweepPartition.h"
+#include "Solve/SweepShare.h"
 #include "Solve/Sweeps.h"
 #include "Untangle/Untangling.h"
 
@@ -109,20 +112,48 @@ struct RankOutcome
   SmoothingResult Result;
 };
 
-// Runs SmoothMesh on `ranks` linked threads (one worker thread each); returns every rank's
-// outcome and the number of messages they sent.
+// The sub-mesh jobs of ranks 1 .. ranks - 1 (index 0 left empty), as the filter's rank 0
+// makes them.
+std::vector<SubMeshJob> SubMeshJobs(
+  const Problem& problem, const SmoothingSettings& settings, int ranks)
+{
+  std::vector<SubMeshJob> jobs(ranks);
+  PrepareSubMeshJobs(problem.Mesh, problem.Positions, problem.Size, problem.Movable, settings,
+    SerialFor, ranks, [&](int rank, SubMeshJob& job) { jobs[rank] = std::move(job); });
+  return jobs;
+}
+
+// Runs SmoothMesh on `ranks` linked threads (one worker thread each), rank 0 on the whole
+// mesh and the others on their sub-meshes; returns every rank's outcome (the positions of
+// rank 0 only) and the number of messages they sent.
 std::vector<RankOutcome> RunShared(
   const Problem& problem, const SmoothingSettings& settings, int ranks, long& messages)
 {
+  std::vector<SubMeshJob> jobs = SubMeshJobs(problem, settings, ranks);
+  std::vector<QuadMesh> subMeshes(ranks);
+  for (int r = 1; r < ranks; ++r)
+  {
+    QuadMeshOrError built = BuildQuadMesh(jobs[r].NumberOfPoints, jobs[r].Quads, jobs[r].Triangles);
+    EXPECT_EQ(built.Error, "") << "rank " << r;
+    subMeshes[r] = std::move(built.Mesh);
+  }
   Hub hub(ranks);
-  std::vector<RankOutcome> outcomes(ranks, RankOutcome{ problem.Positions, {} });
+  std::vector<RankOutcome> outcomes(ranks, RankOutcome{ {}, {} });
+  outcomes[0].Positions = problem.Positions;
   std::vector<std::thread> threads;
   for (int r = 0; r < ranks; ++r)
   {
     threads.emplace_back([&, r] {
       ThreadLink link(hub, r, ranks);
-      outcomes[r].Result = SmoothMesh(problem.Mesh, problem.Size, problem.Movable, settings,
-        SerialFor, nullptr, outcomes[r].Positions, &link);
+      if (r == 0)
+      {
+        outcomes[r].Result = SmoothMesh(problem.Mesh, problem.Size, problem.Movable, settings,
+          SerialFor, nullptr, outcomes[r].Positions, &link);
+        return;
+      }
+      SubMeshJob& job = jobs[r];
+      outcomes[r].Result = SmoothMesh(subMeshes[r], job.Size, job.Movable, settings, SerialFor,
+        nullptr, job.Positions, &link, {}, &job.Share);
     });
   }
   for (std::thread& thread : threads)
@@ -196,6 +227,47 @@ TEST(SharedSweeps, SharedObjectiveBlocksGiveTheSerialBits)
   // 2-4 ranks every rank sums some of them. The defaults only (the quality stop is what
   // reads the blocks).
   ExpectSerialBits(LargeGrid(120), 1);
+}
+
+TEST(SharedSweeps, ASubMeshHoldsItsRanksShareAndLittleMore)
+{
+  // 14,641 vertices. A rank's sub-mesh: its members, its objective blocks' vertices (4,096
+  // each, so at 4 ranks a block reaches past the rank's share of 3,660) and one ring of
+  // cells around them; in the whole mesh's order, with its positions, sizes and mask.
+  const Problem problem = LargeGrid(120);
+  const Index whole = problem.Mesh.NumberOfPoints;
+  SmoothingSettings settings = Configurations()[0].second;
+  settings.Untangle = false; // the jobs' positions are then the input's
+  for (const int ranks : { 2, 4 })
+  {
+    const std::vector<SubMeshJob> jobs = SubMeshJobs(problem, settings, ranks);
+    for (int r = 1; r < ranks; ++r)
+    {
+      const SubMeshJob& job = jobs[r];
+      const std::string what = std::to_string(ranks) + " ranks, rank " + std::to_string(r);
+      EXPECT_GT(job.NumberOfPoints, whole / ranks) << what;
+      EXPECT_LT(job.NumberOfPoints, whole * (1.0 / ranks + 0.15)) << what; // 0.36 at 4
+      ASSERT_EQ(job.WholeMeshVertex.size(), static_cast<std::size_t>(job.NumberOfPoints));
+      EXPECT_TRUE(std::adjacent_find(job.WholeMeshVertex.begin(), job.WholeMeshVertex.end(),
+                    std::greater_equal<Index>()) == job.WholeMeshVertex.end())
+        << what;
+      for (Index v = 0; v < job.NumberOfPoints; ++v)
+      {
+        const Index w = job.WholeMeshVertex[v];
+        ASSERT_EQ(job.Positions[v], problem.Positions[w]) << what;
+        ASSERT_EQ(job.Size[v], problem.Size[w]) << what;
+        ASSERT_EQ(job.Movable[v], problem.Movable[w]) << what;
+      }
+      // Every member is in the sub-mesh with all its cells: as many as in the whole mesh.
+      QuadMeshOrError built = BuildQuadMesh(job.NumberOfPoints, job.Quads, job.Triangles);
+      ASSERT_EQ(built.Error, "");
+      for (const Index u : job.Share.Partition.Owned[r])
+      {
+        ASSERT_EQ(built.Mesh.NumberOfQuadsAt(u),
+          problem.Mesh.NumberOfQuadsAt(job.WholeMeshVertex[u])) << what;
+      }
+    }
+  }
 }
 
 TEST(SharedSweeps, AnAbortOnOneRankStopsEveryRank)

@@ -18,8 +18,9 @@ cut = RedistributeDataSet(Input=GenerateGlobalIds(Input=XMLPolyDataReader(FileNa
 cut.UpdatePipeline()
 smoother = ElasticQuadSmoother(Input=cut, NumberOfThreads=threads)  # noqa: F821
 if sweeps > 0:
-    smoother.MaxSweeps = sweeps
-    smoother.QualityPatience = 0
+    # By their XML names: the Python names come from the labels.
+    smoother.SetPropertyWithName("MaximumNumberOfSweeps", sweeps)
+    smoother.SetPropertyWithName("QualityPatience", 0)
 start = time.time()
 smoother.UpdatePipeline()
 wall = time.time() - start

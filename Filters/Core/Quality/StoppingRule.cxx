@@ -103,9 +103,59 @@ int ObjectiveCellRank(const QuadMesh& mesh, std::size_t c, int ranks)
   return ShareOwner(SmallestCorner(mesh, c - c % ObjectiveBlockSize), ranks, mesh.NumberOfPoints);
 }
 
-QualityObjective::QualityObjective(const QuadMesh& mesh, const std::vector<double>& size)
+ObjectiveShare ShareObjective(const QuadMesh& mesh, int rank, int ranks,
+  const std::vector<Index>& localVertex, const std::vector<Index>& localCell)
+{
+  ObjectiveShare share;
+  const std::size_t numberOfCells = mesh.Quads.size() + mesh.Triangles.size();
+  share.VertexBlocks = NumberOfBlocks(static_cast<std::size_t>(mesh.NumberOfPoints));
+  share.CellBlocks = NumberOfBlocks(numberOfCells);
+  share.Edges = static_cast<Index>(mesh.NumberOfEdges());
+  share.Cells = static_cast<Index>(numberOfCells);
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    share.GrowthPairs += OppositeNeighbourPairs(mesh, v).empty() ? 0 : 2;
+  }
+  for (Index block = 0; block < share.VertexBlocks; ++block)
+  {
+    if (ObjectiveVertexRank(mesh, block * ObjectiveBlockSize, ranks) != rank)
+    {
+      continue;
+    }
+    share.VertexBlockIds.push_back(block);
+    const Index end = std::min<Index>((block + 1) * ObjectiveBlockSize, mesh.NumberOfPoints);
+    for (Index v = block * ObjectiveBlockSize; v < end; ++v)
+    {
+      if (mesh.IsUsed(v))
+      {
+        share.BlockVertices.push_back(localVertex[v]);
+      }
+    }
+    share.VertexBlockOffsets.push_back(static_cast<Index>(share.BlockVertices.size()));
+  }
+  for (Index block = 0; block < share.CellBlocks; ++block)
+  {
+    if (ObjectiveCellRank(mesh, static_cast<std::size_t>(block) * ObjectiveBlockSize, ranks) != rank)
+    {
+      continue;
+    }
+    share.CellBlockIds.push_back(block);
+    const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
+    const std::size_t end = std::min(begin + ObjectiveBlockSize, numberOfCells);
+    for (std::size_t c = begin; c < end; ++c)
+    {
+      share.BlockCells.push_back(localCell[c]);
+    }
+    share.CellBlockOffsets.push_back(static_cast<Index>(share.BlockCells.size()));
+  }
+  return share;
+}
+
+QualityObjective::QualityObjective(
+  const QuadMesh& mesh, const std::vector<double>& size, const ObjectiveShare* share)
   : Mesh(mesh)
   , Size(size)
+  , Share(share)
 {
   this->OppositeOfFirst.assign(mesh.NumberOfPoints, 0);
   for (Index v = 0; v < mesh.NumberOfPoints; ++v)
@@ -146,83 +196,126 @@ double QualityObjective::EvaluateAt(const std::vector<Point>& positions, bool& a
 {
   const QuadMesh& mesh = this->Mesh;
   const std::vector<double>& size = this->Size;
-  // Per block of vertices: the edges from each vertex to its higher neighbours (so every
-  // edge once, in ForEachEdge's order within the block) and each vertex's growth pairs.
-  const Index vertexBlocks = NumberOfBlocks(static_cast<std::size_t>(mesh.NumberOfPoints));
-  std::vector<double> sizeErrors(vertexBlocks, 0.0);
-  std::vector<double> growthErrors(vertexBlocks, 0.0);
-  parallelFor(vertexBlocks, [&](Index firstBlock, Index endBlock) {
-    for (Index block = firstBlock; block < endBlock; ++block)
+  const ObjectiveShare* share = this->Share;
+  // Vertex v's terms: the edges to its higher neighbours (so every edge once, in
+  // ForEachEdge's order within a block) and its growth pairs.
+  auto addVertexTerms = [&](Index v, double& sizeError, double& growthError) {
+    auto addGrowth = [&](Index a, Index c) {
+      growthError += std::abs(
+        GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
+    };
+    const Index* around = mesh.Neighbours.data() + mesh.NeighbourOffsets[v];
+    const Index count = mesh.NumberOfNeighboursOf(v);
+    for (Index n = 0; n < count; ++n)
     {
-      if (!SumsVertexBlock(mesh, block, ranks))
+      if (around[n] > v)
       {
-        continue;
+        sizeError += SideSizeError(positions[v], positions[around[n]], size[v], size[around[n]]);
       }
-      const Index begin = block * ObjectiveBlockSize;
-      const Index end = std::min<Index>(begin + ObjectiveBlockSize, mesh.NumberOfPoints);
-      double sizeError = 0.0;
-      double growthError = 0.0;
-      auto addGrowth = [&](Index a, Index v, Index c) {
-        growthError += std::abs(
-          GrowthSlopeError(positions[a], positions[v], positions[c], size[a], size[v], size[c]));
-      };
-      for (Index v = begin; v < end; ++v)
-      {
-        const Index* around = mesh.Neighbours.data() + mesh.NeighbourOffsets[v];
-        const Index count = mesh.NumberOfNeighboursOf(v);
-        for (Index n = 0; n < count; ++n)
-        {
-          if (around[n] > v)
-          {
-            sizeError += SideSizeError(positions[v], positions[around[n]], size[v], size[around[n]]);
-          }
-        }
-        const int opposite = this->OppositeOfFirst[v];
-        if (opposite != 0)
-        {
-          // The pairs in OppositeNeighbourPairs' order: the first neighbour's, then the other
-          // two ascending, so the sum is the same as over its list.
-          const int first = opposite == 1 ? 2 : 1;
-          const int second = opposite == 3 ? 2 : 3;
-          addGrowth(around[0], v, around[opposite]);
-          addGrowth(around[first], v, around[second]);
-        }
-      }
-      sizeErrors[block] = sizeError;
-      growthErrors[block] = growthError;
     }
-  });
+    const int opposite = this->OppositeOfFirst[v];
+    if (opposite != 0)
+    {
+      // The pairs in OppositeNeighbourPairs' order: the first neighbour's, then the other
+      // two ascending, so the sum is the same as over its list.
+      const int first = opposite == 1 ? 2 : 1;
+      const int second = opposite == 3 ? 2 : 3;
+      addGrowth(around[0], around[opposite]);
+      addGrowth(around[first], around[second]);
+    }
+  };
   // The cells: quads, then the triangles of a quad-dominant mesh (TriangleDistortion).
   const std::size_t numberOfQuads = mesh.Quads.size();
-  const std::size_t numberOfCells = numberOfQuads + mesh.Triangles.size();
-  const Index cellBlocks = NumberOfBlocks(numberOfCells);
+  auto addCellTerms = [&](std::size_t c, double& shapeError, bool& inverted) {
+    const CellShapeValue shape = c < numberOfQuads
+      ? CellShape(positions, mesh.Quads[c])
+      : CellShape(positions, mesh.Triangles[c - numberOfQuads]);
+    inverted = inverted || shape.Inverted;
+    // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
+    shapeError += std::sqrt(std::max(0.0, 0.5 * shape.Distortion));
+  };
+  const std::size_t numberOfCells =
+    share ? static_cast<std::size_t>(share->Cells) : numberOfQuads + mesh.Triangles.size();
+  const Index vertexBlocks = share
+    ? share->VertexBlocks
+    : NumberOfBlocks(static_cast<std::size_t>(mesh.NumberOfPoints));
+  const Index cellBlocks = share ? share->CellBlocks : NumberOfBlocks(numberOfCells);
+  std::vector<double> sizeErrors(vertexBlocks, 0.0);
+  std::vector<double> growthErrors(vertexBlocks, 0.0);
   std::vector<double> shapeErrors(cellBlocks, 0.0);
   std::vector<std::uint8_t> invertedIn(cellBlocks, 0);
-  parallelFor(cellBlocks, [&](Index firstBlock, Index endBlock) {
-    for (Index block = firstBlock; block < endBlock; ++block)
-    {
-      if (!SumsCellBlock(mesh, static_cast<std::size_t>(block), ranks))
+  if (share)
+  {
+    const Index summed = static_cast<Index>(share->VertexBlockIds.size());
+    parallelFor(summed, [&](Index first, Index end) {
+      for (Index b = first; b < end; ++b)
       {
-        continue;
+        double sizeError = 0.0;
+        double growthError = 0.0;
+        for (Index n = share->VertexBlockOffsets[b]; n < share->VertexBlockOffsets[b + 1]; ++n)
+        {
+          addVertexTerms(share->BlockVertices[n], sizeError, growthError);
+        }
+        sizeErrors[share->VertexBlockIds[b]] = sizeError;
+        growthErrors[share->VertexBlockIds[b]] = growthError;
       }
-      const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
-      const std::size_t end = std::min(begin + ObjectiveBlockSize, numberOfCells);
-      double shapeError = 0.0;
-      bool inverted = false;
-      for (std::size_t c = begin; c < end; ++c)
+    });
+    const Index summedCells = static_cast<Index>(share->CellBlockIds.size());
+    parallelFor(summedCells, [&](Index first, Index end) {
+      for (Index b = first; b < end; ++b)
       {
-        const CellShapeValue shape = c < numberOfQuads
-          ? CellShape(positions, mesh.Quads[c])
-          : CellShape(positions, mesh.Triangles[c - numberOfQuads]);
-        const double distortion = shape.Distortion;
-        inverted = inverted || shape.Inverted;
-        // D >= 0 in exact arithmetic (AM-GM); rounding can give -1e-16 on a perfect square.
-        shapeError += std::sqrt(std::max(0.0, 0.5 * distortion));
+        double shapeError = 0.0;
+        bool inverted = false;
+        for (Index n = share->CellBlockOffsets[b]; n < share->CellBlockOffsets[b + 1]; ++n)
+        {
+          addCellTerms(static_cast<std::size_t>(share->BlockCells[n]), shapeError, inverted);
+        }
+        shapeErrors[share->CellBlockIds[b]] = shapeError;
+        invertedIn[share->CellBlockIds[b]] = inverted ? 1 : 0;
       }
-      shapeErrors[block] = shapeError;
-      invertedIn[block] = inverted ? 1 : 0;
-    }
-  });
+    });
+  }
+  else
+  {
+    parallelFor(vertexBlocks, [&](Index firstBlock, Index endBlock) {
+      for (Index block = firstBlock; block < endBlock; ++block)
+      {
+        if (!SumsVertexBlock(mesh, block, ranks))
+        {
+          continue;
+        }
+        const Index begin = block * ObjectiveBlockSize;
+        const Index end = std::min<Index>(begin + ObjectiveBlockSize, mesh.NumberOfPoints);
+        double sizeError = 0.0;
+        double growthError = 0.0;
+        for (Index v = begin; v < end; ++v)
+        {
+          addVertexTerms(v, sizeError, growthError);
+        }
+        sizeErrors[block] = sizeError;
+        growthErrors[block] = growthError;
+      }
+    });
+    parallelFor(cellBlocks, [&](Index firstBlock, Index endBlock) {
+      for (Index block = firstBlock; block < endBlock; ++block)
+      {
+        if (!SumsCellBlock(mesh, static_cast<std::size_t>(block), ranks))
+        {
+          continue;
+        }
+        const std::size_t begin = static_cast<std::size_t>(block) * ObjectiveBlockSize;
+        const std::size_t end = std::min(begin + ObjectiveBlockSize, numberOfCells);
+        double shapeError = 0.0;
+        bool inverted = false;
+        for (std::size_t c = begin; c < end; ++c)
+        {
+          addCellTerms(c, shapeError, inverted);
+        }
+        shapeErrors[block] = shapeError;
+        invertedIn[block] = inverted ? 1 : 0;
+      }
+    });
+  }
   if (ranks)
   {
     // Every slot was filled on one rank and is 0 on the others: the sums are exact.
@@ -244,8 +337,11 @@ double QualityObjective::EvaluateAt(const std::vector<Point>& positions, bool& a
   auto mean = [](double total, std::size_t count) {
     return count > 0 ? total / static_cast<double>(count) : 0.0;
   };
-  return mean(SumInOrder(sizeErrors), mesh.NumberOfEdges()) +
-    mean(SumInOrder(growthErrors), this->NumberOfGrowthPairs) * RadiansPerDegree +
+  const std::size_t edges = share ? static_cast<std::size_t>(share->Edges) : mesh.NumberOfEdges();
+  const std::size_t growthPairs =
+    share ? static_cast<std::size_t>(share->GrowthPairs) : this->NumberOfGrowthPairs;
+  return mean(SumInOrder(sizeErrors), edges) +
+    mean(SumInOrder(growthErrors), growthPairs) * RadiansPerDegree +
     mean(SumInOrder(shapeErrors), numberOfCells);
 }
 
@@ -257,8 +353,8 @@ bool OnPlateau(double windowFall, double totalFall, double plateau)
 template <typename Point>
 BestIterateKeeperOf<Point>::BestIterateKeeperOf(const QuadMesh& mesh,
   const std::vector<double>& size, int window, double plateau, const std::vector<Point>& start,
-  ParallelFor parallelFor, RankLink* ranks)
-  : Objective(mesh, size)
+  ParallelFor parallelFor, RankLink* ranks, const ObjectiveShare* share)
+  : Objective(mesh, size, share)
   , Window(std::max(1, window))
   , Plateau(plateau)
   , For(std::move(parallelFor))

@@ -50,11 +50,44 @@ inline constexpr Index ObjectiveBlockSize = 4096;
 int ObjectiveVertexRank(const QuadMesh& mesh, Index v, int ranks);
 int ObjectiveCellRank(const QuadMesh& mesh, std::size_t c, int ranks);
 
+/// A rank's part of the objective when it holds a sub-mesh of its own rather than the whole
+/// mesh (Solve/SweepShare.h): the blocks it sums (ObjectiveVertexRank, ObjectiveCellRank), by
+/// their numbers in the whole mesh, each with its vertices or cells in the sub-mesh's
+/// numbering, which keeps the whole mesh's order; and the whole mesh's counts. A block's terms
+/// are then the whole mesh's, summed in the same order: the same slots, the same bits.
+struct ObjectiveShare
+{
+  Index VertexBlocks = 0; ///< of the whole mesh
+  Index CellBlocks = 0;
+  Index Edges = 0;
+  Index GrowthPairs = 0;
+  Index Cells = 0;
+  /// The vertex blocks summed here, ascending, and each one's vertices (those some cell
+  /// uses: an unused vertex adds nothing), block b's at
+  /// BlockVertices[VertexBlockOffsets[b] .. VertexBlockOffsets[b + 1]).
+  std::vector<Index> VertexBlockIds;
+  std::vector<Index> VertexBlockOffsets{ 0 };
+  std::vector<Index> BlockVertices;
+  /// The same for the cell blocks, cells numbered quads first, then triangles.
+  std::vector<Index> CellBlockIds;
+  std::vector<Index> CellBlockOffsets{ 0 };
+  std::vector<Index> BlockCells;
+};
+
+/// `rank`'s ObjectiveShare of `mesh` (the whole mesh), for the sub-mesh whose vertex and cell
+/// numbers `localVertex` and `localCell` give (-1 off it; the sub-mesh must hold every cell
+/// around the vertices of its vertex blocks and every cell of its cell blocks).
+ObjectiveShare ShareObjective(const QuadMesh& mesh, int rank, int ranks,
+  const std::vector<Index>& localVertex, const std::vector<Index>& localCell);
+
 /// The objective above, for the whole mesh (smaller is better).
 class QualityObjective
 {
 public:
-  QualityObjective(const QuadMesh& mesh, const std::vector<double>& size);
+  /// With `share`, `mesh` is a rank's sub-mesh and only the share's blocks are summed there
+  /// (Evaluate then needs `ranks`).
+  QualityObjective(
+    const QuadMesh& mesh, const std::vector<double>& size, const ObjectiveShare* share = nullptr);
   double operator()(const std::vector<Vector2>& positions) const;
   /// The objective, and whether some cell is inverted (a corner with area <= 0). The sums
   /// run over fixed blocks of vertices and quads, each block's partial sum in its own slot,
@@ -76,6 +109,7 @@ private:
 
   const QuadMesh& Mesh;
   const std::vector<double>& Size;
+  const ObjectiveShare* Share;
   /// Per vertex, which of its four neighbours (1-3, in Neighbours order) is opposite the
   /// first one; 0 where the vertex is not a four-edge interior vertex. One byte instead of
   /// the two (before, center, after) triples it stands for: this lives all run.
@@ -97,10 +131,11 @@ class BestIterateKeeperOf
 public:
   /// `start` is the input (sweep 0); it is a candidate like any sweep. `window` >= 1 sweeps,
   /// `plateau` >= 0 (see OnPlateau). The objective is evaluated through `parallelFor`, and
-  /// with `ranks` shared by the ranks of a distributed run (QualityObjective::Evaluate).
+  /// with `ranks` shared by the ranks of a distributed run (QualityObjective::Evaluate), on a
+  /// rank's sub-mesh with its `share`.
   BestIterateKeeperOf(const QuadMesh& mesh, const std::vector<double>& size, int window,
     double plateau, const std::vector<Point>& start, ParallelFor parallelFor = SerialFor,
-    RankLink* ranks = nullptr);
+    RankLink* ranks = nullptr, const ObjectiveShare* share = nullptr);
   /// Records the positions after `sweep` (1, 2, ... in order); true when the best objective
   /// is on a plateau (OnPlateau over the last `window` sweeps). Never true while the best
   /// iterate has an inverted cell, nor within `window` sweeps of the first untangled best:

@@ -5,6 +5,7 @@
 #include "Solve/BoundarySliding.h"
 #include "Solve/OscillationDamping.h"
 #include "Solve/SweepPartition.h"
+#include "Solve/SweepShare.h"
 #include "Solve/VertexStep.h"
 
 #include <algorithm>
@@ -258,9 +259,9 @@ bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSet
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
-  RankLink* ranks, const StageProgress& progress)
+  RankLink* ranks, const StageProgress& progress, const SweepShare* share)
 {
-  if (ranks && !CanShareSweeps(movable, settings))
+  if ((ranks || share) && !CanShareSweeps(movable, settings))
   {
     throw std::invalid_argument("SmoothMesh: only coloured Gauss-Seidel sweeps without sliding "
                                 "vertices can be shared by ranks");
@@ -310,7 +311,11 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     };
   }
   const ParallelFor& loops = ranks ? guardedFor : parallelFor;
-  if (settings.Untangle) // does nothing on a mesh without inverted cells
+  if (share)
+  {
+    result.UntanglingSweeps = share->UntanglingSweeps; // rank 0 untangled the whole mesh
+  }
+  else if (settings.Untangle) // does nothing on a mesh without inverted cells
   {
     result.UntanglingSweeps =
       UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, loops, positions, report).Sweeps;
@@ -332,10 +337,18 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
       movableList.push_back(v);
     }
   }
-  const bool anyMovable = !movableList.empty() || !slider.Empty();
+  // A share's sub-mesh holds the whole mesh's movable vertices only where it sweeps or reads.
+  const bool anyMovable =
+    share ? share->VerticesPerSweep > 0 : !movableList.empty() || !slider.Empty();
   std::vector<std::vector<Index>> colorClasses;
   std::optional<SweepPartition> partition;
-  if (settings.Mode == SweepMode::ColoredGaussSeidel)
+  if (share)
+  {
+    std::vector<Index>().swap(movableList);
+    partition = share->Partition;
+    colorClasses = share->Partition.OwnedClasses; // only their number is read besides
+  }
+  else if (settings.Mode == SweepMode::ColoredGaussSeidel)
   {
     const std::vector<int> color = ColorMovableVertices(mesh, freeVertices);
     colorClasses = GroupByColor(color);
@@ -352,6 +365,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   {
     verticesPerSweep += static_cast<Index>(members.size());
   }
+  verticesPerSweep = share ? share->VerticesPerSweep : verticesPerSweep;
   SweepHeartbeat heartbeat(report, verticesPerSweep, settings.MaximumSweeps);
   const SweepState state{ mesh, size, settings, movableList, colorClasses, damping, ranks,
     partition ? &*partition : nullptr, heartbeat };
@@ -388,7 +402,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   if (settings.QualityPatience > 0)
   {
     keeper.emplace(mesh, size, settings.QualityPatience, settings.QualityPlateau, positions,
-      loops, ranks);
+      loops, ranks, share ? &share->Objective : nullptr);
   }
   VertexSprings sliderSprings;
   for (int sweep = 1; sweep <= settings.MaximumSweeps; ++sweep)

@@ -22,6 +22,8 @@
 
 namespace ElasticQuad
 {
+struct SweepShare; // Solve/SweepShare.h
+
 /// Told after every sweep (1-based) with the largest |t| / size of that sweep and, with
 /// QualityPatience, how far the quality rule has come towards its stop
 /// (BestIterateKeeper::PlateauProgress, 0 without it); returning false stops the run (abort)
@@ -71,10 +73,16 @@ struct SmoothingResult
 /// the end of that sweep, where every rank learns of it: that rank then rethrows its exception
 /// and every other one throws AnotherRankFailed (Base/RankLink.h), so no rank is left waiting
 /// for another.
+///
+/// With `share` too (a rank other than 0 of a distributed run, Solve/SweepShare.h): `mesh`,
+/// `size`, `movable` and `positions` are the rank's sub-mesh as PrepareSubMeshJobs made it
+/// (already untangled), and the rank sweeps the share's members and sums its objective
+/// blocks there; rank 0 runs on the whole mesh without a share.
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
-  RankLink* ranks = nullptr, const StageProgress& progress = {});
+  RankLink* ranks = nullptr, const StageProgress& progress = {},
+  const SweepShare* share = nullptr);
 
 /// Whether SmoothMesh can share these sweeps over ranks: coloured Gauss-Seidel (the other
 /// modes' orders of moves are not shared) without sliding vertices (their curves run
