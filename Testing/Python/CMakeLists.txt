@@ -74,9 +74,10 @@ set_tests_properties(Python.Plugin.gmsh PROPERTIES
 find_program(PVSERVER_EXECUTABLE pvserver)
 set(distributed_script "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py")
 # "slit": a grid cut by a slit, made by the script (two points at each place along the slit,
-# told apart by their global ids only).
+# told apart by their global ids only); "feature_line": a grid with a feature curve of line
+# cells from side to side, which the cut crosses.
 set(sample_meshes holdout_channel.vtp l_shape.vtp plate_with_hole.vtp rectangle_circle.vtp
-  two_holes.vtp slit)
+  two_holes.vtp slit feature_line)
 foreach (ranks IN ITEMS 2 3)
   elasticquad_python_test(Python.Distributed.pvbatch.mpi${ranks}
     "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np ${ranks}
@@ -84,11 +85,11 @@ foreach (ranks IN ITEMS 2 3)
     "${PROJECT_SOURCE_DIR}/Data" ${sample_meshes})
   set_tests_properties(Python.Distributed.pvbatch.mpi${ranks} PROPERTIES PROCESSORS 2)
 endforeach ()
-# 4 ranks (oversubscribed) on two of them: every rank sweeps a share.
+# 4 ranks (oversubscribed) on four of them: every rank sweeps a share on its own sub-mesh.
 elasticquad_python_test(Python.Distributed.pvbatch.mpi4
   "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 4
   "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
-  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp plate_with_hole.vtp)
+  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp plate_with_hole.vtp slit feature_line)
 set_tests_properties(Python.Distributed.pvbatch.mpi4 PROPERTIES PROCESSORS 2)
 # A surface mesh (the open pipe with its size field) on 2 ranks: rank 0 smooths it alone (the
 # surface sweeps are not shared), still the serial result bit for bit.

@@ -6,7 +6,8 @@ before the cut, the point data's global ids, numbering the points backwards (the
 merge joins points by them alone, and must not take its order from them; GenerateIds would also make it the active scalars in place of the "size" array, and
 both runs would then smooth to the mesh's own size). The mesh name "slit" is a grid cut by a
 slit (eqtest.make_slit_mesh: two points at each place along it, which only the global ids
-tell apart), made here. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
+tell apart), made here; "feature_line" a grid with a feature curve of line cells from side to
+side (eqtest.make_feature_line_mesh), which every cut crosses. Every way the data arrives is tried: the unstructured grid RedistributeDataSet
 makes, its surface as a vtkPolyData, the surface with a layer of ghost cells, and a .pvtp
 written in parallel and read back. The same mesh without global ids must be refused (empty
 output, and under pvbatch the error naming the missing ids). With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
@@ -60,8 +61,10 @@ def prepare_input(path, folder, split):
     """The mesh at `path` (or the slit mesh for "slit") with an "Ids" point array added as
     its global ids, and with `split` every fifth quad split along its diagonal from its first
     point, written to `folder`; returns the new path and the split quads' point ids."""
-    if os.path.basename(path) == "slit":
-        mesh = eqtest.make_slit_mesh()[0]
+    if os.path.basename(path) in ("slit", "feature_line"):
+        made = {"slit": lambda: eqtest.make_slit_mesh()[0],
+                "feature_line": eqtest.make_feature_line_mesh}
+        mesh = made[os.path.basename(path)]()
         mesh.GetPointData().RemoveArray("GlobalIds")
         path += ".vtp"
     else:

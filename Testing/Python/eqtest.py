@@ -152,6 +152,23 @@ def make_slit_mesh(nx=12, ny=8, slit=(3, 9), row=4):
     return mesh, sorted(upper.values())
 
 
+def make_feature_line_mesh(nx=16, ny=10, row=5):
+    """An nx x ny grid as make_slit_mesh makes it, without the slit, with a feature curve:
+    line cells along y = row from one side to the other, which hold their points where they
+    are (the filter pins the points of line cells). Cut over the ranks, the curve runs through
+    every rank's piece."""
+    from vtkmodules.vtkCommonDataModel import vtkCellArray as Cells
+
+    mesh = make_slit_mesh(nx, ny, (0, 0), row)[0]
+    lines = Cells()
+    first = row * (nx + 1)
+    for i in range(nx):
+        lines.InsertNextCell(2, [first + i, first + i + 1])
+    mesh.SetLines(lines)
+    return mesh
+
+
+
 def write_mesh(directory=None, active_scalars=None):
     """Write make_mesh() as .vtp and return its path; `active_scalars` names the point array
     to make the active scalars (as the sample meshes of Data/ have "size"), if any."""
