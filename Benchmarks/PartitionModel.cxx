@@ -1,12 +1,15 @@
 // The communication of shared sweeps (Solve/SweepPartition.h) on a benchmark mesh, for 2 to
 // 64 ranks, counted from the partition itself (no MPI needed): per rank and sweep, the
 // vertices it sweeps, the positions it sends after the colour classes, the messages and the
-// ranks it talks to. BENCHMARKS.md "Distributed" builds its scale model on these counts.
+// ranks it talks to; and, once per run, the sub-mesh each rank but 0 receives
+// (Solve/SweepShare.h): its vertices, its halo and the bytes of its job. BENCHMARKS.md
+// "Distributed" builds its scale model on these counts.
 // Usage: ElasticQuadPartitionModel VERTICES [RANKS...]   (default ranks 2 4 8 16 32 64)
 #include "GradedQuadMesh.h"
 
 #include "Mesh/MergePieces.h"
 #include "Solve/SweepPartition.h"
+#include "Solve/SweepShare.h"
 #include "Solve/Sweeps.h"
 
 #include <algorithm>
@@ -15,6 +18,40 @@
 #include <vector>
 
 using namespace ElasticQuad;
+
+namespace
+{
+// The bytes SendSubMeshJob (Filters/Smoothing/PieceExchange.cxx) sends for `job`: a header
+// of 4 longs, 9 counts and each list with its length, the cells, 3 doubles and a byte per
+// vertex.
+long JobBytes(const SubMeshJob& job)
+{
+  long indices = 9;
+  auto lists = [&](const std::vector<std::vector<Index>>& all) {
+    indices += 1;
+    for (const std::vector<Index>& list : all)
+    {
+      indices += 1 + static_cast<long>(list.size());
+    }
+  };
+  const SweepPartition& partition = job.Share.Partition;
+  lists(partition.OwnedClasses);
+  for (const auto* byClass : { &partition.Send, &partition.Receive })
+  {
+    indices += 1;
+    for (const std::vector<std::vector<Index>>& byRank : *byClass)
+    {
+      lists(byRank);
+    }
+  }
+  const ObjectiveShare& objective = job.Share.Objective;
+  lists({ partition.Owned[partition.Rank], objective.VertexBlockIds,
+    objective.VertexBlockOffsets, objective.BlockVertices, objective.CellBlockIds,
+    objective.CellBlockOffsets, objective.BlockCells });
+  return 32 + 4 * (indices - 1) + 16 * static_cast<long>(job.Quads.size()) + // no count for
+    12 * static_cast<long>(job.Triangles.size()) + 25 * static_cast<long>(job.NumberOfPoints); // the 7
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -89,6 +126,40 @@ int main(int argc, char* argv[])
     }
     std::printf("| %d | %ld / %ld | %ld / %ld | %.3f | %ld | %ld |\n", ranks, sweptMax,
       sweptSum / ranks, sentMax, sentSum / ranks, ratioMax, messagesMax, neighboursMax);
+  }
+  // The sub-meshes, as the filter's rank 0 makes them for the default run.
+  std::vector<Vector2> positions(mesh.NumberOfPoints);
+  for (Index v = 0; v < mesh.NumberOfPoints; ++v)
+  {
+    positions[v] = Vector2(merged.Points[v].x(), merged.Points[v].y());
+  }
+  const std::vector<double> size(mesh.NumberOfPoints, 1.0);
+  SmoothingSettings settings;
+  settings.Mode = SweepMode::ColoredGaussSeidel;
+  std::printf("\nSub-meshes (ranks 1 ..; rank 0 keeps the whole mesh), once per run:\n");
+  std::printf("| ranks | sub-mesh vertices (max / mean) | max vs whole | halo vertices (max) | "
+              "job bytes (max) |\n");
+  std::printf("|---:|---:|---:|---:|---:|\n");
+  for (const int ranks : rankCounts)
+  {
+    long verticesMax = 0, verticesSum = 0, haloMax = 0, bytesMax = 0;
+    PrepareSubMeshJobs(mesh, positions, size, movable, settings, SerialFor, ranks,
+      [&](int rank, SubMeshJob& job) {
+        verticesMax = std::max<long>(verticesMax, job.NumberOfPoints);
+        verticesSum += job.NumberOfPoints;
+        // The halo: the vertices outside the rank's share of the numbers (ShareOwner).
+        const std::int64_t first = (static_cast<std::int64_t>(rank) * mesh.NumberOfPoints +
+                                     ranks - 1) / ranks;
+        const std::int64_t end =
+          (static_cast<std::int64_t>(rank + 1) * mesh.NumberOfPoints + ranks - 1) / ranks;
+        const long inShare = static_cast<long>(std::count_if(job.WholeMeshVertex.begin(),
+          job.WholeMeshVertex.end(), [&](Index w) { return w >= first && w < end; }));
+        haloMax = std::max<long>(haloMax, job.NumberOfPoints - inShare);
+        bytesMax = std::max(bytesMax, JobBytes(job));
+      });
+    std::printf("| %d | %ld / %ld | %.3f | %ld | %ld |\n", ranks, verticesMax,
+      verticesSum / (ranks - 1), static_cast<double>(verticesMax) / mesh.NumberOfPoints, haloMax,
+      bytesMax);
   }
   return 0;
 }

@@ -41,7 +41,10 @@ enum Tag : int
   ResultSummary,
   JobHeader,
   JobIndices,
-  JobValues,
+  JobQuads,
+  JobTriangles,
+  JobPositions,
+  JobSize,
   JobMovable
 };
 
@@ -276,20 +279,44 @@ private:
 };
 } // namespace
 
+// A sub-mesh job's cells and positions travel straight from their arrays, without a copy:
+// rank 0 holds the whole mesh while it sends.
+static_assert(sizeof(ElasticQuad::Quad) == 4 * sizeof(Index) &&
+    sizeof(ElasticQuad::Triangle) == 3 * sizeof(Index) &&
+    sizeof(ElasticQuad::Vector2) == 2 * sizeof(double),
+  "cells and positions must be packed arrays of their scalars");
+
+template <typename Cell>
+void SendCells(vtkMultiProcessController* controller, const std::vector<Cell>& cells, int to, int tag)
+{
+  if (!cells.empty())
+  {
+    controller->Send(reinterpret_cast<const Index*>(cells.data()),
+      static_cast<vtkIdType>(sizeof(Cell) / sizeof(Index) * cells.size()), to, tag);
+  }
+}
+
+template <typename Cell>
+void ReceiveCells(
+  vtkMultiProcessController* controller, std::vector<Cell>& cells, std::size_t count, int tag)
+{
+  cells.resize(count);
+  if (count > 0)
+  {
+    controller->Receive(reinterpret_cast<Index*>(cells.data()),
+      static_cast<vtkIdType>(sizeof(Cell) / sizeof(Index) * count), 0, tag);
+  }
+}
+
 void SendSubMeshJob(
   vtkMultiProcessController* controller, int rank, const ElasticQuad::SubMeshJob& job)
 {
   const ElasticQuad::SweepShare& share = job.Share;
   const ElasticQuad::SweepPartition& partition = share.Partition;
   const ElasticQuad::ObjectiveShare& objective = share.Objective;
-  std::vector<Index> stream = { job.NumberOfPoints, static_cast<Index>(job.Quads.size()),
-    static_cast<Index>(job.Triangles.size()), share.VerticesPerSweep, share.UntanglingSweeps,
-    partition.Rank, partition.NumberOfRanks, objective.VertexBlocks, objective.CellBlocks,
-    objective.Edges, objective.GrowthPairs, objective.Cells };
-  const std::vector<Index> quads = FlatCells(job.Quads);
-  stream.insert(stream.end(), quads.begin(), quads.end());
-  const std::vector<Index> triangles = FlatCells(job.Triangles);
-  stream.insert(stream.end(), triangles.begin(), triangles.end());
+  std::vector<Index> stream = { share.VerticesPerSweep, share.UntanglingSweeps, partition.Rank,
+    partition.NumberOfRanks, objective.VertexBlocks, objective.CellBlocks, objective.Edges,
+    objective.GrowthPairs, objective.Cells };
   AppendLists(stream, partition.OwnedClasses);
   for (const auto* lists : { &partition.Send, &partition.Receive })
   {
@@ -306,24 +333,25 @@ void SendSubMeshJob(
   {
     AppendList(stream, *list);
   }
-  std::vector<double> values(3 * job.Positions.size());
-  for (std::size_t v = 0; v < job.Positions.size(); ++v)
-  {
-    values[2 * v] = job.Positions[v].x();
-    values[2 * v + 1] = job.Positions[v].y();
-    values[2 * job.Positions.size() + v] = job.Size[v];
-  }
-  long header[2] = { static_cast<long>(stream.size()), static_cast<long>(job.NumberOfPoints) };
-  controller->Send(header, 2, rank, JobHeader);
+  long header[4] = { static_cast<long>(stream.size()), static_cast<long>(job.NumberOfPoints),
+    static_cast<long>(job.Quads.size()), static_cast<long>(job.Triangles.size()) };
+  controller->Send(header, 4, rank, JobHeader);
   SendVector(controller, stream, rank, JobIndices);
-  SendVector(controller, values, rank, JobValues);
+  SendCells(controller, job.Quads, rank, JobQuads);
+  SendCells(controller, job.Triangles, rank, JobTriangles);
+  if (!job.Positions.empty())
+  {
+    controller->Send(reinterpret_cast<const double*>(job.Positions.data()),
+      static_cast<vtkIdType>(2 * job.Positions.size()), rank, JobPositions);
+  }
+  SendVector(controller, job.Size, rank, JobSize);
   SendVector(controller, job.Movable, rank, JobMovable);
 }
 
 void SendNoSubMeshJob(vtkMultiProcessController* controller, int rank)
 {
-  long header[2] = { -1, 0 };
-  controller->Send(header, 2, rank, JobHeader);
+  long header[4] = { -1, 0, 0, 0 };
+  controller->Send(header, 4, rank, JobHeader);
 }
 
 bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool& announced)
@@ -340,8 +368,8 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool&
   std::vector<unsigned char> record(sizeof(job.Settings));
   BroadcastVector(controller, record);
   std::memcpy(&job.Settings, record.data(), sizeof(job.Settings));
-  long header[2];
-  controller->Receive(header, 2, 0, JobHeader);
+  long header[4];
+  controller->Receive(header, 4, 0, JobHeader);
   if (header[0] < 0)
   {
     throw std::runtime_error("rank 0 sent no sub-mesh");
@@ -349,14 +377,20 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool&
   std::vector<Index> stream;
   ReceiveVector(controller, stream, static_cast<std::size_t>(header[0]), 0, JobIndices);
   const std::size_t points = static_cast<std::size_t>(header[1]);
-  std::vector<double> values;
-  ReceiveVector(controller, values, 3 * points, 0, JobValues);
+  std::vector<ElasticQuad::Quad> quads;
+  ReceiveCells(controller, quads, static_cast<std::size_t>(header[2]), JobQuads);
+  std::vector<ElasticQuad::Triangle> triangles;
+  ReceiveCells(controller, triangles, static_cast<std::size_t>(header[3]), JobTriangles);
+  job.Positions.resize(points);
+  if (points > 0)
+  {
+    controller->Receive(reinterpret_cast<double*>(job.Positions.data()),
+      static_cast<vtkIdType>(2 * points), 0, JobPositions);
+  }
+  ReceiveVector(controller, job.Size, points, 0, JobSize);
   ReceiveVector(controller, job.Movable, points, 0, JobMovable);
 
   IndexReader read(stream);
-  const Index numberOfPoints = read.Next();
-  const Index numberOfQuads = read.Next();
-  const Index numberOfTriangles = read.Next();
   ElasticQuad::SweepShare& share = job.Share;
   share.VerticesPerSweep = read.Next();
   share.UntanglingSweeps = read.Next();
@@ -369,14 +403,12 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool&
   objective.Edges = read.Next();
   objective.GrowthPairs = read.Next();
   objective.Cells = read.Next();
-  if (numberOfPoints != static_cast<Index>(points) || numberOfQuads < 0 || numberOfTriangles < 0 ||
+  if (points > static_cast<std::size_t>(ElasticQuad::MaximumIndex) ||
     partition.Rank != controller->GetLocalProcessId() ||
     partition.NumberOfRanks != controller->GetNumberOfProcesses())
   {
     throw std::runtime_error("the sub-mesh job rank 0 sent does not fit this rank");
   }
-  std::vector<Index> quads = read.Items(4 * static_cast<std::size_t>(numberOfQuads));
-  std::vector<Index> triangles = read.Items(3 * static_cast<std::size_t>(numberOfTriangles));
   partition.OwnedClasses = read.Lists();
   for (auto* lists : { &partition.Send, &partition.Receive })
   {
@@ -395,17 +427,10 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool&
     *list = read.List();
   }
   std::vector<Index>().swap(stream);
-  job.Positions.resize(points);
-  job.Size.resize(points);
-  for (std::size_t v = 0; v < points; ++v)
-  {
-    job.Positions[v] = ElasticQuad::Vector2(values[2 * v], values[2 * v + 1]);
-    job.Size[v] = values[2 * points + v];
-  }
   // The cells in the whole mesh's order and the vertices in its order give each vertex's
   // cells, neighbours and corners in the whole mesh's order (Solve/SweepShare.h).
   ElasticQuad::QuadMeshOrError built = ElasticQuad::BuildQuadMesh(
-    numberOfPoints, CellsFromFlat<4>(quads), CellsFromFlat<3>(triangles));
+    static_cast<Index>(points), std::move(quads), std::move(triangles));
   if (!built.Error.empty())
   {
     throw std::runtime_error("the sub-mesh rank 0 sent does not build: " + built.Error);
