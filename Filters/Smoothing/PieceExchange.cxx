@@ -1,5 +1,7 @@
 #include "PieceExchange.h"
 
+#include "Base/RankLink.h"
+
 #include "vtkMultiProcessController.h"
 
 #include <algorithm>
@@ -372,7 +374,7 @@ bool ReceiveSweepJob(vtkMultiProcessController* controller, SweepJob& job, bool&
   controller->Receive(header, 4, 0, JobHeader);
   if (header[0] < 0)
   {
-    throw std::runtime_error("rank 0 sent no sub-mesh");
+    throw ElasticQuad::AnotherRankFailed(); // rank 0 reports why
   }
   std::vector<Index> stream;
   ReceiveVector(controller, stream, static_cast<std::size_t>(header[0]), 0, JobIndices);

@@ -50,7 +50,8 @@ void AnnounceSweepJobs(
 void SendSubMeshJob(
   vtkMultiProcessController* controller, int rank, const ElasticQuad::SubMeshJob& job);
 /// Rank 0, instead of SendSubMeshJob when it could not make rank `rank`'s job: that rank's
-/// ReceiveSweepJob throws (after AnnounceSweepJobs said a job comes).
+/// ReceiveSweepJob throws AnotherRankFailed (after AnnounceSweepJobs said a job comes), and
+/// rank 0 reports its own error in the vote that follows.
 void SendNoSubMeshJob(vtkMultiProcessController* controller, int rank);
 /// `announced` is set as soon as rank 0's header says whether a job comes, so a caller that
 /// catches an exception from the rest still knows it (the ranks then vote on the job).

@@ -287,6 +287,7 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
     const std::string failure = Attempt([&]() {
       PrepareSubMeshJobs(mesh, positions, size, movable, settings, SMPFor,
         controller->GetNumberOfProcesses(), [&](int rank, const SubMeshJob& job) {
+          InjectTestFailure(0, "preparing the sub-meshes"); // the vote's test hook
           SendSubMeshJob(controller, rank, job);
           sent = rank;
         });
@@ -295,8 +296,8 @@ SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
     {
       SendNoSubMeshJob(controller, rank);
     }
-    const std::string verdict = AgreeOnError(controller,
-      failure.empty() ? "" : "rank 0: failed while preparing the sub-meshes: " + failure);
+    const std::string verdict = AgreeOnError(
+      controller, failure.empty() ? "" : "failed while preparing the sub-meshes: " + failure);
     if (!verdict.empty())
     {
       throw AgreedFailure(verdict);

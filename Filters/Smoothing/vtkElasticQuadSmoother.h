@@ -557,7 +557,8 @@ public:
    * The controller of a distributed run; default the global one (ParaView's under pvserver
    * and pvbatch). When it has more than one process and the pipeline asks for one piece per
    * process, every rank's piece goes to rank 0, which merges and prepares the whole mesh and
-   * sends it to every rank; the ranks share the sweeps (Colored Gauss-Seidel without
+   * sends every other rank its sub-mesh (what that rank sweeps and reads); the ranks share
+   * the sweeps (Colored Gauss-Seidel without
    * Boundary Sliding; otherwise rank 0 sweeps alone) and rank 0 sends each rank its share of
    * the result: the output is the serial one bit for bit, on any number of ranks and any
    * partition (seams are not boundary; points shared by pieces are matched by the point

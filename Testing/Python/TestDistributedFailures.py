@@ -87,7 +87,8 @@ def other_ranks_text(text):
 
 STAGES = {
     1: ["reading the input", "receiving the sweep job", "sweeping", "writing the output"],
-    0: ["reading the input", "smoothing", "sweeping", "writing the output"],
+    0: ["reading the input", "smoothing", "preparing the sub-meshes", "sweeping",
+        "writing the output"],
 }
 for failing, stages in sorted(STAGES.items(), reverse=True):
     for stage in stages:

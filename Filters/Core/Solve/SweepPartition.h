@@ -1,6 +1,6 @@
-// One rank's share of a distributed run's coloured Gauss-Seidel sweeps, on a mesh that every
-// rank holds whole (the filter sends it from rank 0; Solve/Sweeps.h takes the partition's
-// RankLink).
+// One rank's share of a distributed run's coloured Gauss-Seidel sweeps, in the numbering of
+// the whole mesh (rank 0's; each other rank gets its lists renumbered for its sub-mesh,
+// Solve/SweepShare.h; Solve/Sweeps.h takes the partition's RankLink).
 //
 // Rank r sweeps the movable vertices of its even share of the vertex numbers (ShareOwner, in
 // the mesh's numbering: the filter's canonical, Morton order, so a share is a compact region)

@@ -374,7 +374,7 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
   {
     next = positions;
   }
-  // Every rank of a distributed run holds the same whole mesh and stops at the same sweep.
+  // Every rank of a distributed run sees the same global figures and stops at the same sweep.
   // The ranks agree after every sweep on whether to stop: 1 when a rank asked to, 2 when one
   // failed (then every rank throws, the failed one its own exception).
   const auto agreeToStop = [&](bool abort) {

@@ -56,9 +56,10 @@ struct SmoothingResult
 /// sweep; with QualityPatience the positions left are those of the best sweep, also after an
 /// abort.
 ///
-/// With `ranks` (a distributed run: every rank calls this with the same whole mesh, inputs
-/// and settings; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
-/// untangling stage runs whole on every rank, the sweeps are shared (SweepPartition.h), the
+/// With `ranks` (a distributed run: every rank calls this with the same settings, rank 0
+/// with the whole mesh and each other rank with the whole mesh too or with its sub-mesh and
+/// `share`, below; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
+/// untangling stage runs whole on every rank that holds the whole mesh, the sweeps are shared (SweepPartition.h), the
 /// observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
 /// gathers the positions and runs the shape phase. Rank 0's positions and result are the
 /// serial run's bit for bit; the other ranks' result is too, but for ShapePhaseMoves (0).
