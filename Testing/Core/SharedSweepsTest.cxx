@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
@@ -266,6 +267,68 @@ TEST(SharedSweeps, ASubMeshHoldsItsRanksShareAndLittleMore)
         ASSERT_EQ(built.Mesh.NumberOfQuadsAt(u),
           problem.Mesh.NumberOfQuadsAt(job.WholeMeshVertex[u])) << what;
       }
+    }
+  }
+}
+
+TEST(SharedSweeps, TheObjectiveOnSubMeshesIsTheSerialOneBitForBit)
+{
+  // The quality objective summed by rank 0 on the whole mesh and by the others on their
+  // sub-meshes (ObjectiveShare) against the serial sum: the same bits on every rank, for the
+  // input and for positions moved off it.
+  const Problem problem = LargeGrid(120);
+  SmoothingSettings settings = Configurations()[0].second;
+  settings.Untangle = false;
+  std::vector<Vector2> moved = problem.Positions;
+  for (std::size_t v = 0; v < moved.size(); ++v)
+  {
+    moved[v] += Vector2(0.01 * std::sin(0.7 * v), 0.01 * std::cos(1.3 * v));
+  }
+  const QualityObjective serial(problem.Mesh, problem.Size);
+  for (const int ranks : { 2, 3, 4 })
+  {
+    std::vector<SubMeshJob> jobs = SubMeshJobs(problem, settings, ranks);
+    Hub hub(ranks);
+    std::vector<std::vector<double>> values(ranks);
+    std::vector<std::thread> threads;
+    for (int r = 0; r < ranks; ++r)
+    {
+      threads.emplace_back([&, r] {
+        ThreadLink link(hub, r, ranks);
+        QuadMesh subMesh;
+        if (r > 0)
+        {
+          subMesh = BuildQuadMesh(jobs[r].NumberOfPoints, jobs[r].Quads, jobs[r].Triangles).Mesh;
+        }
+        const QuadMesh& mesh = r == 0 ? problem.Mesh : subMesh;
+        const std::vector<double>& size = r == 0 ? problem.Size : jobs[r].Size;
+        const QualityObjective objective(mesh, size, r == 0 ? nullptr : &jobs[r].Share.Objective);
+        const std::vector<Vector2>& shifted = moved;
+        for (const std::vector<Vector2>* whole : { &problem.Positions, &shifted })
+        {
+          std::vector<Vector2> positions = *whole;
+          if (r > 0)
+          {
+            positions.resize(jobs[r].WholeMeshVertex.size());
+            for (std::size_t v = 0; v < positions.size(); ++v)
+            {
+              positions[v] = (*whole)[jobs[r].WholeMeshVertex[v]];
+            }
+          }
+          bool inverted = false;
+          values[r].push_back(objective.Evaluate(positions, inverted, SerialFor, &link));
+        }
+      });
+    }
+    for (std::thread& thread : threads)
+    {
+      thread.join();
+    }
+    for (int r = 0; r < ranks; ++r)
+    {
+      ASSERT_EQ(values[r].size(), 2u);
+      EXPECT_EQ(values[r][0], serial(problem.Positions)) << ranks << " ranks, rank " << r;
+      EXPECT_EQ(values[r][1], serial(moved)) << ranks << " ranks, rank " << r << ", moved";
     }
   }
 }
