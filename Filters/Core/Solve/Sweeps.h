@@ -22,6 +22,8 @@
 
 namespace ElasticQuad
 {
+struct SweepShare; // Solve/SweepShare.h
+
 /// Told after every sweep (1-based) with the largest |t| / size of that sweep and, with
 /// QualityPatience, how far the quality rule has come towards its stop
 /// (BestIterateKeeper::PlateauProgress, 0 without it); returning false stops the run (abort)
@@ -56,9 +58,10 @@ struct SmoothingResult
 /// sweep; with QualityPatience the positions left are those of the best sweep, also after an
 /// abort.
 ///
-/// With `ranks` (a distributed run: every rank calls this with the same whole mesh, inputs
-/// and settings; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
-/// untangling stage runs whole on every rank, the sweeps are shared (SweepPartition.h), the
+/// With `ranks` (a distributed run: every rank calls this with the same settings, rank 0
+/// with the whole mesh and each other rank with the whole mesh too or with its sub-mesh and
+/// `share`, below; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
+/// untangling stage runs whole on every rank that holds the whole mesh, the sweeps are shared (SweepPartition.h), the
 /// observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
 /// gathers the positions and runs the shape phase. Rank 0's positions and result are the
 /// serial run's bit for bit; the other ranks' result is too, but for ShapePhaseMoves (0).
@@ -73,10 +76,16 @@ struct SmoothingResult
 /// the end of that sweep, where every rank learns of it: that rank then rethrows its exception
 /// and every other one throws AnotherRankFailed (Base/RankLink.h), so no rank is left waiting
 /// for another.
+///
+/// With `share` too (a rank other than 0 of a distributed run, Solve/SweepShare.h): `mesh`,
+/// `size`, `movable` and `positions` are the rank's sub-mesh as PrepareSubMeshJobs made it
+/// (already untangled), and the rank sweeps the share's members and sums its objective
+/// blocks there; rank 0 runs on the whole mesh without a share.
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
-  RankLink* ranks = nullptr, const StageProgress& progress = {});
+  RankLink* ranks = nullptr, const StageProgress& progress = {},
+  const SweepShare* share = nullptr);
 
 /// Whether SmoothMesh can share these sweeps over ranks: coloured Gauss-Seidel (the other
 /// modes' orders of moves are not shared) without sliding vertices (their curves run
