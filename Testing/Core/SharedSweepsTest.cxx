@@ -165,12 +165,11 @@ std::vector<RankOutcome> RunShared(
   return outcomes;
 }
 
-void ExpectSerialBits(const Problem& problem, std::size_t configurations = 4)
+void ExpectSerialBits(const Problem& problem,
+  const std::vector<std::pair<std::string, SmoothingSettings>>& configurations = Configurations())
 {
-  const auto all = Configurations();
-  for (std::size_t c = 0; c < std::min(configurations, all.size()); ++c)
+  for (const auto& [name, settings] : configurations)
   {
-    const auto& [name, settings] = all[c];
     std::vector<Vector2> serial = problem.Positions;
     const SmoothingResult expected = SmoothMesh(
       problem.Mesh, problem.Size, problem.Movable, settings, SerialFor, nullptr, serial);
@@ -227,7 +226,23 @@ TEST(SharedSweeps, SharedObjectiveBlocksGiveTheSerialBits)
   // 121 x 121 = 14,641 vertices: 4 vertex blocks and 4 cell blocks of the objective, so with
   // 2-4 ranks every rank sums some of them. The defaults only (the quality stop is what
   // reads the blocks).
-  ExpectSerialBits(LargeGrid(120), 1);
+  ExpectSerialBits(LargeGrid(120), { Configurations()[0] });
+}
+
+TEST(SharedSweeps, TheGlobalPredictorGivesTheSerialBits)
+{
+  // Rank 0 predicts the whole mesh (after untangling it) before cutting it into sub-meshes;
+  // a sub-mesh alone would predict other positions.
+  SmoothingSettings predicted = Configurations()[0].second;
+  predicted.Predictor.Enabled = true;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+  {
+    ExpectSerialBits(FromRandom(RandomValidMesh(seed)), { { "global predictor", predicted } });
+  }
+  for (std::uint64_t seed = 1; seed <= 2; ++seed)
+  {
+    ExpectSerialBits(FromRandom(RandomTangledMesh(seed)), { { "global predictor", predicted } });
+  }
 }
 
 TEST(SharedSweeps, ASubMeshHoldsItsRanksShareAndLittleMore)

@@ -114,6 +114,14 @@ elasticquad_python_test(Python.Distributed.pvbatch.mpi3.quad_dominant
   "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp two_holes.vtp)
 set_tests_properties(Python.Distributed.pvbatch.mpi3.quad_dominant PROPERTIES PROCESSORS 2
   ENVIRONMENT "${test_env};ELASTICQUAD_TEST_QUAD_DOMINANT=1")
+# The global predictor (issue 28) on 2 ranks: rank 0 predicts the whole mesh before it cuts the
+# sub-meshes, still the serial result bit for bit.
+elasticquad_python_test(Python.Distributed.pvbatch.mpi2.predictor
+  "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np 2
+  "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${distributed_script}"
+  "${PROJECT_SOURCE_DIR}/Data" l_shape.vtp)
+set_tests_properties(Python.Distributed.pvbatch.mpi2.predictor PROPERTIES PROCESSORS 2
+  ENVIRONMENT "${test_env};ELASTICQUAD_TEST_GLOBAL_PREDICTOR=1")
 # One rank's piece is bad: every rank reports the error naming that rank, none hangs, every
 # output is empty; with good pieces a seam point moves the same on both ranks. A plain VTK
 # script that every rank runs (pvbatch --symmetric).

@@ -13,7 +13,8 @@ written in parallel and read back. The same mesh without global ids must be refu
 output, and under pvbatch the error naming the missing ids). With ELASTICQUAD_TEST_BOUNDARY_SLIDING=1 every run, serial
 and distributed, has Boundary Sliding on. With ELASTICQUAD_TEST_QUAD_DOMINANT=1 each mesh first
 has every fifth quad split into two triangles (a quad-dominant mesh, whose triangles' points
-move too).
+move too). With ELASTICQUAD_TEST_GLOBAL_PREDICTOR=1 every run has the Global Predictor on (rank 0
+predicts the whole mesh before cutting it into the ranks' sub-meshes).
 The serial reference is the wrapped filter alone in this process, on the file itself.
 """
 import os
@@ -55,6 +56,8 @@ sliding = os.environ.get("ELASTICQUAD_TEST_BOUNDARY_SLIDING") == "1"
 print("boundary sliding: %s" % ("on" if sliding else "off"))
 quad_dominant = os.environ.get("ELASTICQUAD_TEST_QUAD_DOMINANT") == "1"
 print("quad-dominant: %s" % ("yes" if quad_dominant else "no"))
+predictor = os.environ.get("ELASTICQUAD_TEST_GLOBAL_PREDICTOR") == "1"
+print("global predictor: %s" % ("on" if predictor else "off"))
 
 
 def prepare_input(path, folder, split):
@@ -140,6 +143,7 @@ def serial_result(path):
     smoother = elasticquad.vtkElasticQuadSmoother()
     smoother.SetController(None)  # this process alone
     smoother.SetBoundarySliding(sliding)
+    smoother.SetGlobalPredictor(predictor)
     smoother.SetInputConnection(reader.GetOutputPort())
     smoother.Update()
     return reader.GetOutput(), smoother.GetOutput()
@@ -242,7 +246,7 @@ try:
             # run's) come from the updated input's arrays.
             source.UpdatePipeline()
             smoother = ElasticQuadSmoother(  # noqa: F821 - from LoadPlugin
-                Input=source, BoundarySliding=int(sliding))
+                Input=source, BoundarySliding=int(sliding), GlobalPredictor=int(predictor))
             smoother.UpdatePipeline()
             kind = smoother.GetDataInformation().GetDataClassName()
             expected = "vtkUnstructuredGrid" if source is cut else "vtkPolyData"

@@ -53,6 +53,14 @@ struct SmoothingSettings
   ShapePhaseSettings ShapePhase;
 };
 
+/// Whether SmoothMesh runs the global predictor before the sweeps: the elastic method only, and
+/// not when no sweep may run.
+inline bool RunsGlobalPredictor(const SmoothingSettings& settings)
+{
+  return settings.Predictor.Enabled && settings.Method == SmoothingMethod::Elastic &&
+    settings.MaximumSweeps > 0;
+}
+
 } // namespace ElasticQuad
 
 #endif

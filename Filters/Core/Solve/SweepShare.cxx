@@ -1,6 +1,7 @@
 #include "Solve/SweepShare.h"
 
 #include "Mesh/VertexColoring.h"
+#include "Solve/GlobalPredictor.h"
 #include "Solve/Sweeps.h"
 #include "Untangle/Untangling.h"
 
@@ -67,17 +68,26 @@ void PrepareSubMeshJobs(const QuadMesh& mesh, const std::vector<Vector2>& positi
   const std::function<void(int rank, SubMeshJob& job)>& deliver)
 {
   const MovableByPhase phases = SplitMovable(mesh, movable, settings.Method);
-  // The sweeps start where SmoothMesh's untangling stage leaves the mesh; it does nothing
-  // on a mesh without inverted quads.
-  std::vector<Vector2> untangled;
+  // The sweeps start where SmoothMesh's untangling stage and global predictor leave the mesh;
+  // the first does nothing on a mesh without inverted quads, the second is off by default.
+  std::vector<Vector2> prepared;
   int untanglingSweeps = 0;
   if (settings.Untangle && CountInvertedQuads(mesh, positions) > 0)
   {
-    untangled = positions;
+    prepared = positions;
     untanglingSweeps =
-      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, untangled, {}).Sweeps;
+      UntangleMesh(mesh, phases.QuadsOnly, settings.Untangling, parallelFor, prepared, {}).Sweeps;
   }
-  const std::vector<Vector2>& start = untangled.empty() ? positions : untangled;
+  if (RunsGlobalPredictor(settings))
+  {
+    if (prepared.empty())
+    {
+      prepared = positions;
+    }
+    PredictPositions(
+      mesh, size, phases.Sweeps, settings.Newton.DistortionBound, settings.Predictor, prepared);
+  }
+  const std::vector<Vector2>& start = prepared.empty() ? positions : prepared;
   const std::vector<int> color = ColorMovableVertices(mesh, phases.Sweeps);
   const std::vector<std::vector<Index>> classes = GroupByColor(color);
   Index verticesPerSweep = 0;

@@ -398,13 +398,13 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     result.Converged = true;
     return result;
   }
-  // The predictor first (every rank of a distributed run computes it whole, serially, from
-  // the same positions: the same bits), then the keeper scores its result as sweep 0: the
-  // quality rule then measures the sweeps' own progress. (Scored from the input instead, the
-  // predictor's large first fall made the 1 % plateau come after 14 sweeps, with p99 Oddy up
-  // to 1.2 times the 500-sweep reference's on the sample meshes: BENCHMARKS.md.)
-  if (settings.Predictor.Enabled && settings.Method == SmoothingMethod::Elastic &&
-    settings.MaximumSweeps > 0)
+  // The predictor first, then the keeper scores its result as sweep 0: the quality rule then
+  // measures the sweeps' own progress. (Scored from the input instead, the predictor's large
+  // first fall made the 1 % plateau come after 14 sweeps, with p99 Oddy up to 1.2 times the
+  // 500-sweep reference's on the sample meshes: BENCHMARKS.md.) A share's sub-mesh starts
+  // from the predicted positions: rank 0 predicted the whole mesh before cutting it
+  // (PrepareSubMeshJobs), serially, so with the bits of its own run here and of a serial run.
+  if (!share && RunsGlobalPredictor(settings))
   {
     result.Prediction = PredictPositions(mesh, size, freeVertices,
       settings.Newton.DistortionBound, settings.Predictor, positions, report);
