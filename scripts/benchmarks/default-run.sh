@@ -18,18 +18,9 @@ quadsmooth=${QUADSMOOTH:-$build/bin/quadsmooth}
 out=${OUT:-$build/default-run}
 runs=${RUNS:-default reference}
 mkdir -p "$out"
+source "$root/scripts/benchmarks/mesh-file.sh"
 for mesh in "$@"; do
-  case $mesh in
-    1e4 | 1e5 | 1e6 | 4e6)
-      file=$out/bench_$mesh.vtp
-      [[ -s $file ]] || "$build/bin/ElasticQuadWriteMesh" "$mesh" "$file"
-      name=bench_$mesh
-      ;;
-    *)
-      file=$mesh
-      name=$(basename "$mesh" .vtp)
-      ;;
-  esac
+  benchmark_mesh "$mesh" "$out" "$build"
   for run in $runs; do
     json=$out/$name.$run.json
     if [[ -s $json && -z ${FORCE:-} ]]; then

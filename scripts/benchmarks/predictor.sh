@@ -22,18 +22,9 @@ quadsmooth() { # json, then quadsmooth's options and paths; the peak memory goes
   /usr/bin/time -f %M -o "$json.rss" "$build/bin/quadsmooth" -q --threads "$threads" \
     --metrics "$json" "$@" >/dev/null
 }
+source "$root/scripts/benchmarks/mesh-file.sh"
 for mesh in "$@"; do
-  case $mesh in
-    1e4 | 1e5 | 1e6 | 4e6)
-      file=$out/bench_$mesh.vtp
-      [[ -s $file ]] || "$build/bin/ElasticQuadWriteMesh" "$mesh" "$file"
-      name=bench_$mesh
-      ;;
-    *)
-      file=$mesh
-      name=$(basename "$mesh" .vtp)
-      ;;
-  esac
+  benchmark_mesh "$mesh" "$out" "$build"
   for ((r = 1; r <= repeats; ++r)); do
     echo "$(date -u +%H:%M:%S) $name repeat $r" >&2
     pvpython "$root/scripts/benchmarks/laplacian_time.py" "$file" 100 "$out/$name.laplacian.$r.json"
