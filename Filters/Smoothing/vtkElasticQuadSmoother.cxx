@@ -218,9 +218,10 @@ std::string Attempt(Stage&& stage)
 // there once (the sweeps shared by the ranks when they can be, each other rank on its own
 // sub-mesh), each rank's share of the result back; the serial result on any number of ranks
 // (Mesh/MergePieces.h). Returns this rank's piece (Pieces[0]), the run's report and, on rank
-// 0, the warnings; or the error every rank reports. Each stage that ends in a collective ends in a vote (AgreeOnError) first, so
-// a rank that fails cannot leave the others waiting: the pieces read, the sweep job received,
-// the shared sweeps; the results and the output are voted on in SmoothInput.
+// 0, the warnings; or the error every rank reports. Each stage that ends in a collective ends
+// in a vote (AgreeOnError) first, so a rank that fails cannot leave the others waiting: the
+// pieces read, the sweep job received, the shared sweeps; the results and the output are
+// voted on in SmoothInput.
 SmoothedPieces SmoothDistributed(vtkElasticQuadSmoother* filter,
   vtkMultiProcessController* controller, InputPiece& piece, const std::string& localError,
   const char*& stage)
