@@ -33,9 +33,10 @@
 // vertex spoiling its neighbours' cells in turn.
 //
 // Fixed vertices (movable 0: boundary, pinned, sliding, unused) are never written. The
-// computation is serial and its order fixed, so the result does not depend on the caller's
-// thread count, and every rank of a distributed run computes the same bits (Eigen is used
-// without OpenMP).
+// computation is serial and its order fixed (Eigen is used without OpenMP), so the result does
+// not depend on the caller's thread count; in a distributed run rank 0 predicts the whole mesh
+// before it cuts the other ranks' sub-meshes (Solve/SweepShare.h), so neither does it depend
+// on the rank count.
 #ifndef ElasticQuad_GlobalPredictor_h
 #define ElasticQuad_GlobalPredictor_h
 
