@@ -6,8 +6,9 @@ endif ()
 # In a sanitizer build (ELASTICQUAD_SANITIZE) the test harness itself is not instrumented: the
 # code under test (the core, the filter, the gmsh IO and quadsmooth's libraries) is, and its
 # checks stop a test wherever they fire; the harness's own code (GoogleTest cases, the reference
-# computations and brute-force scans, fixture makers) compiles 40 % faster uninstrumented and
-# runs at full speed. The sanitizer runtime is still linked into every test program.
+# computations and brute-force scans, fixture makers) compiles faster uninstrumented and runs
+# at full speed (docs/results.md, "Test suite and CI run times"). The sanitizer runtime is
+# still linked into every test program.
 if (ELASTICQUAD_SANITIZE)
   add_compile_options(-fno-sanitize=${ELASTICQUAD_SANITIZE})
   # The compiler no longer says so to the harness (__has_feature(address_sanitizer)), but its
