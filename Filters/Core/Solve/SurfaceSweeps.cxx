@@ -308,19 +308,10 @@ SmoothingResult SmoothSurface(const SurfaceMesh& surface, const std::vector<doub
     }
     result.Converged = result.LargestRelativeMove < settings.Tolerance;
     const bool qualityStalled = keeper && keeper->Record(sweep, positions.Points);
-    if (observer &&
-      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0))
+    const bool stop = observer &&
+      !observer(sweep, result.LargestRelativeMove, keeper ? keeper->PlateauProgress() : 0.0);
+    if (RunEndsAfterSweep(stop, qualityStalled, result))
     {
-      result.Aborted = true;
-      break;
-    }
-    if (result.Converged)
-    {
-      break;
-    }
-    if (qualityStalled)
-    {
-      result.StoppedOnQuality = true;
       break;
     }
   }

@@ -256,6 +256,20 @@ bool CanShareSweeps(const std::vector<std::uint8_t>& movable, const SmoothingSet
     std::find(movable.begin(), movable.end(), SlidesAlongBoundary) == movable.end();
 }
 
+bool RunEndsAfterSweep(bool stop, bool qualityStalled, SmoothingResult& result)
+{
+  if (stop)
+  {
+    result.Aborted = true;
+    return true;
+  }
+  if (qualityStalled && !result.Converged)
+  {
+    result.StoppedOnQuality = true;
+  }
+  return result.Converged || qualityStalled;
+}
+
 SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size,
   const std::vector<std::uint8_t>& movable, const SmoothingSettings& settings,
   const ParallelFor& parallelFor, const SweepObserver& observer, std::vector<Vector2>& positions,
@@ -463,18 +477,8 @@ SmoothingResult SmoothMesh(const QuadMesh& mesh, const std::vector<double>& size
     {
       abort = agreeToStop(abort);
     }
-    if (abort)
+    if (RunEndsAfterSweep(abort, qualityStalled, result))
     {
-      result.Aborted = true;
-      break;
-    }
-    if (result.Converged)
-    {
-      break;
-    }
-    if (qualityStalled)
-    {
-      result.StoppedOnQuality = true;
       break;
     }
   }

@@ -53,6 +53,12 @@ struct SmoothingResult
   PredictionResult Prediction;
 };
 
+/// How the end of a sweep decides the run's, for the planar and the surface sweeps alike: a
+/// stop (asked by the observer or a progress report) before convergence (`result.Converged`,
+/// set already), convergence before the quality rule's plateau. Sets Aborted or
+/// StoppedOnQuality to match and returns true when the run ends after this sweep.
+bool RunEndsAfterSweep(bool stop, bool qualityStalled, SmoothingResult& result);
+
 /// Moves the movable vertices of `positions` in place: those marked 1 freely, those marked
 /// SlidesAlongBoundary (Solve/BoundarySliding.h) along the boundary. The observer sees every
 /// sweep; with QualityPatience the positions left are those of the best sweep, also after an
@@ -61,8 +67,8 @@ struct SmoothingResult
 /// With `ranks` (a distributed run: every rank calls this with the same settings, rank 0
 /// with the whole mesh and each other rank with the whole mesh too or with its sub-mesh and
 /// `share`, below; ColoredGaussSeidel, no sliding vertices, else std::invalid_argument): the
-/// untangling stage runs whole on every rank that holds the whole mesh, the sweeps are shared (SweepPartition.h), the
-/// observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
+/// untangling stage runs whole on every rank that holds the whole mesh, the sweeps are
+/// shared (SweepPartition.h), the observer sees the global largest move, an abort on any rank stops all, and rank 0 alone
 /// gathers the positions and runs the shape phase. Rank 0's positions and result are the
 /// serial run's bit for bit; the other ranks' result is too, but for ShapePhaseMoves (0).
 ///
