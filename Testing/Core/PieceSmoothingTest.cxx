@@ -100,13 +100,6 @@ MeshPiece WholePiece(const PlanarMesh& mesh)
   return piece;
 }
 
-std::vector<MeshPiece> One(MeshPiece piece)
-{
-  std::vector<MeshPiece> pieces;
-  pieces.push_back(std::move(piece));
-  return pieces;
-}
-
 bool SameBits(double a, double b)
 {
   return std::memcmp(&a, &b, sizeof a) == 0;
@@ -133,7 +126,7 @@ TEST(PieceSmoothing, EachPieceGetsItsShareOfTheSerialRun)
 {
   const int nx = 6, ny = 5;
   const PlanarMesh grid = PerturbedGrid(nx, ny);
-  const SmoothedPieces serial = SmoothPieces(One(WholePiece(grid)), DefaultOptions());
+  const SmoothedPieces serial = SmoothPieces(OnePiece(WholePiece(grid)), DefaultOptions());
   ASSERT_EQ(serial.Error, "");
   ASSERT_EQ(serial.Pieces.size(), 1u);
   ASSERT_EQ(serial.Report.Summary.size(), 2u * NumberOfSummaryFigures);
@@ -203,7 +196,7 @@ TEST(PieceSmoothing, ReorientedCellsAreWarnedAboutAndFlaggedPerPiece)
   piece.Quads.pop_back();
   piece.Triangles.push_back({ split[0], split[1], split[2] });
   piece.Triangles.push_back({ split[0], split[3], split[2] }); // clockwise
-  const SmoothedPieces run = SmoothPieces(One(std::move(piece)), DefaultOptions());
+  const SmoothedPieces run = SmoothPieces(OnePiece(std::move(piece)), DefaultOptions());
   ASSERT_EQ(run.Error, "");
   const std::vector<std::string> expected = {
     "1 of 8 quads were clockwise and have been re-oriented counter-clockwise",
@@ -220,7 +213,7 @@ TEST(PieceSmoothing, WarnsWhenTheSweepCapEndsTheRun)
   PieceSmoothingOptions options = DefaultOptions();
   options.Settings.MaximumSweeps = 2;
   options.Settings.QualityPatience = 0;
-  const SmoothedPieces run = SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), options);
+  const SmoothedPieces run = SmoothPieces(OnePiece(WholePiece(PerturbedGrid(5, 5))), options);
   ASSERT_EQ(run.Error, "");
   ASSERT_EQ(run.Warnings.size(), 1u);
   EXPECT_EQ(run.Warnings[0].rfind("not converged after 2 sweeps: the largest move is ", 0), 0u)
@@ -232,7 +225,7 @@ TEST(PieceSmoothing, WarnsWhenTheSweepCapEndsTheRun)
   EXPECT_EQ(output[8], 0.0) << "Converged";
 
   // Nothing could move (a single quad has no interior point): nothing to warn about.
-  const SmoothedPieces still = SmoothPieces(One(WholePiece(UniformGrid(1, 1, 1.0))), options);
+  const SmoothedPieces still = SmoothPieces(OnePiece(WholePiece(UniformGrid(1, 1, 1.0))), options);
   ASSERT_EQ(still.Error, "");
   EXPECT_TRUE(still.Warnings.empty()) << still.Warnings.front();
 }
@@ -248,7 +241,7 @@ TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
     return true;
   };
   const SmoothedPieces full =
-    SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
+    SmoothPieces(OnePiece(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
   ASSERT_EQ(full.Error, "");
   ASSERT_GT(seen.size(), 1u);
   EXPECT_GT(static_cast<double>(seen.size()), full.Report.Summary[NumberOfSummaryFigures + 7])
@@ -260,7 +253,7 @@ TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
   // Stopped at the first report (after the merge): no result, no output to write.
   callbacks.Progress = [](double) { return false; };
   const SmoothedPieces aborted =
-    SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
+    SmoothPieces(OnePiece(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
   ASSERT_EQ(aborted.Error, "");
   EXPECT_TRUE(aborted.Aborted);
   EXPECT_TRUE(aborted.Report.Summary.empty());
@@ -269,7 +262,7 @@ TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
   int reports = 0;
   callbacks.Progress = [&](double) { return ++reports < 3; }; // merging, preparing, then stop
   const SmoothedPieces inSweeps =
-    SmoothPieces(One(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
+    SmoothPieces(OnePiece(WholePiece(PerturbedGrid(5, 5))), DefaultOptions(), callbacks);
   ASSERT_EQ(inSweeps.Error, "");
   EXPECT_TRUE(inSweeps.Aborted);
   EXPECT_EQ(inSweeps.Warnings, std::vector<std::string>{ "smoothing aborted after 0 sweeps" });
@@ -281,7 +274,7 @@ TEST(PieceSmoothing, ProgressIsReportedAndAnAbortStopsTheRun)
 TEST(PieceSmoothing, TheHookSharesTheSweepsWithOtherRanks)
 {
   const PlanarMesh grid = PerturbedGrid(8, 6);
-  const SmoothedPieces serial = SmoothPieces(One(WholePiece(grid)), DefaultOptions());
+  const SmoothedPieces serial = SmoothPieces(OnePiece(WholePiece(grid)), DefaultOptions());
   ASSERT_EQ(serial.Error, "");
 
   struct Job
@@ -317,7 +310,7 @@ TEST(PieceSmoothing, TheHookSharesTheSweepsWithOtherRanks)
     sent.set_value(Job{ mesh, positions, size, mask, settings });
     return &rank0;
   };
-  const SmoothedPieces shared = SmoothPieces(One(WholePiece(grid)), DefaultOptions(), callbacks);
+  const SmoothedPieces shared = SmoothPieces(OnePiece(WholePiece(grid)), DefaultOptions(), callbacks);
   if (calls == 0)
   {
     sent.set_value(Job{});
@@ -345,14 +338,14 @@ TEST(PieceSmoothing, ComputedSizesComeBackPerPiece)
   PieceSmoothingOptions options = DefaultOptions();
   options.Size = SizeSource::Constant;
   options.ConstantSize = 0.75;
-  const SmoothedPieces constant = SmoothPieces(One(bare), options);
+  const SmoothedPieces constant = SmoothPieces(OnePiece(bare), options);
   ASSERT_EQ(constant.Error, "");
   EXPECT_EQ(constant.Report.SizeDescription, "constant 0.750000");
   EXPECT_EQ(constant.Pieces[0].DesiredSize, std::vector<double>(bare.Points.size(), 0.75));
 
   options.Size = SizeSource::Automatic;
   options.SizeSmoothingRings = 1;
-  const SmoothedPieces own = SmoothPieces(One(bare), options);
+  const SmoothedPieces own = SmoothPieces(OnePiece(bare), options);
   ASSERT_EQ(own.Error, "");
   EXPECT_EQ(own.Report.SizeDescription,
     "the mesh's own local size (mean side length at each point, averaged over 1 rings)");
@@ -367,7 +360,7 @@ TEST(PieceSmoothing, ComputedSizesComeBackPerPiece)
   EXPECT_TRUE(std::isnan(desired[unused]));
 
   options.SizeArrayName = "h";
-  const SmoothedPieces given = SmoothPieces(One(WholePiece(grid)), options);
+  const SmoothedPieces given = SmoothPieces(OnePiece(WholePiece(grid)), options);
   EXPECT_EQ(given.Report.SizeDescription, "point array 'h'");
   EXPECT_TRUE(given.Pieces[0].DesiredSize.empty());
 }
@@ -387,15 +380,15 @@ TEST(PieceSmoothing, ErrorsAndMeshesWithoutQuads)
   MeshPiece bent = WholePiece(grid);
   bent.Points[5].z() = 0.5; // an interior point out of the plane: smoothed as a surface
   MeshPiece collapsed = bent;
-  EXPECT_EQ(SmoothPieces(One(std::move(bent)), DefaultOptions()).Error, "");
+  EXPECT_EQ(SmoothPieces(OnePiece(std::move(bent)), DefaultOptions()).Error, "");
   collapsed.Points[1] = collapsed.Points[0]; // and with a cell of no area, refused
-  const SmoothedPieces alone = SmoothPieces(One(std::move(collapsed)), DefaultOptions());
+  const SmoothedPieces alone = SmoothPieces(OnePiece(std::move(collapsed)), DefaultOptions());
   EXPECT_TRUE(ContainsText(alone.Error, "is degenerate"));
   EXPECT_EQ(alone.Error.find("merged"), std::string::npos) << alone.Error;
 
   MeshPiece points;
   points.Points = { { 0.0, 0.0, 0.0 }, { 1.0, 0.0, 0.0 } };
-  const SmoothedPieces nothing = SmoothPieces(One(std::move(points)), DefaultOptions());
+  const SmoothedPieces nothing = SmoothPieces(OnePiece(std::move(points)), DefaultOptions());
   ASSERT_EQ(nothing.Error, "");
   ASSERT_EQ(nothing.Pieces.size(), 1u);
   EXPECT_EQ(nothing.Pieces[0].Moved, std::vector<std::uint8_t>(2, 0));

@@ -329,13 +329,6 @@ MeshPiece PieceOf(const SurfaceTestMesh& mesh)
   return piece;
 }
 
-std::vector<MeshPiece> One(MeshPiece piece)
-{
-  std::vector<MeshPiece> pieces;
-  pieces.push_back(std::move(piece));
-  return pieces;
-}
-
 PieceSmoothingOptions SurfaceOptions()
 {
   PieceSmoothingOptions options;
@@ -360,7 +353,7 @@ bool HasWarning(const SmoothedPieces& run, const std::string& part)
 TEST(SurfacePieces, NonPlanarMeshIsSmoothedOnItsSurface)
 {
   const SurfaceTestMesh sheet = WarpedSheet(12, 0.6, 0.4, 21);
-  const SmoothedPieces run = SmoothPieces(One(PieceOf(sheet)), SurfaceOptions());
+  const SmoothedPieces run = SmoothPieces(OnePiece(PieceOf(sheet)), SurfaceOptions());
   ASSERT_EQ(run.Error, "");
   ASSERT_EQ(run.Pieces.size(), 1u);
   ASSERT_EQ(run.Report.Summary.size(), 24u);
@@ -406,7 +399,7 @@ TEST(SurfacePieces, PinnedPointsStayAndTheOthersMove)
   {
     piece.Pinned[v] = PinnedPoint;
   }
-  const SmoothedPieces run = SmoothPieces(One(std::move(piece)), SurfaceOptions());
+  const SmoothedPieces run = SmoothPieces(OnePiece(std::move(piece)), SurfaceOptions());
   ASSERT_EQ(run.Error, "");
   int moved = 0;
   for (std::size_t v = 0; v < sheet.Points.size(); ++v)
@@ -426,7 +419,7 @@ TEST(SurfacePieces, FloatPointsStayValidAsStored)
   const SurfaceTestMesh sphere = CubeSurface(6, true, 0.3, 5);
   PieceSmoothingOptions options = SurfaceOptions();
   options.Precision = PointPrecision::Float;
-  const SmoothedPieces run = SmoothPieces(One(PieceOf(sphere)), options);
+  const SmoothedPieces run = SmoothPieces(OnePiece(PieceOf(sphere)), options);
   ASSERT_EQ(run.Error, "");
   EXPECT_EQ(run.Report.Summary[12 + 6], 0.0);
   for (std::size_t i = 0; i < run.Pieces[0].Points.size(); ++i)
@@ -443,11 +436,11 @@ TEST(SurfacePieces, BadSurfacesAndUnsupportedSettingsSaySo)
 {
   const SurfaceTestMesh sheet = WarpedSheet(6, 0.6, 0.2, 22);
   EXPECT_TRUE(ContainsText(
-    SmoothPieces(One(PieceOf(MoebiusStrip(24, 3))), SurfaceOptions()).Error, "not orientable"));
+    SmoothPieces(OnePiece(PieceOf(MoebiusStrip(24, 3))), SurfaceOptions()).Error, "not orientable"));
   SurfaceTestMesh degenerate = sheet;
   degenerate.Points[0] = degenerate.Points[1];
   EXPECT_TRUE(ContainsText(
-    SmoothPieces(One(PieceOf(degenerate)), SurfaceOptions()).Error, "is degenerate"));
+    SmoothPieces(OnePiece(PieceOf(degenerate)), SurfaceOptions()).Error, "is degenerate"));
   // Three quads on one edge: not a manifold.
   SurfaceTestMesh fin = sheet;
   const Index a = fin.Quads[0][1], b = fin.Quads[0][2];
@@ -456,22 +449,22 @@ TEST(SurfacePieces, BadSurfacesAndUnsupportedSettingsSaySo)
   fin.Points.push_back(fin.Points[b] + Vector3(0.0, 0.0, 0.2));
   fin.Quads.push_back({ a, b, c + 1, c });
   EXPECT_TRUE(ContainsText(
-    SmoothPieces(One(PieceOf(fin)), SurfaceOptions()).Error, "shared by 3 quads"));
+    SmoothPieces(OnePiece(PieceOf(fin)), SurfaceOptions()).Error, "shared by 3 quads"));
 
   PieceSmoothingOptions laplacian = SurfaceOptions();
   laplacian.Settings.Method = SmoothingMethod::Laplacian;
-  EXPECT_TRUE(ContainsText(SmoothPieces(One(PieceOf(sheet)), laplacian).Error,
+  EXPECT_TRUE(ContainsText(SmoothPieces(OnePiece(PieceOf(sheet)), laplacian).Error,
     "laplacian method is not supported on surfaces yet"));
   PieceSmoothingOptions sliding = SurfaceOptions();
   sliding.BoundarySliding = true;
-  EXPECT_TRUE(ContainsText(SmoothPieces(One(PieceOf(sheet)), sliding).Error,
+  EXPECT_TRUE(ContainsText(SmoothPieces(OnePiece(PieceOf(sheet)), sliding).Error,
     "boundary sliding is not supported on surfaces yet"));
 
   PieceSmoothingOptions others = SurfaceOptions();
   others.Settings.Mode = SweepMode::Jacobi;
   others.Settings.QualityPatience = 10;
   others.Settings.ShapePhase.Sweeps = 2;
-  const SmoothedPieces run = SmoothPieces(One(PieceOf(sheet)), others);
+  const SmoothedPieces run = SmoothPieces(OnePiece(PieceOf(sheet)), others);
   EXPECT_EQ(run.Error, "");
   EXPECT_TRUE(HasWarning(run, "Jacobi sweeps are not supported on surfaces yet"));
   EXPECT_TRUE(HasWarning(run, "shape phase is not supported on surfaces yet"));
@@ -479,20 +472,20 @@ TEST(SurfacePieces, BadSurfacesAndUnsupportedSettingsSaySo)
   PieceSmoothingOptions defaultPhase = SurfaceOptions();
   defaultPhase.Settings.ShapePhase.Sweeps = 20;
   defaultPhase.ShapePhaseAsked = false;
-  const SmoothedPieces quiet = SmoothPieces(One(PieceOf(sheet)), defaultPhase);
+  const SmoothedPieces quiet = SmoothPieces(OnePiece(PieceOf(sheet)), defaultPhase);
   EXPECT_EQ(quiet.Error, "");
   EXPECT_TRUE(quiet.Warnings.empty()) << quiet.Warnings.front();
   // Jacobi on a surface is the coloured run, bit for bit.
   PieceSmoothingOptions colored = others;
   colored.Settings.Mode = SweepMode::ColoredGaussSeidel;
-  EXPECT_EQ(SmoothPieces(One(PieceOf(sheet)), colored).Pieces[0].Points, run.Pieces[0].Points);
+  EXPECT_EQ(SmoothPieces(OnePiece(PieceOf(sheet)), colored).Pieces[0].Points, run.Pieces[0].Points);
 }
 
 TEST(SurfacePieces, ReorientedCellsAreReportedPerCell)
 {
   SurfaceTestMesh sphere = CubeSurface(4, true, 0.2, 3);
   std::swap(sphere.Quads[7][1], sphere.Quads[7][3]);
-  const SmoothedPieces run = SmoothPieces(One(PieceOf(sphere)), SurfaceOptions());
+  const SmoothedPieces run = SmoothPieces(OnePiece(PieceOf(sphere)), SurfaceOptions());
   ASSERT_EQ(run.Error, "");
   EXPECT_TRUE(HasWarning(run, "1 of 96 quads disagreed with the orientation of their neighbours"));
   for (std::size_t q = 0; q < sphere.Quads.size(); ++q)

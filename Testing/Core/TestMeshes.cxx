@@ -340,4 +340,11 @@ std::array<double, 4> ReferenceCorners(
   }
   return values;
 }
+std::vector<ElasticQuad::MeshPiece> OnePiece(ElasticQuad::MeshPiece piece)
+{
+  std::vector<ElasticQuad::MeshPiece> pieces;
+  pieces.push_back(std::move(piece));
+  return pieces;
+}
+
 } // namespace ElasticQuadTest

@@ -6,6 +6,7 @@
 #define ElasticQuad_TestMeshes_h
 
 #include "Base/Geometry.h"
+#include "Mesh/MergePieces.h"
 #include "Mesh/QuadMesh.h"
 #include "Solve/Sweeps.h"
 
@@ -125,6 +126,9 @@ std::uint64_t TestSeed(std::uint64_t fallback);
 
 /// "seed=<seed> case=<case>" for SCOPED_TRACE.
 std::string CaseLabel(std::uint64_t seed, int sample);
+/// The pieces of a serial run: `piece` alone (PieceSmoothing's input).
+std::vector<ElasticQuad::MeshPiece> OnePiece(ElasticQuad::MeshPiece piece);
+
 } // namespace ElasticQuadTest
 
 #endif
